@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.18)
+project(mlcbs VERSION 0.1.0 LANGUAGES CXX)
+
+# One build for everything: the core library, the standalone executable `mlcbs`, the Python module (under
+# scikit-build-core, or when pybind11 is found), and the C++ tests.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MLCBS_BUILD_TESTS "Build the C++ tests" ${PROJECT_IS_TOP_LEVEL})
+if(SKBUILD)
+  set(MLCBS_BUILD_TESTS OFF)
+endif()
+
+find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+
+# Eigen: the system's when CMake finds it, else the one of the PyPI wheel cmeel-eigen (pip install cmeel-eigen),
+# which lives in <site-packages>/cmeel.prefix of the running Python.
+find_package(Eigen3 3.3 CONFIG QUIET)
+if(NOT Eigen3_FOUND AND Python_Interpreter_FOUND)
+  execute_process(
+    COMMAND "${Python_EXECUTABLE}" -c
+            "import sys, pathlib; print(';'.join(str(pathlib.Path(p) / 'cmeel.prefix') for p in sys.path if (pathlib.Path(p) / 'cmeel.prefix').is_dir()))"
+    OUTPUT_VARIABLE MLCBS_CMEEL_PREFIXES OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND CMAKE_PREFIX_PATH ${MLCBS_CMEEL_PREFIXES})
+  find_package(Eigen3 3.3 CONFIG QUIET)
+endif()
+if(NOT Eigen3_FOUND)
+  message(FATAL_ERROR "Eigen 3 not found: install it (apt install libeigen3-dev) or `pip install cmeel-eigen`.")
+endif()
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra)
+endif()
+
+file(GLOB MLCBS_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/src/*.cpp)
+add_library(mlcbs_core STATIC ${MLCBS_CORE_SOURCES})
+target_include_directories(mlcbs_core PUBLIC ${PROJECT_SOURCE_DIR}/cpp/include PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+target_link_libraries(mlcbs_core PUBLIC Eigen3::Eigen)
+
+add_executable(mlcbs_cli cpp/cli/main.cpp)
+set_target_properties(mlcbs_cli PROPERTIES OUTPUT_NAME mlcbs)
+target_link_libraries(mlcbs_cli PRIVATE mlcbs_core)
+
+# The Python module: always under scikit-build-core, and in a plain build when pybind11 can be found.
+if(SKBUILD OR Python_Development.Module_FOUND)
+  if(Python_Interpreter_FOUND)
+    execute_process(COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir OUTPUT_VARIABLE MLCBS_PYBIND11_DIR
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    list(APPEND CMAKE_PREFIX_PATH "${MLCBS_PYBIND11_DIR}")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  if(SKBUILD)
+    find_package(pybind11 CONFIG REQUIRED)
+  else()
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    file(GLOB MLCBS_BINDING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/bindings/*.cpp)
+    pybind11_add_module(_core ${MLCBS_BINDING_SOURCES})
+    target_link_libraries(_core PRIVATE mlcbs_core)
+  endif()
+endif()
+
+if(SKBUILD)
+  install(TARGETS _core LIBRARY DESTINATION mlcbs)
+  install(TARGETS mlcbs_cli RUNTIME DESTINATION "${SKBUILD_SCRIPTS_DIR}")
+else()
+  install(TARGETS mlcbs_cli RUNTIME DESTINATION bin)
+endif()
+
+if(MLCBS_BUILD_TESTS)
+  enable_testing()
+  file(GLOB MLCBS_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cpp/*.cpp)
+  add_executable(mlcbs_tests ${MLCBS_TEST_SOURCES})
+  target_link_libraries(mlcbs_tests PRIVATE mlcbs_core)
+  target_compile_definitions(mlcbs_tests PRIVATE MLCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME mlcbs_tests COMMAND mlcbs_tests)
+endif()

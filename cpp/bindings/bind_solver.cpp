@@ -1,0 +1,112 @@
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "mlcbs/cbs.hpp"
+#include "mlcbs/error.hpp"
+#include "mlcbs/solution.hpp"
+
+namespace py = pybind11;
+
+namespace mlcbs::python {
+
+namespace {
+
+py::list paths_as_lists(const Grid& grid, const std::vector<Path>& paths) {
+  py::list out;
+  for (const Path& p : paths) {
+    py::list steps;
+    for (int v : p) steps.append(py::make_tuple(grid.x(v), grid.y(v)));
+    out.append(steps);
+  }
+  return out;
+}
+
+// Paths given as sequences of (x, y); a coordinate outside the map becomes cell -1, which the checker reports.
+std::vector<Path> paths_from_xy(const Grid& grid, const std::vector<std::vector<std::pair<int, int>>>& xy) {
+  std::vector<Path> paths;
+  for (const auto& steps : xy) {
+    Path p;
+    for (auto [x, y] : steps) p.push_back(grid.in_bounds(x, y) ? grid.id(x, y) : -1);
+    paths.push_back(std::move(p));
+  }
+  return paths;
+}
+
+// A solve result with the instance's grid kept alive for coordinate conversion.
+struct PyResult {
+  SolveResult result;
+  std::shared_ptr<const Grid> grid;
+};
+
+}  // namespace
+
+void bind_solver(py::module_& m) {
+  py::class_<PyResult>(m, "SolveResult")
+      .def_property_readonly("status", [](const PyResult& r) { return status_name(r.result.status); })
+      .def_property_readonly("solved", [](const PyResult& r) { return r.result.status == Status::Optimal; })
+      .def_property_readonly("cost", [](const PyResult& r) {
+        return r.result.status == Status::Optimal ? py::object(py::int_(r.result.cost)) : py::object(py::none());
+      })
+      .def_property_readonly("lower_bound", [](const PyResult& r) { return r.result.lower_bound; })
+      .def_property_readonly("paths", [](const PyResult& r) { return paths_as_lists(*r.grid, r.result.paths); },
+                             "One list of (x, y) per agent, from t = 0 to its arrival (empty when unsolved).")
+      .def("path_array", [](const PyResult& r, int agent) {
+             if (agent < 0 || agent >= static_cast<int>(r.result.paths.size()))
+               throw py::index_error("no path for agent " + std::to_string(agent));
+             const Path& p = r.result.paths[agent];
+             py::array_t<int> out({static_cast<py::ssize_t>(p.size()), static_cast<py::ssize_t>(2)});
+             auto a = out.mutable_unchecked<2>();
+             for (std::size_t t = 0; t < p.size(); ++t) a(t, 0) = r.grid->x(p[t]), a(t, 1) = r.grid->y(p[t]);
+             return out;
+           }, py::arg("agent"), "The path of one agent as an int array of shape (T + 1, 2), columns x, y.")
+      .def_property_readonly("stats", [](const PyResult& r) {
+        py::dict d;
+        for (const auto& [name, value] : r.result.stats.named()) {
+          if (value == static_cast<double>(static_cast<long long>(value)) && name.find("_s") == std::string::npos &&
+              name != "peak_rss_mb")
+            d[py::str(name)] = static_cast<long long>(value);
+          else
+            d[py::str(name)] = value;
+        }
+        return d;
+      }, "Statistics by name, as in the stats CSV.")
+      .def("__repr__", [](const PyResult& r) {
+        return std::string("<SolveResult ") + status_name(r.result.status) + " cost=" +
+               (r.result.status == Status::Optimal ? std::to_string(r.result.cost) : "None") +
+               " lower_bound=" + std::to_string(r.result.lower_bound) + ">";
+      });
+
+  m.def("solve",
+        [](const Instance& instance, double time_limit, std::uint64_t node_limit, std::uint64_t seed,
+           const std::string& selector) {
+          SolverOptions options;
+          options.time_limit_s = time_limit;
+          options.node_limit = node_limit;
+          options.seed = seed;
+          options.selector = selector;
+          PyResult r{SolveResult{}, instance.grid_ptr()};
+          {
+            py::gil_scoped_release release;  // the long call runs without the GIL
+            r.result = solve(instance, options);
+          }
+          return r;
+        },
+        py::arg("instance"), py::kw_only(), py::arg("time_limit") = 60.0, py::arg("node_limit") = 0,
+        py::arg("seed") = 0, py::arg("selector") = "earliest",
+        "Solve optimally (sum of costs) within the limits; node_limit 0 means none.");
+
+  m.def("check_solution",
+        [](const Instance& instance, const std::vector<std::vector<std::pair<int, int>>>& paths) {
+          return check_solution(instance, paths_from_xy(instance.grid(), paths));
+        },
+        py::arg("instance"), py::arg("paths"),
+        "Independent check of paths given as (x, y) sequences: '' when valid, else the first problem.");
+  m.def("sum_of_costs",
+        [](const Instance& instance, const std::vector<std::vector<std::pair<int, int>>>& paths) {
+          return sum_of_costs(paths_from_xy(instance.grid(), paths));
+        },
+        py::arg("instance"), py::arg("paths"));
+}
+
+}  // namespace mlcbs::python

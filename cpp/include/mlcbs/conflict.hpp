@@ -1,0 +1,30 @@
+#pragma once
+// Conflicts between two agents' paths and the constraints that resolve them.
+#include <cstdint>
+#include <vector>
+
+#include "mlcbs/constraints.hpp"
+#include "mlcbs/solution.hpp"
+
+namespace mlcbs {
+
+enum class ConflictKind : std::uint8_t {
+  Vertex,  // both agents at loc1 at time t
+  Edge,    // a1 moves loc1 -> loc2 while a2 moves loc2 -> loc1, arriving at time t
+  Target,  // a1 has arrived at its goal loc1 (t >= its cost) and a2 is there at time t
+};
+
+struct Conflict {
+  int a1, a2;
+  ConflictKind kind;
+  int loc1, loc2;  // loc2 = -1 unless Edge
+  int t;
+};
+
+// Appends every conflict between agents a1 and a2 in time order (for Target, a1 is the resting agent).
+void find_conflicts(int a1, const Path& p1, int a2, const Path& p2, std::vector<Conflict>& out);
+
+// The constraint that forbids side `side` (0: a1, 1: a2) its part in the conflict.
+Constraint resolving_constraint(const Conflict& c, int side);
+
+}  // namespace mlcbs

@@ -1,0 +1,33 @@
+#pragma once
+// Conflict-avoidance table: how many conflicts a step would have with the other agents' current paths.
+// Built once per CT node from all paths; queries exclude the planning agent's own (old) path.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "mlcbs/solution.hpp"
+
+namespace mlcbs {
+
+class ConflictAvoidanceTable {
+ public:
+  ConflictAvoidanceTable(int width, const std::vector<const Path*>& paths);
+
+  // Conflicts of being at `to` at time t after moving from `from` (from == to: waiting): vertex conflicts,
+  // including with agents resting at their goals, plus swaps. `own` is the planning agent's old path, or null.
+  int step_conflicts(int from, int to, int t, const Path* own) const;
+  // Conflicts of resting at `goal` from time t on: later visits of other agents to that cell.
+  int resting_conflicts(int goal, int t, const Path* own) const;
+  // After this time step no other agent moves.
+  int horizon() const { return horizon_; }
+
+ private:
+  int width_;
+  int horizon_ = 0;
+  std::unordered_map<std::uint64_t, int> at_;     // vertex_key(cell, t) -> agents there while travelling
+  std::unordered_map<std::uint64_t, int> moves_;  // move_key(from, to, t) -> agents making that move
+  std::unordered_map<int, int> rest_from_;        // goal cell -> time its agent starts resting there
+  std::unordered_map<int, std::vector<int>> visits_;  // cell -> times some agent is there while travelling
+};
+
+}  // namespace mlcbs

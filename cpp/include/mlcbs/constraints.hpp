@@ -1,0 +1,54 @@
+#pragma once
+// Vertex and edge constraints, and the per-agent table the low level queries.
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+namespace mlcbs {
+
+enum class ConstraintKind : std::uint8_t { Vertex, Edge };
+
+struct Constraint {
+  int agent;
+  ConstraintKind kind;
+  int loc;   // Vertex: the forbidden cell. Edge: the cell the agent may not leave ...
+  int loc2;  // Edge: ... towards this cell, arriving at time t. Vertex: -1.
+  int t;
+  bool operator==(const Constraint& o) const {
+    return agent == o.agent && kind == o.kind && loc == o.loc && loc2 == o.loc2 && t == o.t;
+  }
+};
+
+// Keys that pack a (cell, time) or a (move, time) into one integer. A move is encoded by its origin and its
+// direction, derived from the cell difference (width first, so that width-1 maps stay unambiguous).
+inline std::uint64_t vertex_key(int loc, int t) {
+  return (static_cast<std::uint64_t>(t) << 32) | static_cast<std::uint32_t>(loc);
+}
+inline std::uint64_t move_key(int from, int to, int t, int width) {
+  const int d = to - from;
+  const std::uint64_t dir = d == width ? 2 : d == -width ? 0 : d == 1 ? 1 : 3;
+  return (static_cast<std::uint64_t>(t) << 34) | (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 2) | dir;
+}
+
+// The constraints of one agent, in a form the space-time search can query in O(1).
+class ConstraintTable {
+ public:
+  ConstraintTable(int width, int goal) : width_(width), goal_(goal) {}
+  void add(const Constraint& c);
+
+  bool blocks_vertex(int loc, int t) const { return !vertex_.empty() && vertex_.count(vertex_key(loc, t)) != 0; }
+  bool blocks_move(int from, int to, int t) const {
+    return !move_.empty() && move_.count(move_key(from, to, t, width_)) != 0;
+  }
+  // The earliest time from which the agent may rest at its goal forever (after the last vertex constraint there).
+  int goal_holding_time() const { return last_goal_constraint_ + 1; }
+  // The largest time step of any constraint (-1 when there are none).
+  int latest_time() const { return latest_; }
+
+ private:
+  int width_, goal_;
+  int last_goal_constraint_ = -1, latest_ = -1;
+  std::unordered_set<std::uint64_t> vertex_, move_;
+};
+
+}  // namespace mlcbs

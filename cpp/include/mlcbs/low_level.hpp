@@ -1,0 +1,50 @@
+#pragma once
+// Space-time A* for one agent: 4-neighbour moves and waits, exact BFS distances as heuristic, vertex and
+// edge constraints, goal holding, ties toward fewer conflicts with the other agents' paths (FOCAL, w = 1).
+#include <cstdint>
+#include <vector>
+
+#include "mlcbs/conflict_avoidance.hpp"
+#include "mlcbs/constraints.hpp"
+#include "mlcbs/deadline.hpp"
+#include "mlcbs/grid.hpp"
+#include "mlcbs/solution.hpp"
+
+namespace mlcbs {
+
+struct PathRequest {
+  int start, goal;
+  const std::vector<int>* distance_to_goal;    // exact BFS distances from every cell to `goal`
+  const ConstraintTable* constraints;
+  const ConflictAvoidanceTable* avoid = nullptr;  // optional tie-breaking table
+  const Path* own_old_path = nullptr;            // excluded from `avoid`
+};
+
+class SpaceTimeAStar {
+ public:
+  explicit SpaceTimeAStar(const Grid& grid) : grid_(grid) {}
+
+  // A shortest path that respects the constraints and, among those, has the fewest conflicts in `avoid`.
+  // Empty when the agent cannot reach its goal. Polls the deadline (throws TimeLimitReached).
+  Path find_path(const PathRequest& request, const Deadline& deadline);
+
+  std::uint64_t expanded() const { return expanded_; }
+  std::uint64_t generated() const { return generated_; }
+
+ private:
+  struct Node {
+    int loc, t, conflicts, parent;
+    bool terminal;  // the path ends here and the agent rests at the goal
+  };
+  struct Entry {
+    int f, conflicts, t, node;
+  };
+
+  const Grid& grid_;
+  std::uint64_t expanded_ = 0, generated_ = 0;
+  // Reused between calls to avoid reallocation.
+  std::vector<Node> nodes_;
+  std::vector<Entry> open_;
+};
+
+}  // namespace mlcbs

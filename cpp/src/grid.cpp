@@ -1,0 +1,137 @@
+#include "mlcbs/grid.hpp"
+
+#include <algorithm>
+
+#include "mlcbs/error.hpp"
+#include "text_input.hpp"
+
+namespace mlcbs {
+
+namespace {
+
+// MovingAI terrain: '.', 'G', 'S' are passable; '@', 'O', 'T', 'W' are blocked; anything else is an error.
+bool known_terrain(char c) { return c == '.' || c == 'G' || c == 'S' || c == '@' || c == 'O' || c == 'T' || c == 'W'; }
+bool passable_terrain(char c) { return c == '.' || c == 'G' || c == 'S'; }
+
+std::vector<char> parse_rows(const std::vector<std::string>& rows, std::size_t first_row, int width, int height,
+                             const std::string& file) {
+  std::vector<char> passable(static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y) {
+    const std::string& row = rows[first_row + y];
+    const int line = static_cast<int>(first_row + y) + 1;
+    if (static_cast<int>(row.size()) != width)
+      throw InputError(file, line, "map row " + std::to_string(y) + " has " + std::to_string(row.size()) +
+                                       " characters, expected width " + std::to_string(width));
+    for (int x = 0; x < width; ++x) {
+      const char c = row[x];
+      if (!known_terrain(c))
+        throw InputError(file, line, std::string("unknown map character '") + c + "' at column " + std::to_string(x));
+      passable[static_cast<std::size_t>(y) * width + x] = passable_terrain(c);
+    }
+  }
+  return passable;
+}
+
+}  // namespace
+
+Grid::Grid(int width, int height, std::vector<char> passable, std::string path)
+    : width_(width), height_(height), passable_(std::move(passable)), path_(std::move(path)) {
+  const int n = num_cells();
+  neighbours_.assign(4 * static_cast<std::size_t>(n), -1);
+  degree_.assign(n, 0);
+  static const int dx[4] = {0, 1, 0, -1}, dy[4] = {-1, 0, 1, 0};
+  for (int v = 0; v < n; ++v) {
+    if (!passable_[v]) continue;
+    ++num_passable_;
+    for (int d = 0; d < 4; ++d) {
+      const int nx = x(v) + dx[d], ny = y(v) + dy[d];
+      if (in_bounds(nx, ny) && passable_[id(nx, ny)]) neighbours_[4 * v + degree_[v]++] = id(nx, ny);
+    }
+  }
+}
+
+Grid Grid::load(const std::string& path) {
+  const std::vector<std::string> lines = detail::read_lines(path);
+  // Header: "type <name>", then "height H" and "width W" in either order, then "map".
+  std::size_t i = 0;
+  auto header_fields = [&](const char* expected) {
+    if (i >= lines.size())
+      throw InputError(path, static_cast<int>(i) + 1, std::string("malformed header: file ends before '") + expected + "'");
+    return detail::split_fields(lines[i]);
+  };
+  auto f = header_fields("type");
+  if (f.size() != 2 || f[0] != "type")
+    throw InputError(path, 1, "malformed header: expected 'type <name>', got '" + lines[0] + "'");
+  ++i;
+  int width = -1, height = -1;
+  for (int n = 0; n < 2; ++n, ++i) {
+    f = header_fields("height/width");
+    const int line = static_cast<int>(i) + 1;
+    if (f.size() != 2 || (f[0] != "height" && f[0] != "width"))
+      throw InputError(path, line, "malformed header: expected 'height H' or 'width W', got '" + lines[i] + "'");
+    int& slot = f[0] == "height" ? height : width;
+    if (slot != -1) throw InputError(path, line, "malformed header: '" + f[0] + "' given twice");
+    slot = detail::parse_int(f[1], f[0], path, line);
+    if (slot < 1 || slot > 1 << 14)
+      throw InputError(path, line, "malformed header: " + f[0] + " " + f[1] + " is not in 1..16384");
+  }
+  f = header_fields("map");
+  if (f.size() != 1 || f[0] != "map")
+    throw InputError(path, static_cast<int>(i) + 1, "malformed header: expected 'map', got '" + lines[i] + "'");
+  ++i;
+  std::size_t rows = lines.size() - i;
+  while (rows > static_cast<std::size_t>(height) && lines[i + rows - 1].empty()) --rows;  // trailing blank lines
+  if (rows != static_cast<std::size_t>(height))
+    throw InputError(path, 0, "map has " + std::to_string(rows) + " rows, header says height " + std::to_string(height));
+  return Grid(width, height, parse_rows(lines, i, width, height, path), path);
+}
+
+Grid Grid::from_rows(const std::vector<std::string>& rows, const std::string& name) {
+  if (rows.empty() || rows[0].empty()) throw InputError(name, 0, "map has no cells");
+  return Grid(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()),
+              parse_rows(rows, 0, static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), name), name);
+}
+
+bool Grid::adjacent(int u, int v) const {
+  for (const int* n = neighbours_begin(u); n != neighbours_end(u); ++n)
+    if (*n == v) return true;
+  return false;
+}
+
+std::vector<int> Grid::distances_from(int source) const {
+  std::vector<int> dist(num_cells(), kUnreachable);
+  if (!passable(source)) return dist;
+  std::vector<int> queue{source};
+  queue.reserve(num_passable_);
+  dist[source] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int u = queue[head];
+    for (const int* n = neighbours_begin(u); n != neighbours_end(u); ++n)
+      if (dist[*n] == kUnreachable) {
+        dist[*n] = dist[u] + 1;
+        queue.push_back(*n);
+      }
+  }
+  return dist;
+}
+
+std::vector<int> Grid::largest_component() const {
+  std::vector<char> seen(num_cells(), 0);
+  std::vector<int> best, current;
+  for (int s = 0; s < num_cells(); ++s) {
+    if (!passable(s) || seen[s]) continue;
+    current.assign(1, s);
+    seen[s] = 1;
+    for (std::size_t head = 0; head < current.size(); ++head)
+      for (const int* n = neighbours_begin(current[head]); n != neighbours_end(current[head]); ++n)
+        if (!seen[*n]) {
+          seen[*n] = 1;
+          current.push_back(*n);
+        }
+    if (current.size() > best.size()) best.swap(current);
+  }
+  std::sort(best.begin(), best.end());
+  return best;
+}
+
+}  // namespace mlcbs

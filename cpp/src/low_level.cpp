@@ -1,0 +1,71 @@
+#include "mlcbs/low_level.hpp"
+
+#include <algorithm>
+#include <unordered_set>
+
+namespace mlcbs {
+
+namespace {
+// Heap order: smallest f, then fewest conflicts, then deepest (closest to the goal).
+struct Worse {
+  template <class E>
+  bool operator()(const E& a, const E& b) const {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.conflicts != b.conflicts) return a.conflicts > b.conflicts;
+    if (a.t != b.t) return a.t < b.t;
+    return a.node > b.node;  // deterministic: older first
+  }
+};
+}  // namespace
+
+Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
+  const std::vector<int>& h = *r.distance_to_goal;
+  const ConstraintTable& ct = *r.constraints;
+  if (h[r.start] >= Grid::kUnreachable || ct.blocks_vertex(r.start, 0)) return {};
+  const int holding = ct.goal_holding_time();
+  // Beyond this time no constraint and no other agent's move remains, so (cell, t) and (cell, t + 1) have the
+  // same future: the closed list keys on min(t, cap), which makes the search finite.
+  const int cap = std::max(ct.latest_time(), r.avoid != nullptr ? r.avoid->horizon() : 0) + 1;
+  auto key = [cap](int loc, int t) { return vertex_key(loc, std::min(t, cap)); };
+  auto heuristic = [&](int loc, int t) { return std::max(h[loc], holding - t); };
+
+  nodes_.clear();
+  open_.clear();
+  std::unordered_set<std::uint64_t> closed;
+  auto push = [&](int loc, int t, int conflicts, int parent, bool terminal) {
+    nodes_.push_back({loc, t, conflicts, parent, terminal});
+    open_.push_back({t + (terminal ? 0 : heuristic(loc, t)), conflicts, t, static_cast<int>(nodes_.size()) - 1});
+    std::push_heap(open_.begin(), open_.end(), Worse{});
+    ++generated_;
+  };
+  push(r.start, 0, 0, -1, false);
+
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), Worse{});
+    const Entry e = open_.back();
+    open_.pop_back();
+    const Node n = nodes_[e.node];
+    if (n.terminal) {
+      Path path(n.t + 1);
+      for (int i = e.node; i >= 0; i = nodes_[i].parent) path[nodes_[i].t] = nodes_[i].loc;
+      return path;
+    }
+    if (!closed.insert(key(n.loc, n.t)).second) continue;
+    if ((++expanded_ & 1023) == 0) deadline.check();
+    if (n.loc == r.goal && n.t >= holding) {
+      const int rest = r.avoid != nullptr ? r.avoid->resting_conflicts(n.loc, n.t, r.own_old_path) : 0;
+      push(n.loc, n.t, n.conflicts + rest, e.node, true);
+    }
+    const int t = n.t + 1;
+    auto expand_to = [&](int to) {
+      if (ct.blocks_vertex(to, t) || ct.blocks_move(n.loc, to, t) || closed.count(key(to, t))) return;
+      const int c = r.avoid != nullptr ? r.avoid->step_conflicts(n.loc, to, t, r.own_old_path) : 0;
+      push(to, t, n.conflicts + c, e.node, false);
+    };
+    expand_to(n.loc);
+    for (const int* nb = grid_.neighbours_begin(n.loc); nb != grid_.neighbours_end(n.loc); ++nb) expand_to(*nb);
+  }
+  return {};
+}
+
+}  // namespace mlcbs
