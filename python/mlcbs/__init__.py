@@ -1,0 +1,27 @@
+"""mlcbs: optimal multi-agent path finding with Conflict-Based Search.
+
+    >>> import mlcbs
+    >>> inst = mlcbs.Instance.load("maps/movingai/random-32-32-20.map",
+    ...                            "maps/movingai/random-32-32-20-random-1.scen", k=10)
+    >>> res = mlcbs.solve(inst, time_limit=30)
+    >>> res.status, res.cost, res.stats["hl_expanded"]
+    >>> mlcbs.validate(inst, res.paths)   # raises ValueError if the paths are not a solution
+
+Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line and problem.
+"""
+
+from ._core import Grid, InputError, Instance, SolveResult, check_solution, solve, sum_of_costs
+
+__all__ = ["Grid", "InputError", "Instance", "SolveResult", "check_solution", "solve", "sum_of_costs", "validate"]
+
+
+def validate(instance: Instance, paths) -> int:
+    """Check paths (sequences of (x, y), one per agent) independently of the solver; return their sum of costs.
+
+    Raises ValueError naming the first problem: wrong start or goal, a jump or a step onto a blocked cell,
+    two agents on one cell at one time (agents rest at their goals), or two agents swapping cells.
+    """
+    problem = check_solution(instance, paths)
+    if problem:
+        raise ValueError(f"invalid solution: {problem}")
+    return sum_of_costs(instance, paths)

@@ -1,0 +1,112 @@
+"""CBS on hand-made maps with answers worked out by hand, and against a brute-force optimum."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+import mlcbs
+from brute_force import optimal_sum_of_costs
+from conftest import solve_checked
+
+
+def instance(rows, starts, goals):
+    return mlcbs.Instance.from_agents(mlcbs.Grid.from_rows(rows), starts, goals)
+
+
+def test_corridor_swap_needs_the_pocket():
+    # Agents swap ends of a 6-cell corridor; one ducks into the pocket above x = 3 while the other
+    # passes: 5 + (5 + 2) = 12.
+    rows = ["@@@.@@", "......"]
+    r = solve_checked(instance(rows, [(0, 1), (5, 1)], [(5, 1), (0, 1)]))
+    assert (r.status, r.cost) == ("optimal", 12)
+
+
+def test_agent_parked_on_the_only_path_steps_aside():
+    # Agent 0 sits on its goal (2,1) in the corridor; agent 1 must pass. Agent 0 steps up into the
+    # pocket at t = 1, waits while agent 1 passes at t = 2, and is back at t = 3: 3 + 4 = 7.
+    rows = ["@@.@@", "....."]
+    r = solve_checked(instance(rows, [(2, 1), (0, 1)], [(2, 1), (4, 1)]))
+    assert (r.status, r.cost) == ("optimal", 7)
+    assert r.paths[0][-1] == (2, 1) and len(r.paths[0]) == 4
+
+
+def test_two_by_two_rotation_moves_all_at_once():
+    # Four agents each move one cell clockwise; a rotation has neither vertex nor swap conflicts: 4 x 1.
+    cells = [(0, 0), (1, 0), (1, 1), (0, 1)]
+    r = solve_checked(instance(["..", ".."], cells, cells[1:] + cells[:1]))
+    assert (r.status, r.cost) == ("optimal", 4)
+
+
+def test_two_agents_swapping_in_a_two_cell_corridor_have_no_solution_and_time_out():
+    r = solve_checked(instance([".."], [(0, 0), (1, 0)], [(1, 0), (0, 0)]), time_limit=0.3)
+    assert r.status == "timeout"
+    assert r.cost is None and r.lower_bound >= 2
+
+
+def test_goal_in_another_component_is_no_solution():
+    r = solve_checked(instance([".@."], [(0, 0)], [(2, 0)]))
+    assert r.status == "no_solution"
+
+
+def test_node_limit_stops_with_a_valid_lower_bound():
+    rows = ["@@@.@@", "......"]
+    r = solve_checked(instance(rows, [(0, 1), (5, 1)], [(5, 1), (0, 1)]), node_limit=1)
+    assert r.status == "node_limit"
+    assert 10 <= r.lower_bound <= 12 and r.stats["hl_expanded"] == 1
+
+
+def random_rows(rng: random.Random, width: int, height: int, density: float) -> list[str]:
+    return ["".join("@" if rng.random() < density else "." for _ in range(width)) for _ in range(height)]
+
+
+# "spread": up to 6x6 with obstacles; "crowded": 3-4 agents on 3x3 to 4x4, where most of them interact.
+CASES = [("spread", s) for s in range(120)] + [("crowded", s) for s in range(60)]
+
+
+@pytest.mark.parametrize("kind,seed", CASES)
+def test_cost_equals_brute_force_optimum(kind, seed):
+    rng = random.Random(seed)
+    if kind == "spread":
+        width, height, k = rng.randint(3, 6), rng.randint(2, 6), rng.randint(2, 4)
+    else:
+        width, height, k = rng.randint(3, 4), rng.randint(3, 4), rng.randint(3, 4)
+    rows = random_rows(rng, width, height, rng.choice([0.0, 0.15, 0.25]))
+    grid = mlcbs.Grid.from_rows(rows)
+    free = sum(row.count(".") for row in rows)
+    if free < k + 1:
+        pytest.skip("too few free cells")
+    try:
+        inst = mlcbs.Instance.random(grid, k, seed)
+    except ValueError:
+        pytest.skip("largest component smaller than k")
+    best = optimal_sum_of_costs(rows, inst.starts, inst.goals)
+    r = solve_checked(inst, time_limit=1.0 if best is None else 3.0)
+    if best is None:
+        assert r.status == "timeout"  # CBS cannot prove unsolvability; it must not claim a solution
+    elif r.status == "timeout":
+        # Plain CBS is exponential in the number of forced detours; its bound must still be sound.
+        assert r.lower_bound <= best
+        pytest.skip(f"plain CBS timed out at lower bound {r.lower_bound} <= optimum {best}")
+    else:
+        assert (r.status, r.cost) == ("optimal", best), (rows, inst.starts, inst.goals)
+
+
+@pytest.mark.parametrize("selector", ["earliest", "random"])
+def test_same_seed_same_search(selector, maps):
+    inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / "random-32-32-20-random-3.scen"), 18)
+    a = solve_checked(inst, seed=5, selector=selector)
+    b = solve_checked(inst, seed=5, selector=selector)
+    assert a.cost == b.cost and a.paths == b.paths
+    for key in ("hl_expanded", "hl_generated", "ll_expanded", "root_cost"):
+        assert a.stats[key] == b.stats[key]
+
+
+def test_seeded_random_instances_are_reproducible_and_in_one_component(maps):
+    grid = mlcbs.Grid.load(str(maps / "random-32-32-20.map"))
+    a, b = mlcbs.Instance.random(grid, 30, 11), mlcbs.Instance.random(grid, 30, 11)
+    assert a.starts == b.starts and a.goals == b.goals
+    assert len(set(a.starts)) == 30 and len(set(a.goals)) == 30
+    s0 = a.starts[0]
+    assert all(grid.distance(s0, c) is not None for c in a.starts + a.goals)
