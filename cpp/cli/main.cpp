@@ -58,17 +58,20 @@ Arguments parse(int argc, char** argv) {
       std::cout << kUsage;
       std::exit(0);
     }
-    if (i + 1 >= argc) throw mlcbs::InputError("", 0, "option " + flag + " needs a value");
-    const std::string value = argv[++i];
-    if (flag == "-m" || flag == "--map") args.map = value;
-    else if (flag == "-a" || flag == "--agents") args.scen = value;
-    else if (flag == "-k" || flag == "--agentNum") args.k = parse_number<int>(flag, value), have_k = true;
-    else if (flag == "-t" || flag == "--cutoffTime") args.options.time_limit_s = parse_number<double>(flag, value);
-    else if (flag == "-o" || flag == "--output") args.stats_csv = value;
-    else if (flag == "--outputPaths") args.paths_out = value;
-    else if (flag == "--seed") args.options.seed = parse_number<std::uint64_t>(flag, value);
-    else if (flag == "--nodeLimit") args.options.node_limit = parse_number<std::uint64_t>(flag, value);
-    else if (flag == "--selector") args.options.selector = value;
+    // Fetched only for a known flag, so an unknown last argument is reported as unknown.
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw mlcbs::InputError("", 0, "option " + flag + " needs a value");
+      return argv[++i];
+    };
+    if (flag == "-m" || flag == "--map") args.map = value();
+    else if (flag == "-a" || flag == "--agents") args.scen = value();
+    else if (flag == "-k" || flag == "--agentNum") args.k = parse_number<int>(flag, value()), have_k = true;
+    else if (flag == "-t" || flag == "--cutoffTime") args.options.time_limit_s = parse_number<double>(flag, value());
+    else if (flag == "-o" || flag == "--output") args.stats_csv = value();
+    else if (flag == "--outputPaths") args.paths_out = value();
+    else if (flag == "--seed") args.options.seed = parse_number<std::uint64_t>(flag, value());
+    else if (flag == "--nodeLimit") args.options.node_limit = parse_number<std::uint64_t>(flag, value());
+    else if (flag == "--selector") args.options.selector = value();
     else throw mlcbs::InputError("", 0, "unknown option " + flag);
   }
   if (args.map.empty()) throw mlcbs::InputError("", 0, "missing -m MAP");

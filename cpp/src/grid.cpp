@@ -63,7 +63,7 @@ Grid Grid::load(const std::string& path) {
   if (f.size() != 2 || f[0] != "type")
     throw InputError(path, 1, "malformed header: expected 'type <name>', got '" + lines[0] + "'");
   ++i;
-  int width = -1, height = -1;
+  int width = -1, height = -1, height_line = 0;
   for (int n = 0; n < 2; ++n, ++i) {
     f = header_fields("height/width");
     const int line = static_cast<int>(i) + 1;
@@ -72,6 +72,7 @@ Grid Grid::load(const std::string& path) {
     int& slot = f[0] == "height" ? height : width;
     if (slot != -1) throw InputError(path, line, "malformed header: '" + f[0] + "' given twice");
     slot = detail::parse_int(f[1], f[0], path, line);
+    if (f[0] == "height") height_line = line;
     if (slot < 1 || slot > 1 << 14)
       throw InputError(path, line, "malformed header: " + f[0] + " " + f[1] + " is not in 1..16384");
   }
@@ -81,8 +82,10 @@ Grid Grid::load(const std::string& path) {
   ++i;
   std::size_t rows = lines.size() - i;
   while (rows > static_cast<std::size_t>(height) && lines[i + rows - 1].empty()) --rows;  // trailing blank lines
+  // Too many rows: point at the first extra one; too few: at the 'height' line.
   if (rows != static_cast<std::size_t>(height))
-    throw InputError(path, 0, "map has " + std::to_string(rows) + " rows, header says height " + std::to_string(height));
+    throw InputError(path, rows > static_cast<std::size_t>(height) ? static_cast<int>(i) + height + 1 : height_line,
+                     "map has " + std::to_string(rows) + " rows, header says height " + std::to_string(height));
   return Grid(width, height, parse_rows(lines, i, width, height, path), path);
 }
 

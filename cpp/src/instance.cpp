@@ -1,5 +1,6 @@
 #include "mlcbs/instance.hpp"
 
+#include <cctype>
 #include <fstream>
 #include <unordered_map>
 
@@ -45,9 +46,11 @@ Instance::Instance(std::shared_ptr<const Grid> grid, std::vector<int> starts, st
 Instance Instance::from_scen(std::shared_ptr<const Grid> grid, const std::string& scen_path, int k) {
   if (k < 1) throw InputError(scen_path, 0, "number of agents k = " + std::to_string(k) + " must be at least 1");
   const std::vector<std::string> lines = detail::read_lines(scen_path);
-  const auto header = lines.empty() ? std::vector<std::string>{} : detail::split_fields(lines[0]);
-  if (header.size() != 2 || header[0] != "version")
-    throw InputError(scen_path, 1, "malformed header: expected 'version <number>'");
+  if (lines.empty()) throw InputError(scen_path, 1, "malformed header: file ends before 'version'");
+  const auto header = detail::split_fields(lines[0]);
+  if (header.size() != 2 || header[0] != "version" || !std::isdigit(static_cast<unsigned char>(header[1][0])) ||
+      header[1].find_first_not_of("0123456789.") != std::string::npos)
+    throw InputError(scen_path, 1, "malformed header: expected 'version <number>', got '" + lines[0] + "'");
   std::vector<int> starts, goals, where;
   for (std::size_t i = 1; i < lines.size() && static_cast<int>(starts.size()) < k; ++i) {
     const int line = static_cast<int>(i) + 1;

@@ -2,10 +2,13 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 
 namespace mlcbs::detail {
 
 std::vector<std::string> read_lines(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open file for reading");
   std::vector<std::string> lines;
