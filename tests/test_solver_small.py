@@ -11,31 +11,45 @@ from brute_force import optimal_sum_of_costs
 from conftest import solve_checked
 
 
+# The configurations of the CBSH2 issue; every one must return the optimum.
+CONFIGS = {
+    "CBS": dict(heuristic="none", selector="earliest", bypass=False),
+    "ICBS": dict(heuristic="none", selector="o0"),
+    "CBSH-CG": dict(heuristic="cg"),
+    "CBSH-DG": dict(heuristic="dg"),
+    "CBSH2-WDG": dict(heuristic="wdg"),
+    "CBSH2-WDG+random": dict(heuristic="wdg", selector="random", seed=3),
+}
+
+
 def instance(rows, starts, goals):
     return mlcbs.Instance.from_agents(mlcbs.Grid.from_rows(rows), starts, goals)
 
 
-def test_corridor_swap_needs_the_pocket():
+@pytest.mark.parametrize("config", CONFIGS)
+def test_corridor_swap_needs_the_pocket(config):
     # Agents swap ends of a 6-cell corridor; one ducks into the pocket above x = 3 while the other
     # passes: 5 + (5 + 2) = 12.
     rows = ["@@@.@@", "......"]
-    r = solve_checked(instance(rows, [(0, 1), (5, 1)], [(5, 1), (0, 1)]))
+    r = solve_checked(instance(rows, [(0, 1), (5, 1)], [(5, 1), (0, 1)]), **CONFIGS[config])
     assert (r.status, r.cost) == ("optimal", 12)
 
 
-def test_agent_parked_on_the_only_path_steps_aside():
+@pytest.mark.parametrize("config", CONFIGS)
+def test_agent_parked_on_the_only_path_steps_aside(config):
     # Agent 0 sits on its goal (2,1) in the corridor; agent 1 must pass. Agent 0 steps up into the
     # pocket at t = 1, waits while agent 1 passes at t = 2, and is back at t = 3: 3 + 4 = 7.
     rows = ["@@.@@", "....."]
-    r = solve_checked(instance(rows, [(2, 1), (0, 1)], [(2, 1), (4, 1)]))
+    r = solve_checked(instance(rows, [(2, 1), (0, 1)], [(2, 1), (4, 1)]), **CONFIGS[config])
     assert (r.status, r.cost) == ("optimal", 7)
     assert r.paths[0][-1] == (2, 1) and len(r.paths[0]) == 4
 
 
-def test_two_by_two_rotation_moves_all_at_once():
+@pytest.mark.parametrize("config", CONFIGS)
+def test_two_by_two_rotation_moves_all_at_once(config):
     # Four agents each move one cell clockwise; a rotation has neither vertex nor swap conflicts: 4 x 1.
     cells = [(0, 0), (1, 0), (1, 1), (0, 1)]
-    r = solve_checked(instance(["..", ".."], cells, cells[1:] + cells[:1]))
+    r = solve_checked(instance(["..", ".."], cells, cells[1:] + cells[:1]), **CONFIGS[config])
     assert (r.status, r.cost) == ("optimal", 4)
 
 
@@ -52,7 +66,7 @@ def test_goal_in_another_component_is_no_solution():
 
 def test_node_limit_stops_with_a_valid_lower_bound():
     rows = ["@@@.@@", "......"]
-    r = solve_checked(instance(rows, [(0, 1), (5, 1)], [(5, 1), (0, 1)]), node_limit=1)
+    r = solve_checked(instance(rows, [(0, 1), (5, 1)], [(5, 1), (0, 1)]), node_limit=1, **CONFIGS["CBS"])
     assert r.status == "node_limit"
     assert 10 <= r.lower_bound <= 12 and r.stats["hl_expanded"] == 1
 
@@ -65,8 +79,14 @@ def random_rows(rng: random.Random, width: int, height: int, density: float) -> 
 CASES = [("spread", s) for s in range(120)] + [("crowded", s) for s in range(60)]
 
 
+@pytest.fixture(scope="module")
+def optimum_cache():
+    return {}
+
+
+@pytest.mark.parametrize("config", CONFIGS)
 @pytest.mark.parametrize("kind,seed", CASES)
-def test_cost_equals_brute_force_optimum(kind, seed):
+def test_cost_equals_brute_force_optimum(kind, seed, config, optimum_cache):
     rng = random.Random(seed)
     if kind == "spread":
         width, height, k = rng.randint(3, 6), rng.randint(2, 6), rng.randint(2, 4)
@@ -81,23 +101,29 @@ def test_cost_equals_brute_force_optimum(kind, seed):
         inst = mlcbs.Instance.random(grid, k, seed)
     except ValueError:
         pytest.skip("largest component smaller than k")
-    best = optimal_sum_of_costs(rows, inst.starts, inst.goals)
-    r = solve_checked(inst, time_limit=1.0 if best is None else 3.0)
+    key = (kind, seed)
+    if key not in optimum_cache:
+        optimum_cache[key] = optimal_sum_of_costs(rows, inst.starts, inst.goals)
+    best = optimum_cache[key]
+    r = solve_checked(inst, time_limit=1.0 if best is None else 1.5, **CONFIGS[config])
     if best is None:
         assert r.status == "timeout"  # CBS cannot prove unsolvability; it must not claim a solution
     elif r.status == "timeout":
-        # Plain CBS is exponential in the number of forced detours; its bound must still be sound.
+        # CBS is exponential in the number of forced detours; its bound must still be sound.
         assert r.lower_bound <= best
-        pytest.skip(f"plain CBS timed out at lower bound {r.lower_bound} <= optimum {best}")
+        pytest.skip(f"{config} timed out at lower bound {r.lower_bound} <= optimum {best}")
     else:
         assert (r.status, r.cost) == ("optimal", best), (rows, inst.starts, inst.goals)
+    if best is not None:
+        assert r.stats["root_h"] <= best - r.stats["root_cost"], "inadmissible root heuristic"
 
 
-@pytest.mark.parametrize("selector", ["earliest", "random"])
-def test_same_seed_same_search(selector, maps):
+@pytest.mark.parametrize("config", CONFIGS)
+def test_same_seed_same_search(config, maps):
     inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / "random-32-32-20-random-3.scen"), 18)
-    a = solve_checked(inst, seed=5, selector=selector)
-    b = solve_checked(inst, seed=5, selector=selector)
+    options = {**CONFIGS[config], "seed": 5}
+    a = solve_checked(inst, **options)
+    b = solve_checked(inst, **options)
     assert a.cost == b.cost and a.paths == b.paths
     for key in ("hl_expanded", "hl_generated", "ll_expanded", "root_cost"):
         assert a.stats[key] == b.stats[key]

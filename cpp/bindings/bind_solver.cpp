@@ -37,6 +37,7 @@ std::vector<Path> paths_from_xy(const Grid& grid, const std::vector<std::vector<
 struct PyResult {
   SolveResult result;
   std::shared_ptr<const Grid> grid;
+  std::string solver;  // solver_name() of the options
 };
 
 }  // namespace
@@ -48,6 +49,7 @@ void bind_solver(py::module_& m) {
       .def_property_readonly("cost", [](const PyResult& r) {
         return r.result.status == Status::Optimal ? py::object(py::int_(r.result.cost)) : py::object(py::none());
       })
+      .def_property_readonly("solver", [](const PyResult& r) { return r.solver; })
       .def_property_readonly("lower_bound", [](const PyResult& r) { return r.result.lower_bound; })
       .def_property_readonly("paths", [](const PyResult& r) { return paths_as_lists(*r.grid, r.result.paths); },
                              "One list of (x, y) per agent, from t = 0 to its arrival (empty when unsolved).")
@@ -79,13 +81,18 @@ void bind_solver(py::module_& m) {
 
   m.def("solve",
         [](const Instance& instance, double time_limit, std::uint64_t node_limit, std::uint64_t seed,
-           const std::string& selector) {
+           const std::string& selector, const std::string& heuristic, bool bypass, int pair_node_budget,
+           double memory_limit_mb) {
           SolverOptions options;
           options.time_limit_s = time_limit;
           options.node_limit = node_limit;
           options.seed = seed;
           options.selector = selector;
-          PyResult r{SolveResult{}, instance.grid_ptr()};
+          options.heuristic = heuristic;
+          options.bypass = bypass;
+          options.pair_node_budget = pair_node_budget;
+          options.memory_limit_mb = memory_limit_mb;
+          PyResult r{SolveResult{}, instance.grid_ptr(), solver_name(options)};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL
             r.result = solve(instance, options);
@@ -93,8 +100,11 @@ void bind_solver(py::module_& m) {
           return r;
         },
         py::arg("instance"), py::kw_only(), py::arg("time_limit") = 60.0, py::arg("node_limit") = 0,
-        py::arg("seed") = 0, py::arg("selector") = "earliest",
-        "Solve optimally (sum of costs) within the limits; node_limit 0 means none.");
+        py::arg("seed") = 0, py::arg("selector") = "o0", py::arg("heuristic") = "wdg", py::arg("bypass") = true,
+        py::arg("pair_node_budget") = 16, py::arg("memory_limit_mb") = 0.0,
+        "Solve optimally (sum of costs) within the limits; node_limit 0 means none, memory_limit_mb 0 means\n"
+        "80% of physical memory. Defaults are CBSH2-WDG with O0 selection and bypass; plain CBS is\n"
+        "heuristic='none', selector='earliest', bypass=False. Raises InputError for unknown names.");
 
   m.def("check_solution",
         [](const Instance& instance, const std::vector<std::vector<std::pair<int, int>>>& paths) {

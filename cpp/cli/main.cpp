@@ -9,6 +9,7 @@
 #include "mlcbs/cbs.hpp"
 #include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/error.hpp"
+#include "mlcbs/heuristic.hpp"
 #include "mlcbs/instance.hpp"
 #include "mlcbs/solution.hpp"
 #include "mlcbs/stats_csv.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 const char* kUsage =
     "usage: mlcbs -m MAP -a SCEN -k N [-t SECONDS] [-o stats.csv] [--outputPaths paths.txt] [--seed S]\n"
-    "             [--nodeLimit N] [--selector earliest|random]\n"
+    "             [--heuristic none|cg|dg|wdg] [--selector o0|earliest|random] [--bypass 0|1] [--nodeLimit N]\n"
     "  -m, --map          MovingAI .map file\n"
     "  -a, --agents       MovingAI .scen file; the first N rows are the agents\n"
     "  -k, --agentNum     number of agents N (>= 1)\n"
@@ -26,7 +27,12 @@ const char* kUsage =
     "  --outputPaths      write the paths, one line per time step: t:(x,y),(x,y),...,\n"
     "  --seed             seed of all tie-breaking (default 0)\n"
     "  --nodeLimit        stop after expanding this many CT nodes (default: no limit)\n"
-    "  --selector         conflict selection (default earliest)\n";
+    "  --heuristic        CT-node heuristic (default wdg)\n"
+    "  --selector         conflict selection: o0 = cardinal first (default), earliest, random\n"
+    "  --bypass           adopt equally cheap child paths with fewer conflicts (default 1)\n"
+    "  --pairBudget       CT expansions per 2-agent WDG sub-search (default 16)\n"
+    "  --memoryLimit      stop at this resident memory in MB (default: 80% of physical memory)\n"
+    "plain CBS: --heuristic none --selector earliest --bypass 0; ICBS: --heuristic none\n";
 
 struct Arguments {
   std::string map, scen, stats_csv, paths_out;
@@ -47,6 +53,11 @@ T parse_number(const std::string& flag, const std::string& text) {
   } catch (const std::exception&) {
   }
   throw mlcbs::InputError("", 0, "option " + flag + ": '" + text + "' is not a valid number");
+}
+
+bool parse_flag(const std::string& flag, const std::string& text) {
+  if (text == "0" || text == "1") return text == "1";
+  throw mlcbs::InputError("", 0, "option " + flag + ": '" + text + "' must be 0 or 1");
 }
 
 Arguments parse(int argc, char** argv) {
@@ -72,6 +83,10 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--seed") args.options.seed = parse_number<std::uint64_t>(flag, value());
     else if (flag == "--nodeLimit") args.options.node_limit = parse_number<std::uint64_t>(flag, value());
     else if (flag == "--selector") args.options.selector = value();
+    else if (flag == "--heuristic") args.options.heuristic = value();
+    else if (flag == "--bypass") args.options.bypass = parse_flag(flag, value());
+    else if (flag == "--pairBudget") args.options.pair_node_budget = parse_number<int>(flag, value());
+    else if (flag == "--memoryLimit") args.options.memory_limit_mb = parse_number<double>(flag, value());
     else throw mlcbs::InputError("", 0, "unknown option " + flag);
   }
   if (args.map.empty()) throw mlcbs::InputError("", 0, "missing -m MAP");
@@ -79,6 +94,8 @@ Arguments parse(int argc, char** argv) {
   if (!have_k) throw mlcbs::InputError("", 0, "missing -k N");
   if (!(args.options.time_limit_s > 0)) throw mlcbs::InputError("", 0, "option -t: the time limit must be positive");
   mlcbs::make_selector(args.options.selector);  // rejects unknown names before any work
+  mlcbs::parse_heuristic(args.options.heuristic);
+  if (args.options.pair_node_budget < 1) throw mlcbs::InputError("", 0, "option --pairBudget must be at least 1");
   for (const std::string* out : {&args.stats_csv, &args.paths_out}) {
     std::error_code ec;
     for (const std::string* in : {&args.map, &args.scen})
@@ -107,9 +124,10 @@ int main(int argc, char** argv) {
               << (result.status == mlcbs::Status::Optimal ? std::to_string(result.cost) : "-")
               << " lower_bound=" << result.lower_bound << " root_cost=" << s.root_cost
               << " hl_expanded=" << s.hl_expanded << " hl_generated=" << s.hl_generated
-              << " ll_expanded=" << s.ll_expanded << " runtime_s=" << s.runtime_s << '\n';
+              << " ll_expanded=" << s.ll_expanded << " root_h=" << s.root_h << " runtime_s=" << s.runtime_s
+              << " solver=" << mlcbs::solver_name(args.options) << '\n';
     if (!args.stats_csv.empty()) {
-      const mlcbs::RunLabel label{args.map, args.scen, args.k, "CBS", args.options.seed};
+      const mlcbs::RunLabel label{args.map, args.scen, args.k, mlcbs::solver_name(args.options), args.options.seed};
       mlcbs::append_csv(args.stats_csv, label, result);
     }
     if (!args.paths_out.empty() && result.status == mlcbs::Status::Optimal) {

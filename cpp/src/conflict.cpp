@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "mlcbs/mdd.hpp"
+
 namespace mlcbs {
 
 void find_conflicts(int a1, const Path& p1, int a2, const Path& p2, std::vector<Conflict>& out) {
@@ -17,6 +19,14 @@ void find_conflicts(int a1, const Path& p1, int a2, const Path& p2, std::vector<
       out.push_back({a1, a2, ConflictKind::Edge, u2, u1, t});
     }
   }
+}
+
+Cardinality classify(const Conflict& c, const Mdd& mdd1, const Mdd& mdd2) {
+  auto forced = [&](const Mdd& m) {
+    return c.kind == ConflictKind::Edge ? m.width(c.t - 1) == 1 && m.width(c.t) == 1 : m.width(c.t) == 1;
+  };
+  const bool first = c.kind == ConflictKind::Target || forced(mdd1), second = forced(mdd2);
+  return first && second ? Cardinality::Cardinal : first || second ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
 }
 
 Constraint resolving_constraint(const Conflict& c, int side) {

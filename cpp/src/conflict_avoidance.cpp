@@ -6,26 +6,48 @@
 
 namespace mlcbs {
 
-ConflictAvoidanceTable::ConflictAvoidanceTable(int width, const std::vector<const Path*>& paths) : width_(width) {
-  for (const Path* p : paths) {
-    const int cost = path_cost(*p);
-    horizon_ = std::max(horizon_, cost);
-    for (int t = 0; t < cost; ++t) {
-      ++at_[vertex_key((*p)[t], t)];
-      visits_[(*p)[t]].push_back(t);
-      if (t > 0 && (*p)[t] != (*p)[t - 1]) ++moves_[move_key((*p)[t - 1], (*p)[t], t, width_)];
-    }
-    if (cost > 0) ++moves_[move_key((*p)[cost - 1], (*p)[cost], cost, width_)];
-    rest_from_[p->back()] = cost;
-  }
-}
-
 namespace {
 int lookup(const std::unordered_map<std::uint64_t, int>& table, std::uint64_t key) {
   auto it = table.find(key);
   return it == table.end() ? 0 : it->second;
 }
+
+void bump(std::unordered_map<std::uint64_t, int>& table, std::uint64_t key, int delta) {
+  auto it = table.emplace(key, 0).first;
+  if ((it->second += delta) == 0) table.erase(it);
+}
 }  // namespace
+
+void ConflictAvoidanceTable::apply(const Path& p, int delta) {
+  const int cost = path_cost(p);
+  for (int t = 0; t < cost; ++t) {
+    bump(at_, vertex_key(p[t], t), delta);
+    std::vector<int>& visits = visits_[p[t]];
+    if (delta > 0) visits.push_back(t);
+    else visits.erase(std::find(visits.begin(), visits.end(), t));
+    if (t > 0 && p[t] != p[t - 1]) bump(moves_, move_key(p[t - 1], p[t], t, width_), delta);
+  }
+  if (cost > 0) bump(moves_, move_key(p[cost - 1], p[cost], cost, width_), delta);
+  if (delta > 0) rest_from_[p.back()] = cost;
+  else rest_from_.erase(p.back());
+}
+
+void ConflictAvoidanceTable::set_path(int agent, const Path* path) {
+  if (paths_[agent] == path) return;
+  if (paths_[agent] != nullptr) apply(*paths_[agent], -1);
+  paths_[agent] = path;
+  apply(*path, +1);
+  costs_[agent] = path_cost(*path);
+  horizon_ = *std::max_element(costs_.begin(), costs_.end());
+}
+
+void ConflictAvoidanceTable::clear_path(int agent) {
+  if (paths_[agent] == nullptr) return;
+  apply(*paths_[agent], -1);
+  paths_[agent] = nullptr;
+  costs_[agent] = 0;
+  horizon_ = *std::max_element(costs_.begin(), costs_.end());
+}
 
 int ConflictAvoidanceTable::step_conflicts(int from, int to, int t, const Path* own) const {
   int n = lookup(at_, vertex_key(to, t));

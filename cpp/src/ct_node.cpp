@@ -2,24 +2,28 @@
 
 namespace mlcbs {
 
-std::vector<const Path*> collect_paths(const CTNode& node, int num_agents) {
-  std::vector<const Path*> paths(num_agents, nullptr);
+std::vector<const AgentState*> collect_view(const CTNode& node, int num_agents) {
+  std::vector<const AgentState*> view(num_agents, nullptr);
   int missing = num_agents;
   for (const CTNode* n = &node; n != nullptr && missing > 0; n = n->parent)
-    for (const auto& [agent, path] : n->new_paths)
-      if (paths[agent] == nullptr) {
-        paths[agent] = &path;
+    for (const AgentState& s : n->changed)
+      if (view[s.agent] == nullptr) {
+        view[s.agent] = &s;
         --missing;
       }
-  return paths;
+  return view;
 }
 
-ConstraintTable collect_constraints(const CTNode& node, int agent, int width, int goal) {
-  ConstraintTable table(width, goal);
-  for (const CTNode* n = &node; n != nullptr; n = n->parent)
-    for (const Constraint& c : n->constraints)
-      if (c.agent == agent) table.add(c);
-  return table;
+bool constraints_inherited(const CTNode& node, int agent) {
+  if (node.parent == nullptr) return false;
+  for (const AgentState& s : node.changed)
+    if (s.agent == agent) {
+      for (const CTNode* p = node.parent; p != nullptr; p = p->parent)
+        for (const AgentState& q : p->changed)
+          if (q.agent == agent) return q.constraints == s.constraints;
+      return false;
+    }
+  return true;
 }
 
 }  // namespace mlcbs

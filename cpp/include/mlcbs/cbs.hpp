@@ -1,5 +1,6 @@
 #pragma once
-// The high-level search: best-first on the constraint tree, ties toward fewer conflicts.
+// The high-level search (CBS / ICBS / CBSH / CBSH2): best-first on the constraint tree, FOCAL (w = 1) tie
+// breaking toward fewer conflicts, MDD-based conflict classification, CG/DG/WDG heuristics, bypass.
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -18,16 +19,28 @@ struct SolverOptions {
   double time_limit_s = 60.0;     // wall clock, covers everything the solver does
   std::uint64_t node_limit = 0;   // CT nodes expanded; 0 = unlimited
   std::uint64_t seed = 0;         // the only source of randomness (tie-breaking)
-  std::string selector = "earliest";
+  std::string selector = "o0";    // o0 | earliest | random
+  std::string heuristic = "wdg";  // none | cg | dg | wdg
+  bool bypass = true;
+  int pair_node_budget = 16;      // CT expansions of each 2-agent WDG sub-search before its bound is used
+  double memory_limit_mb = 0;     // resident memory at which the search stops; 0 = 80% of physical memory
 };
+
+// A short name of the configuration: CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG, with "+selector" when it is
+// not the configuration's usual one and "-nobypass" / "+bypass" when that differs from its usual setting.
+std::string solver_name(const SolverOptions& options);
 
 struct SolverStats {
   int root_cost = -1;  // sum of individually cost-minimal paths (-1 if the root was not built)
+  int root_h = 0;
   std::uint64_t hl_expanded = 0, hl_generated = 0;
   std::uint64_t ll_calls = 0, ll_expanded = 0, ll_generated = 0;
+  std::uint64_t pair_searches = 0, pair_memo_hits = 0, pair_parent_reuses = 0;
+  std::uint64_t mdd_builds = 0, mdd_hits = 0, bypasses = 0;
   double runtime_s = 0;       // total wall time
-  double low_level_s = 0;     // space-time A*
-  double conflicts_s = 0;     // conflict detection and selection
+  double low_level_s = 0;     // space-time A* of the main search
+  double heuristic_s = 0;     // CG/DG/WDG, including 2-agent sub-searches and the MDDs they need
+  double conflicts_s = 0;     // conflict detection, classification (with its MDDs) and selection
   double peak_rss_mb = 0;     // of the whole process, at the end of the solve
   // Name/value pairs, in the order of the stats CSV (after the run columns).
   std::vector<std::pair<std::string, double>> named() const;

@@ -14,12 +14,22 @@ enum class ConflictKind : std::uint8_t {
   Target,  // a1 has arrived at its goal loc1 (t >= its cost) and a2 is there at time t
 };
 
+// Whether resolving the conflict raises the cost of both children, one, or neither (Boyarski et al. 2015).
+enum class Cardinality : std::uint8_t { Unknown, Cardinal, SemiCardinal, NonCardinal };
+
 struct Conflict {
   int a1, a2;
   ConflictKind kind;
   int loc1, loc2;  // loc2 = -1 unless Edge
   int t;
+  Cardinality cardinality = Cardinality::Unknown;
 };
+
+class Mdd;
+// Classifies by the MDDs of a1 and a2 at their current costs: a side's cost must rise iff its MDD has a single
+// cell at t (vertex) or at t-1 and t (edge). A Target conflict always raises the resting agent a1's cost:
+// to avoid its goal at t >= its cost it must arrive later.
+Cardinality classify(const Conflict& c, const Mdd& mdd1, const Mdd& mdd2);
 
 // Appends every conflict between agents a1 and a2 in time order (for Target, a1 is the resting agent).
 void find_conflicts(int a1, const Path& p1, int a2, const Path& p2, std::vector<Conflict>& out);

@@ -1,6 +1,7 @@
 #pragma once
 // Conflict-avoidance table: how many conflicts a step would have with the other agents' current paths.
-// Built once per CT node from all paths; queries exclude the planning agent's own (old) path.
+// Kept up to date incrementally: the search hands it each CT node's paths, and only agents whose path
+// changed since the last node are removed and re-added. Queries exclude the planning agent's own old path.
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -11,7 +12,12 @@ namespace mlcbs {
 
 class ConflictAvoidanceTable {
  public:
-  ConflictAvoidanceTable(int width, const std::vector<const Path*>& paths);
+  ConflictAvoidanceTable(int width, int num_agents) : width_(width), paths_(num_agents, nullptr), costs_(num_agents, 0) {}
+
+  // Makes `path` (which must outlive its use here) the current path of `agent`.
+  void set_path(int agent, const Path* path);
+  // Forgets `agent`'s path (before the memory holding it changes).
+  void clear_path(int agent);
 
   // Conflicts of being at `to` at time t after moving from `from` (from == to: waiting): vertex conflicts,
   // including with agents resting at their goals, plus swaps. `own` is the planning agent's old path, or null.
@@ -22,8 +28,12 @@ class ConflictAvoidanceTable {
   int horizon() const { return horizon_; }
 
  private:
+  void apply(const Path& path, int delta);
+
   int width_;
   int horizon_ = 0;
+  std::vector<const Path*> paths_;
+  std::vector<int> costs_;
   std::unordered_map<std::uint64_t, int> at_;     // vertex_key(cell, t) -> agents there while travelling
   std::unordered_map<std::uint64_t, int> moves_;  // move_key(from, to, t) -> agents making that move
   std::unordered_map<int, int> rest_from_;        // goal cell -> time its agent starts resting there

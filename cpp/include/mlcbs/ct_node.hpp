@@ -1,33 +1,48 @@
 #pragma once
-// A node of the constraint tree. It stores only what changed relative to its parent: the constraint added
-// and the path replanned; full path sets and constraint tables are assembled by walking to the root.
+// A node of the constraint tree. It stores only what changed relative to its parent (the agents replanned,
+// with their new constraint sets); the full state is assembled by walking to the root.
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "mlcbs/conflict.hpp"
-#include "mlcbs/constraints.hpp"
+#include "mlcbs/constraint_set.hpp"
 #include "mlcbs/solution.hpp"
 
 namespace mlcbs {
+
+// An agent's constraints and its cost-minimal path under them, from some CT node on.
+struct AgentState {
+  int agent;
+  Path path;
+  ConstraintSetPtr constraints;
+  int cost() const { return path_cost(path); }
+};
+
+// A dependency-graph edge weight computed at a node; children reuse it while neither agent changes.
+struct PairWeight {
+  int a, b;  // a < b
+  int weight;
+};
 
 struct CTNode {
   const CTNode* parent = nullptr;
   std::uint64_t id = 0;  // generation order
   int depth = 0;
-  int g = 0;  // sum of costs
-  int h = 0;  // admissible estimate of the cost still to add
+  int g = 0;                   // sum of costs
+  int h = 0;                   // admissible estimate of the cost still to add
+  bool h_computed = false;     // false: h is only the pathmax bound inherited at generation
   int f() const { return g + h; }
 
-  std::vector<Constraint> constraints;           // added at this node
-  std::vector<std::pair<int, Path>> new_paths;   // agent, its path from this node on (the root: every agent)
-  std::vector<Conflict> conflicts;               // all conflicts of this node's paths; freed once expanded
-  int num_conflicts = 0;                         // kept after `conflicts` is freed, for tie-breaking
+  std::vector<AgentState> changed;        // agents whose state differs from the parent (the root: all)
+  std::vector<Conflict> conflicts;        // all conflicts of this node's paths; freed once expanded
+  int num_conflicts = 0;                  // kept after `conflicts` is freed, for tie-breaking
+  std::vector<PairWeight> pair_weights;   // dependency weights of this node's conflicting pairs
 };
 
-// The path of every agent at `node` (pointers into the nodes on the way to the root).
-std::vector<const Path*> collect_paths(const CTNode& node, int num_agents);
-// The constraints on `agent` at `node`, as a table for the low level.
-ConstraintTable collect_constraints(const CTNode& node, int agent, int width, int goal);
+// The state of every agent at `node` (pointers into the nodes on the way to the root): O(depth + k).
+std::vector<const AgentState*> collect_view(const CTNode& node, int num_agents);
+
+// Whether `agent`'s constraints at `node` are those of its parent (it was not replanned with a new constraint).
+bool constraints_inherited(const CTNode& node, int agent);
 
 }  // namespace mlcbs

@@ -1,0 +1,57 @@
+#pragma once
+// Admissible CT-node heuristics from pairwise agent dependencies (Felner et al. 2018; Li et al. 2019):
+// CG (cardinal conflict graph), DG (dependency by MDD merge), WDG (edge weight = extra cost of the pair,
+// from a small 2-agent search); h = minimum (weighted) vertex cover of the graph.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "mlcbs/ct_node.hpp"
+#include "mlcbs/mdd.hpp"
+
+namespace mlcbs {
+
+enum class HeuristicKind { None, CG, DG, WDG };
+// "none", "cg", "dg", "wdg"; parse_heuristic throws InputError for anything else.
+HeuristicKind parse_heuristic(const std::string& name);
+const char* heuristic_name(HeuristicKind kind);
+
+struct HeuristicStats {
+  std::uint64_t pair_searches = 0;  // 2-agent sub-searches run (WDG)
+  std::uint64_t memo_hits = 0;      // pair weights found in the memo (equal constraint sets)
+  std::uint64_t parent_reuses = 0;  // pair weights copied from the parent (neither agent replanned)
+  std::uint64_t merges = 0;         // MDD merges run to test dependency
+};
+
+class PairwiseHeuristic {
+ public:
+  // The MDD of an agent at the node being evaluated, at its current cost.
+  using MddOf = std::function<std::shared_ptr<const Mdd>(int agent)>;
+  // A lower bound on (ideally, the optimum of) the two agents' joint sum of costs under their constraints.
+  using SolvePair = std::function<int(int a, int b)>;
+
+  explicit PairwiseHeuristic(HeuristicKind kind) : kind_(kind) {}
+
+  // h of `node`, whose conflicts are all classified; stores the pair weights in node.pair_weights.
+  int evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
+               const SolvePair& solve_pair);
+  const HeuristicStats& stats() const { return stats_; }
+
+ private:
+  struct MemoEntry {
+    int a, b;
+    ConstraintSetPtr ca, cb;
+    int weight;
+  };
+  int pair_weight(int a, int b, bool cardinal, const CTNode& node, const std::vector<const AgentState*>& view,
+                  const MddOf& mdd_of, const SolvePair& solve_pair);
+
+  HeuristicKind kind_;
+  HeuristicStats stats_;
+  std::unordered_map<std::uint64_t, std::vector<MemoEntry>> memo_;
+};
+
+}  // namespace mlcbs

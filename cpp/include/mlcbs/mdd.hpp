@@ -1,0 +1,76 @@
+#pragma once
+// Multi-valued decision diagrams: all cost-minimal paths of one agent at a given cost under its constraints,
+// by level (time step). Built on demand and cached by (agent, cost, constraint set).
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "mlcbs/constraint_set.hpp"
+#include "mlcbs/deadline.hpp"
+#include "mlcbs/grid.hpp"
+
+namespace mlcbs {
+
+class Mdd {
+ public:
+  int cost() const { return static_cast<int>(level_offset_.size()) - 2; }
+  // Number of cells at level t; after the cost the agent rests at its goal (width 1). Levels before 0: 1.
+  int width(int t) const;
+  // Node indices of level t are [level_begin(t), level_end(t)); t must be in 0..cost.
+  int level_begin(int t) const { return level_offset_[t]; }
+  int level_end(int t) const { return level_offset_[t + 1]; }
+  int loc(int node) const { return loc_[node]; }
+  const int* children_begin(int node) const { return &child_[child_offset_[node]]; }
+  const int* children_end(int node) const { return &child_[0] + child_offset_[node + 1]; }
+  std::size_t num_nodes() const { return loc_.size(); }
+  bool empty() const { return loc_.empty(); }
+
+ private:
+  friend class MddBuilder;
+  std::vector<int> level_offset_;  // cost + 2 entries
+  std::vector<int> loc_;
+  std::vector<int> child_offset_;  // num_nodes + 1 entries
+  std::vector<int> child_;
+};
+
+// True when the two agents cannot both follow cost-minimal paths (at these MDDs' costs) without a conflict:
+// the product of the two MDDs, with vertex and swap conflicts removed, never reaches the last level.
+bool mdds_dependent(const Mdd& a, const Mdd& b);
+
+// Builds MDDs; owns scratch arrays sized to the grid.
+class MddBuilder {
+ public:
+  explicit MddBuilder(const Grid& grid) : grid_(grid), index_(grid.num_cells(), -1) {}
+  // Empty when no path of exactly this cost exists.
+  Mdd build(int start, int goal, int cost, const std::vector<int>& distance_to_goal, const ConstraintTable& constraints,
+            const Deadline& deadline);
+
+ private:
+  const Grid& grid_;
+  std::vector<int> index_;  // cell -> node index in the level being built, -1 when absent
+};
+
+// MDDs keyed by (agent, cost, constraint set). Equal constraint sets reached on different branches hit.
+class MddCache {
+ public:
+  MddCache(const Grid& grid, std::size_t max_nodes) : grid_(grid), builder_(grid), max_nodes_(max_nodes) {}
+  std::shared_ptr<const Mdd> get(int agent, int start, int goal, int cost, const std::vector<int>& distance_to_goal,
+                                 const ConstraintSetPtr& constraints, const Deadline& deadline);
+  std::uint64_t hits() const { return hits_; }
+  std::uint64_t builds() const { return builds_; }
+
+ private:
+  struct Entry {
+    int agent, cost;
+    ConstraintSetPtr constraints;
+    std::shared_ptr<const Mdd> mdd;
+  };
+  const Grid& grid_;
+  MddBuilder builder_;
+  std::size_t max_nodes_, stored_nodes_ = 0;  // the cache is emptied when it would exceed max_nodes_
+  std::unordered_map<std::uint64_t, std::vector<Entry>> entries_;
+  std::uint64_t hits_ = 0, builds_ = 0;
+};
+
+}  // namespace mlcbs

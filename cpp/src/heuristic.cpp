@@ -1,0 +1,84 @@
+#include "mlcbs/heuristic.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "mlcbs/error.hpp"
+#include "mlcbs/vertex_cover.hpp"
+
+namespace mlcbs {
+
+HeuristicKind parse_heuristic(const std::string& name) {
+  if (name == "none") return HeuristicKind::None;
+  if (name == "cg") return HeuristicKind::CG;
+  if (name == "dg") return HeuristicKind::DG;
+  if (name == "wdg") return HeuristicKind::WDG;
+  throw InputError("", 0, "unknown heuristic '" + name + "' (known: none, cg, dg, wdg)");
+}
+
+const char* heuristic_name(HeuristicKind kind) {
+  switch (kind) {
+    case HeuristicKind::None: return "none";
+    case HeuristicKind::CG: return "cg";
+    case HeuristicKind::DG: return "dg";
+    case HeuristicKind::WDG: return "wdg";
+  }
+  return "?";
+}
+
+int PairwiseHeuristic::evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
+                                const SolvePair& solve_pair) {
+  // One entry per conflicting pair, cardinal if any of its conflicts is; ordered for determinism.
+  std::map<std::pair<int, int>, bool> pairs;
+  for (const Conflict& c : node.conflicts) {
+    bool& cardinal = pairs[std::minmax(c.a1, c.a2)];
+    cardinal = cardinal || c.cardinality == Cardinality::Cardinal;
+  }
+  std::vector<WeightedEdge> edges;
+  node.pair_weights.clear();
+  for (const auto& [pair, cardinal] : pairs) {
+    const int w = kind_ == HeuristicKind::CG ? (cardinal ? 1 : 0)
+                                             : pair_weight(pair.first, pair.second, cardinal, node, view, mdd_of, solve_pair);
+    node.pair_weights.push_back({pair.first, pair.second, w});
+    if (w > 0) edges.push_back({pair.first, pair.second, w});
+  }
+  return min_weighted_vertex_cover(edges);
+}
+
+int PairwiseHeuristic::pair_weight(int a, int b, bool cardinal, const CTNode& node,
+                                   const std::vector<const AgentState*>& view, const MddOf& mdd_of,
+                                   const SolvePair& solve_pair) {
+  // The weight depends only on the two agents' constraint sets, so the parent's value holds while neither changed.
+  if (node.parent != nullptr && constraints_inherited(node, a) && constraints_inherited(node, b)) {
+    const auto& pw = node.parent->pair_weights;
+    auto it = std::find_if(pw.begin(), pw.end(), [&](const PairWeight& p) { return p.a == a && p.b == b; });
+    if (it != pw.end()) {
+      ++stats_.parent_reuses;
+      return it->weight;
+    }
+  }
+  const ConstraintSetPtr& ca = view[a]->constraints;
+  const ConstraintSetPtr& cb = view[b]->constraints;
+  const std::uint64_t key = ca->hash() * 31 + cb->hash() + (static_cast<std::uint64_t>(a) << 40) + b;
+  const std::uint64_t kind_salt = kind_ == HeuristicKind::DG ? 1 : 2;
+  auto& bucket = memo_[key ^ kind_salt];
+  for (const MemoEntry& e : bucket)
+    if (e.a == a && e.b == b && e.ca->same_as(*ca) && e.cb->same_as(*cb)) {
+      ++stats_.memo_hits;
+      return e.weight;
+    }
+  bool dependent = cardinal;
+  if (!dependent) {
+    ++stats_.merges;
+    dependent = mdds_dependent(*mdd_of(a), *mdd_of(b));
+  }
+  int weight = dependent ? 1 : 0;
+  if (dependent && kind_ == HeuristicKind::WDG) {
+    ++stats_.pair_searches;
+    weight = std::max(1, solve_pair(a, b) - view[a]->cost() - view[b]->cost());
+  }
+  memo_[key ^ kind_salt].push_back({a, b, ca, cb, weight});
+  return weight;
+}
+
+}  // namespace mlcbs

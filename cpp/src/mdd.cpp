@@ -1,0 +1,135 @@
+#include "mlcbs/mdd.hpp"
+
+#include <algorithm>
+#include <unordered_set>
+
+namespace mlcbs {
+
+int Mdd::width(int t) const {
+  if (t < 0 || t > cost()) return 1;
+  return level_end(t) - level_begin(t);
+}
+
+Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, const ConstraintTable& constraints,
+                      const Deadline& deadline) {
+  const int holding = constraints.goal_holding_time();
+  auto can_be_at = [&](int v, int t) {
+    return std::max(h[v], holding - t) <= cost - t && !constraints.blocks_vertex(v, t) && (t < cost || v == goal);
+  };
+  // Forward: the cells reachable at each level without exceeding the cost; edges as (parent, child) indices.
+  std::vector<std::vector<int>> levels(cost + 1);
+  std::vector<std::vector<std::pair<int, int>>> edges(cost);
+  if (cost < 0 || !can_be_at(start, 0)) return Mdd{};
+  levels[0].push_back(start);
+  for (int t = 0; t < cost; ++t) {
+    if ((t & 63) == 0) deadline.check();
+    std::vector<int>& next = levels[t + 1];
+    for (int i = 0; i < static_cast<int>(levels[t].size()); ++i) {
+      const int u = levels[t][i];
+      auto visit = [&](int v) {
+        if (!can_be_at(v, t + 1) || constraints.blocks_move(u, v, t + 1)) return;
+        if (index_[v] < 0) {
+          index_[v] = static_cast<int>(next.size());
+          next.push_back(v);
+        }
+        edges[t].emplace_back(i, index_[v]);
+      };
+      visit(u);
+      for (const int* n = grid_.neighbours_begin(u); n != grid_.neighbours_end(u); ++n) visit(*n);
+    }
+    for (int v : next) index_[v] = -1;
+    if (next.empty()) return Mdd{};
+  }
+  // Backward: keep the nodes from which the goal at level `cost` is reachable.
+  std::vector<std::vector<char>> alive(cost + 1);
+  for (int t = 0; t <= cost; ++t) alive[t].assign(levels[t].size(), 0);
+  if (levels[cost].empty()) return Mdd{};
+  alive[cost][0] = 1;  // the only cell allowed at the last level is the goal
+  for (int t = cost - 1; t >= 0; --t)
+    for (auto [p, c] : edges[t])
+      if (alive[t + 1][c]) alive[t][p] = 1;
+  if (!alive[0][0]) return Mdd{};
+  // Compact into the flat layout, levels sorted by cell for deterministic iteration.
+  Mdd mdd;
+  std::vector<std::vector<int>> new_index(cost + 1);
+  mdd.level_offset_.push_back(0);
+  for (int t = 0; t <= cost; ++t) {
+    std::vector<int> order;
+    for (int i = 0; i < static_cast<int>(levels[t].size()); ++i)
+      if (alive[t][i]) order.push_back(i);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return levels[t][a] < levels[t][b]; });
+    new_index[t].assign(levels[t].size(), -1);
+    for (int i : order) {
+      new_index[t][i] = static_cast<int>(mdd.loc_.size());
+      mdd.loc_.push_back(levels[t][i]);
+    }
+    mdd.level_offset_.push_back(static_cast<int>(mdd.loc_.size()));
+  }
+  std::vector<std::vector<int>> children(mdd.loc_.size());
+  for (int t = 0; t < cost; ++t)
+    for (auto [p, c] : edges[t])
+      if (new_index[t][p] >= 0 && new_index[t + 1][c] >= 0) children[new_index[t][p]].push_back(new_index[t + 1][c]);
+  mdd.child_offset_.push_back(0);
+  for (auto& list : children) {
+    std::sort(list.begin(), list.end());
+    mdd.child_.insert(mdd.child_.end(), list.begin(), list.end());
+    mdd.child_offset_.push_back(static_cast<int>(mdd.child_.size()));
+  }
+  mdd.child_.push_back(-1);  // keeps children_end() of the last node addressable
+  return mdd;
+}
+
+bool mdds_dependent(const Mdd& a, const Mdd& b) {
+  const int last = std::max(a.cost(), b.cost());
+  // Node of an MDD at level t, or its goal node once past its cost (the agent rests there).
+  auto successors = [](const Mdd& m, int node, int t, std::vector<int>& out) {
+    out.clear();
+    if (t >= m.cost()) out.push_back(node);
+    else out.assign(m.children_begin(node), m.children_end(node));
+  };
+  std::vector<std::pair<int, int>> frontier{{a.level_begin(0), b.level_begin(0)}}, next;
+  if (a.loc(frontier[0].first) == b.loc(frontier[0].second)) return true;
+  std::unordered_set<std::uint64_t> seen;
+  std::vector<int> sa, sb;
+  for (int t = 0; t < last; ++t) {
+    next.clear();
+    seen.clear();
+    for (auto [u, v] : frontier) {
+      successors(a, u, t, sa);
+      successors(b, v, t, sb);
+      for (int x : sa)
+        for (int y : sb) {
+          const int lx = a.loc(x), ly = b.loc(y);
+          if (lx == ly || (lx == b.loc(v) && ly == a.loc(u))) continue;  // vertex or swap conflict
+          if (seen.insert((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint32_t>(y)).second)
+            next.emplace_back(x, y);
+        }
+    }
+    if (next.empty()) return true;
+    frontier.swap(next);
+  }
+  return false;
+}
+
+std::shared_ptr<const Mdd> MddCache::get(int agent, int start, int goal, int cost, const std::vector<int>& h,
+                                         const ConstraintSetPtr& constraints, const Deadline& deadline) {
+  const std::uint64_t key = constraints->hash() ^ (static_cast<std::uint64_t>(agent) * 0x9E3779B97F4A7C15ULL) ^
+                            (static_cast<std::uint64_t>(cost) << 48);
+  auto& bucket = entries_[key];
+  for (const Entry& e : bucket)
+    if (e.agent == agent && e.cost == cost && e.constraints->same_as(*constraints)) {
+      ++hits_;
+      return e.mdd;
+    }
+  ++builds_;
+  auto mdd = std::make_shared<const Mdd>(builder_.build(start, goal, cost, h, constraints->table(grid_.width(), goal), deadline));
+  if (stored_nodes_ + mdd->num_nodes() > max_nodes_) {  // bounded memory: start afresh
+    entries_.clear();
+    stored_nodes_ = 0;
+  }
+  stored_nodes_ += mdd->num_nodes();
+  entries_[key].push_back({agent, cost, constraints, mdd});
+  return mdd;
+}
+
+}  // namespace mlcbs

@@ -1,0 +1,275 @@
+#include "search.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "mlcbs/error.hpp"
+
+namespace mlcbs {
+
+namespace {
+
+double resident_mb() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+double default_memory_limit_mb() {
+  return 0.8 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE)) /
+         (1024.0 * 1024.0);
+}
+
+constexpr std::size_t kMddCacheNodes = std::size_t(1) << 24;  // about 200 MB of cached MDDs at most
+
+}  // namespace
+
+// Open-list order: lowest f, then fewest conflicts, then the newest node (depth-first among equals).
+bool Search::WorseNode::operator()(const CTNode* a, const CTNode* b) const {
+  if (a->f() != b->f()) return a->f() > b->f();
+  if (a->num_conflicts != b->num_conflicts) return a->num_conflicts > b->num_conflicts;
+  return a->id < b->id;
+}
+
+Search::Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds)
+    : problem_(problem),
+      options_(options),
+      heuristic_kind_(parse_heuristic(options.heuristic)),
+      deadline_(deadline),
+      rng_(options.seed),
+      selector_(make_selector(options.selector)),
+      astar_(*problem.grid),
+      own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
+      mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
+      heuristic_(heuristic_kind_),
+      avoid_(problem.grid->width(), static_cast<int>(problem.starts.size())),
+      memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
+  if (!(options.time_limit_s > 0)) throw InputError("", 0, "time limit must be positive");
+  if (options.pair_node_budget < 1) throw InputError("", 0, "pair node budget must be at least 1");
+}
+
+SolveResult Search::run(bool propagate_timeout) {
+  SolveResult result;
+  try {
+    result.status = search(result);
+  } catch (const TimeLimitReached&) {
+    if (propagate_timeout) throw;
+    result.status = Status::Timeout;
+  } catch (const std::bad_alloc&) {
+    result.status = Status::MemoryLimit;
+    nodes_.clear();
+  }
+  finish(result);
+  return result;
+}
+
+Status Search::search(SolveResult& result) {
+  const int k = static_cast<int>(problem_.starts.size());
+  for (int a = 0; a < k; ++a) {
+    const int d = (*problem_.distance_to_goal[a])[problem_.starts[a]];
+    if (d >= Grid::kUnreachable) return Status::NoSolution;
+    result.lower_bound += d;
+  }
+  CTNode* root = make_root();
+  if (root == nullptr) return Status::NoSolution;
+  stats_.root_cost = root->g;
+  result.lower_bound = std::max(result.lower_bound, root->g);
+  open_.push(root);
+  const bool classify_all = heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality();
+  while (!open_.empty()) {
+    CTNode* node = open_.top();
+    open_.pop();
+    result.lower_bound = std::max(result.lower_bound, node->f());
+    if (node->conflicts.empty()) {  // goal test before any heuristic work
+      result.cost = node->g;
+      for (const AgentState* s : collect_view(*node, k)) result.paths.push_back(s->path);
+      return Status::Optimal;
+    }
+    if (options_.node_limit != 0 && stats_.hl_expanded >= options_.node_limit) return Status::NodeLimit;
+    deadline_.check();
+    if ((stats_.hl_expanded & 63) == 0 && resident_mb() > memory_limit_mb_) return Status::MemoryLimit;
+    std::vector<const AgentState*> view = collect_view(*node, k);
+    if (classify_all) classify(*node, view);
+    if (heuristic_kind_ != HeuristicKind::None && !node->h_computed) {
+      const int h = evaluate_heuristic(*node, view);
+      node->h_computed = true;
+      if (node == root) stats_.root_h = h;
+      if (h > node->h) {
+        node->h = h;
+        if (!open_.empty() && WorseNode{}(node, open_.top())) {  // no longer the best: back into the open list
+          open_.push(node);
+          continue;
+        }
+      }
+    }
+    expand(*node, view);
+  }
+  return Status::NoSolution;  // every branch was infeasible
+}
+
+CTNode* Search::make_root() {
+  auto root = std::make_unique<CTNode>();
+  root->id = stats_.hl_generated++;
+  const int k = static_cast<int>(problem_.starts.size());
+  for (int a = 0; a < k; ++a) {
+    ConstraintSetPtr constraints = problem_.constraints.empty() ? ConstraintSet::empty() : problem_.constraints[a];
+    Path path = problem_.paths.empty() ? plan(a, *constraints, nullptr, nullptr) : *problem_.paths[a];
+    if (path.empty()) return nullptr;
+    root->g += path_cost(path);
+    root->changed.push_back({a, std::move(path), std::move(constraints)});
+  }
+  {
+    ScopedTimer timer(stats_.conflicts_s);
+    for (int a = 0; a < k; ++a)
+      for (int b = a + 1; b < k; ++b) find_conflicts(a, root->changed[a].path, b, root->changed[b].path, root->conflicts);
+  }
+  root->num_conflicts = static_cast<int>(root->conflicts.size());
+  nodes_.push_back(std::move(root));
+  return nodes_.back().get();
+}
+
+void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
+  ++stats_.hl_expanded;
+  for (const AgentState* s : view) avoid_.set_path(s->agent, &s->path);
+  std::unique_ptr<CTNode> children[2];
+  while (true) {
+    Conflict conflict;
+    {
+      ScopedTimer timer(stats_.conflicts_s);
+      SelectionContext context{rng_};
+      conflict = node.conflicts[selector_->select(node.conflicts, context)];
+    }
+    for (int side = 0; side < 2; ++side) children[side] = make_child(node, view, conflict, side);
+    const CTNode* bypass = nullptr;
+    if (options_.bypass)
+      for (const auto& child : children)
+        if (child != nullptr && child->g == node.g && child->num_conflicts < node.num_conflicts) bypass = child.get();
+    if (bypass == nullptr) break;
+    // Bypass: adopt the child's equally cheap path with fewer conflicts, keep this node's constraints, and
+    // choose again. The child's path is cost-minimal under a superset of this node's constraints.
+    ++stats_.bypasses;
+    const AgentState& adopted = bypass->changed.front();
+    ConstraintSetPtr own_constraints = view[adopted.agent]->constraints;
+    for (const AgentState& s : node.changed) avoid_.clear_path(s.agent);  // their memory is about to change
+    auto mine = std::find_if(node.changed.begin(), node.changed.end(),
+                             [&](const AgentState& s) { return s.agent == adopted.agent; });
+    if (mine != node.changed.end()) mine->path = adopted.path;
+    else node.changed.push_back({adopted.agent, adopted.path, std::move(own_constraints)});
+    node.conflicts = bypass->conflicts;
+    node.num_conflicts = bypass->num_conflicts;
+    view = collect_view(node, static_cast<int>(view.size()));
+    if (node.conflicts.empty()) {  // the bypass solved it: back to the open list for the goal test
+      open_.push(&node);
+      return;
+    }
+    for (const AgentState& s : node.changed) avoid_.set_path(s.agent, &s.path);
+    if (heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality()) classify(node, view);
+  }
+  for (auto& child : children) {
+    if (child == nullptr) continue;
+    child->h = std::max(0, node.f() - child->g);  // pathmax until its own heuristic is computed
+    child->id = stats_.hl_generated++;
+    open_.push(child.get());
+    nodes_.push_back(std::move(child));
+  }
+  std::vector<Conflict>().swap(node.conflicts);  // no longer needed: free it
+}
+
+std::unique_ptr<CTNode> Search::make_child(const CTNode& parent, const std::vector<const AgentState*>& view,
+                                           const Conflict& conflict, int side) {
+  const Constraint constraint = resolving_constraint(conflict, side);
+  const int agent = constraint.agent;
+  ConstraintSetPtr constraints = view[agent]->constraints->with(constraint);
+  Path path = plan(agent, *constraints, &avoid_, &view[agent]->path);
+  if (path.empty()) return nullptr;
+  auto child = std::make_unique<CTNode>();
+  child->parent = &parent;
+  child->depth = parent.depth + 1;
+  child->g = parent.g - view[agent]->cost() + path_cost(path);
+  {
+    ScopedTimer timer(stats_.conflicts_s);
+    // Conflicts between other agents are unchanged, classification included (their MDDs are the same).
+    for (const Conflict& c : parent.conflicts)
+      if (c.a1 != agent && c.a2 != agent) child->conflicts.push_back(c);
+    find_agent_conflicts(agent, path, view, child->conflicts);
+  }
+  child->num_conflicts = static_cast<int>(child->conflicts.size());
+  child->changed.push_back({agent, std::move(path), std::move(constraints)});
+  return child;
+}
+
+void Search::find_agent_conflicts(int agent, const Path& path, const std::vector<const AgentState*>& view,
+                                  std::vector<Conflict>& out) const {
+  for (int other = 0; other < static_cast<int>(view.size()); ++other) {
+    if (other == agent) continue;
+    if (other < agent) find_conflicts(other, view[other]->path, agent, path, out);
+    else find_conflicts(agent, path, other, view[other]->path, out);
+  }
+}
+
+void Search::classify(CTNode& node, const std::vector<const AgentState*>& view) {
+  ScopedTimer timer(stats_.conflicts_s);
+  for (Conflict& c : node.conflicts)
+    if (c.cardinality == Cardinality::Unknown)
+      c.cardinality = mlcbs::classify(c, *mdd_of(*view[c.a1]), *mdd_of(*view[c.a2]));
+}
+
+int Search::evaluate_heuristic(CTNode& node, const std::vector<const AgentState*>& view) {
+  ScopedTimer timer(stats_.heuristic_s);
+  return heuristic_.evaluate(
+      node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(view, a, b); });
+}
+
+int Search::solve_pair(const std::vector<const AgentState*>& view, int a, int b) {
+  const SearchProblem pair{problem_.grid,
+                           {problem_.agent_ids[a], problem_.agent_ids[b]},
+                           {problem_.starts[a], problem_.starts[b]},
+                           {problem_.goals[a], problem_.goals[b]},
+                           {problem_.distance_to_goal[a], problem_.distance_to_goal[b]},
+                           {view[a]->constraints, view[b]->constraints},
+                           {&view[a]->path, &view[b]->path}};
+  SolverOptions options = options_;
+  options.heuristic = "cg";
+  options.selector = "o0";
+  options.bypass = true;
+  options.node_limit = static_cast<std::uint64_t>(options_.pair_node_budget);
+  const SolveResult r = Search(pair, options, deadline_, mdds_).run(/*propagate_timeout=*/true);
+  return r.status == Status::Optimal ? r.cost : r.lower_bound;
+}
+
+std::shared_ptr<const Mdd> Search::mdd_of(const AgentState& state) {
+  const int a = state.agent;
+  return mdds_->get(problem_.agent_ids[a], problem_.starts[a], problem_.goals[a], state.cost(),
+                    *problem_.distance_to_goal[a], state.constraints, deadline_);
+}
+
+Path Search::plan(int agent, const ConstraintSet& constraints, const ConflictAvoidanceTable* avoid,
+                  const Path* old_path) {
+  ScopedTimer timer(stats_.low_level_s);
+  const ConstraintTable table = constraints.table(problem_.grid->width(), problem_.goals[agent]);
+  ++stats_.ll_calls;
+  const PathRequest request{problem_.starts[agent], problem_.goals[agent], problem_.distance_to_goal[agent], &table,
+                            avoid, old_path};
+  return astar_.find_path(request, deadline_);
+}
+
+void Search::finish(SolveResult& result) {
+  stats_.ll_expanded = astar_.expanded();
+  stats_.ll_generated = astar_.generated();
+  stats_.pair_searches = heuristic_.stats().pair_searches;
+  stats_.pair_memo_hits = heuristic_.stats().memo_hits;
+  stats_.pair_parent_reuses = heuristic_.stats().parent_reuses;
+  stats_.mdd_builds = mdds_->builds();
+  stats_.mdd_hits = mdds_->hits();
+  stats_.runtime_s = deadline_.elapsed();
+  stats_.peak_rss_mb = 0;
+  if (result.status != Status::Optimal) result.paths.clear();
+  result.stats = stats_;
+}
+
+}  // namespace mlcbs
