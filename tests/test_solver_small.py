@@ -136,3 +136,11 @@ def test_seeded_random_instances_are_reproducible_and_in_one_component(maps):
     assert len(set(a.starts)) == 30 and len(set(a.goals)) == 30
     s0 = a.starts[0]
     assert all(grid.distance(s0, c) is not None for c in a.starts + a.goals)
+
+
+def test_unknown_option_names_raise_value_error():
+    inst = instance(["..."], [(0, 0)], [(2, 0)])
+    with pytest.raises(ValueError, match="unknown heuristic 'xyz'"):
+        mlcbs.solve(inst, heuristic="xyz")
+    with pytest.raises(ValueError, match="unknown conflict selector 'best'"):
+        mlcbs.solve(inst, selector="best")

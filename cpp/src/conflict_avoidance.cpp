@@ -6,30 +6,17 @@
 
 namespace mlcbs {
 
-namespace {
-int lookup(const std::unordered_map<std::uint64_t, int>& table, std::uint64_t key) {
-  auto it = table.find(key);
-  return it == table.end() ? 0 : it->second;
-}
-
-void bump(std::unordered_map<std::uint64_t, int>& table, std::uint64_t key, int delta) {
-  auto it = table.emplace(key, 0).first;
-  if ((it->second += delta) == 0) table.erase(it);
-}
-}  // namespace
-
 void ConflictAvoidanceTable::apply(const Path& p, int delta) {
   const int cost = path_cost(p);
   for (int t = 0; t < cost; ++t) {
-    bump(at_, vertex_key(p[t], t), delta);
+    at_.add(vertex_key(p[t], t), delta);
     std::vector<int>& visits = visits_[p[t]];
     if (delta > 0) visits.push_back(t);
     else visits.erase(std::find(visits.begin(), visits.end(), t));
-    if (t > 0 && p[t] != p[t - 1]) bump(moves_, move_key(p[t - 1], p[t], t, width_), delta);
+    if (t > 0 && p[t] != p[t - 1]) moves_.add(move_key(p[t - 1], p[t], t, width_), delta);
   }
-  if (cost > 0) bump(moves_, move_key(p[cost - 1], p[cost], cost, width_), delta);
-  if (delta > 0) rest_from_[p.back()] = cost;
-  else rest_from_.erase(p.back());
+  if (cost > 0) moves_.add(move_key(p[cost - 1], p[cost], cost, width_), delta);
+  rest_from_[p.back()] = delta > 0 ? cost : kNever;
 }
 
 void ConflictAvoidanceTable::set_path(int agent, const Path* path) {
@@ -50,10 +37,10 @@ void ConflictAvoidanceTable::clear_path(int agent) {
 }
 
 int ConflictAvoidanceTable::step_conflicts(int from, int to, int t, const Path* own) const {
-  int n = lookup(at_, vertex_key(to, t));
-  auto rest = rest_from_.find(to);
-  if (rest != rest_from_.end() && rest->second <= t) ++n;
-  if (from != to) n += lookup(moves_, move_key(to, from, t, width_));
+  // Cells nobody passes through (most of a map) need no hash lookup.
+  int n = visits_[to].empty() ? 0 : at_.get(vertex_key(to, t));
+  if (rest_from_[to] <= t) ++n;
+  if (from != to && (!visits_[from].empty() || rest_from_[from] != kNever)) n += moves_.get(move_key(to, from, t, width_));
   if (own != nullptr) {  // remove what the agent's own old path contributed
     const int cost = path_cost(*own);
     if (cell_at(*own, t) == to) --n;
@@ -63,10 +50,8 @@ int ConflictAvoidanceTable::step_conflicts(int from, int to, int t, const Path* 
 }
 
 int ConflictAvoidanceTable::resting_conflicts(int goal, int t, const Path* own) const {
-  auto it = visits_.find(goal);
-  if (it == visits_.end()) return 0;
   int n = 0;
-  for (int s : it->second) n += s > t;
+  for (int s : visits_[goal]) n += s > t;
   if (own != nullptr)
     for (int s = t + 1; s < path_cost(*own); ++s) n -= (*own)[s] == goal;
   return n;

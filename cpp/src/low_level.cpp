@@ -1,7 +1,6 @@
 #include "mlcbs/low_level.hpp"
 
 #include <algorithm>
-#include <unordered_set>
 
 namespace mlcbs {
 
@@ -31,7 +30,7 @@ Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
 
   nodes_.clear();
   open_.clear();
-  std::unordered_set<std::uint64_t> closed;
+  closed_.clear();
   auto push = [&](int loc, int t, int conflicts, int parent, bool terminal) {
     nodes_.push_back({loc, t, conflicts, parent, terminal});
     open_.push_back({t + (terminal ? 0 : heuristic(loc, t)), conflicts, t, static_cast<int>(nodes_.size()) - 1});
@@ -50,7 +49,7 @@ Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
       for (int i = e.node; i >= 0; i = nodes_[i].parent) path[nodes_[i].t] = nodes_[i].loc;
       return path;
     }
-    if (!closed.insert(key(n.loc, n.t)).second) continue;
+    if (!closed_.insert(key(n.loc, n.t), 1)) continue;
     if ((++expanded_ & 1023) == 0) deadline.check();
     if (n.loc == r.goal && n.t >= holding) {
       const int rest = r.avoid != nullptr ? r.avoid->resting_conflicts(n.loc, n.t, r.own_old_path) : 0;
@@ -58,7 +57,7 @@ Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
     }
     const int t = n.t + 1;
     auto expand_to = [&](int to) {
-      if (ct.blocks_vertex(to, t) || ct.blocks_move(n.loc, to, t) || closed.count(key(to, t))) return;
+      if (ct.blocks_vertex(to, t) || ct.blocks_move(n.loc, to, t) || closed_.contains(key(to, t))) return;
       const int c = r.avoid != nullptr ? r.avoid->step_conflicts(n.loc, to, t, r.own_old_path) : 0;
       push(to, t, n.conflicts + c, e.node, false);
     };

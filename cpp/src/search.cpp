@@ -47,7 +47,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
       heuristic_(heuristic_kind_),
-      avoid_(problem.grid->width(), static_cast<int>(problem.starts.size())),
+      avoid_(*problem.grid, static_cast<int>(problem.starts.size())),
       memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
   if (!(options.time_limit_s > 0)) throw InputError("", 0, "time limit must be positive");
   if (options.pair_node_budget < 1) throw InputError("", 0, "pair node budget must be at least 1");

@@ -61,7 +61,7 @@ TEST(astar_prefers_the_path_with_fewer_conflicts) {
   // Two equally short routes from (0,0) to (2,1); another agent sits on (1,0) at t = 1 on the top route.
   const Grid g = Grid::from_rows({"...", "..."});
   const Path other{g.id(1, 0), g.id(1, 0), g.id(1, 0)};
-  ConflictAvoidanceTable avoid(g.width(), 2);
+  ConflictAvoidanceTable avoid(g, 2);
   avoid.set_path(1, &other);
   const Path p = plan(g, g.id(0, 0), g.id(2, 1), {}, &avoid);
   CHECK_EQ(path_cost(p), 3);

@@ -3,16 +3,19 @@
 // Kept up to date incrementally: the search hands it each CT node's paths, and only agents whose path
 // changed since the last node are removed and re-added. Queries exclude the planning agent's own old path.
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
+#include "mlcbs/flat_map.hpp"
+#include "mlcbs/grid.hpp"
 #include "mlcbs/solution.hpp"
 
 namespace mlcbs {
 
 class ConflictAvoidanceTable {
  public:
-  ConflictAvoidanceTable(int width, int num_agents) : width_(width), paths_(num_agents, nullptr), costs_(num_agents, 0) {}
+  ConflictAvoidanceTable(const Grid& grid, int num_agents)
+      : width_(grid.width()), paths_(num_agents, nullptr), costs_(num_agents, 0), rest_from_(grid.num_cells(), kNever),
+        visits_(grid.num_cells()) {}
 
   // Makes `path` (which must outlive its use here) the current path of `agent`.
   void set_path(int agent, const Path* path);
@@ -30,14 +33,15 @@ class ConflictAvoidanceTable {
  private:
   void apply(const Path& path, int delta);
 
+  static constexpr int kNever = 1 << 30;
   int width_;
   int horizon_ = 0;
   std::vector<const Path*> paths_;
   std::vector<int> costs_;
-  std::unordered_map<std::uint64_t, int> at_;     // vertex_key(cell, t) -> agents there while travelling
-  std::unordered_map<std::uint64_t, int> moves_;  // move_key(from, to, t) -> agents making that move
-  std::unordered_map<int, int> rest_from_;        // goal cell -> time its agent starts resting there
-  std::unordered_map<int, std::vector<int>> visits_;  // cell -> times some agent is there while travelling
+  FlatMap at_;                             // vertex_key(cell, t) -> agents there while travelling
+  FlatMap moves_;                          // move_key(from, to, t) -> agents making that move
+  std::vector<int> rest_from_;             // cell -> time an agent starts resting there (kNever: none)
+  std::vector<std::vector<int>> visits_;   // cell -> times some agent is there while travelling
 };
 
 }  // namespace mlcbs

@@ -1,8 +1,9 @@
 #pragma once
 // Vertex and edge constraints, and the per-agent table the low level queries.
 #include <cstdint>
-#include <unordered_set>
 #include <vector>
+
+#include "mlcbs/flat_map.hpp"
 
 namespace mlcbs {
 
@@ -36,9 +37,9 @@ class ConstraintTable {
   ConstraintTable(int width, int goal) : width_(width), goal_(goal) {}
   void add(const Constraint& c);
 
-  bool blocks_vertex(int loc, int t) const { return !vertex_.empty() && vertex_.count(vertex_key(loc, t)) != 0; }
+  bool blocks_vertex(int loc, int t) const { return !vertex_.empty() && vertex_.contains(vertex_key(loc, t)); }
   bool blocks_move(int from, int to, int t) const {
-    return !move_.empty() && move_.count(move_key(from, to, t, width_)) != 0;
+    return !move_.empty() && move_.contains(move_key(from, to, t, width_));
   }
   // The earliest time from which the agent may rest at its goal forever (after the last vertex constraint there).
   int goal_holding_time() const { return last_goal_constraint_ + 1; }
@@ -48,7 +49,7 @@ class ConstraintTable {
  private:
   int width_, goal_;
   int last_goal_constraint_ = -1, latest_ = -1;
-  std::unordered_set<std::uint64_t> vertex_, move_;
+  FlatMap vertex_, move_;  // keys only
 };
 
 }  // namespace mlcbs

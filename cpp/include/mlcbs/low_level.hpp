@@ -45,6 +45,7 @@ class SpaceTimeAStar {
   // Reused between calls to avoid reallocation.
   std::vector<Node> nodes_;
   std::vector<Entry> open_;
+  FlatMap closed_;
 };
 
 }  // namespace mlcbs

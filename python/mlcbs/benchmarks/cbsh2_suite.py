@@ -1,0 +1,70 @@
+"""CBS, ICBS, CBSH-CG, CBSH-DG and CBSH2-WDG on the CBSH2 issue's suite, 60 s limit, one command:
+
+    python -m mlcbs.benchmarks.cbsh2_suite [--csv results/cbsh2_suite.csv] [--workers 2] [--time-limit 60]
+
+Rows are appended to the CSV as runs finish; run the same command again to resume. Prints one table per
+(map, k): solved, median/mean runtime and CT nodes expanded on the instances solved by all configurations,
+then the ratio of ICBS's to CBSH2-WDG's CT nodes on the instances both solve.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from .report import commonly_solved_table, node_ratio
+from .runner import Job, default_workers, run_jobs
+
+CONFIGS = {
+    "CBS": dict(heuristic="none", selector="earliest", bypass=False),
+    "ICBS": dict(heuristic="none", selector="o0", bypass=True),
+    "CBSH-CG": dict(heuristic="cg"),
+    "CBSH-DG": dict(heuristic="dg"),
+    "CBSH2-WDG": dict(heuristic="wdg"),
+}
+
+# (map, scenarios, agent counts)
+SUITE = [
+    ("random-32-32-20", range(1, 26), [20, 30, 40]),
+    ("room-32-32-4", range(1, 26), [20, 25, 30]),
+    ("maze-128-128-2", range(1, 11), [10, 20]),
+    ("warehouse-10-20-10-2-1", range(1, 11), [30, 50]),
+]
+
+
+def jobs(maps: Path, time_limit: float, configs: list[str]) -> list[Job]:
+    out = []
+    for map_name, scens, ks in SUITE:
+        for k in ks:
+            for i in scens:
+                for c in configs:
+                    out.append(Job(str(maps / f"{map_name}.map"), str(maps / f"{map_name}-random-{i}.scen"), k, c,
+                                   {**CONFIGS[c], "time_limit": time_limit}))
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--maps", type=Path, default=Path("maps/movingai"))
+    p.add_argument("--csv", type=Path, default=Path("results/cbsh2_suite.csv"))
+    p.add_argument("--time-limit", type=float, default=60.0)
+    p.add_argument("--workers", type=int, default=default_workers())
+    p.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=list(CONFIGS))
+    a = p.parse_args(argv)
+    for n, row in enumerate(run_jobs(jobs(a.maps, a.time_limit, a.configs), a.csv, a.workers), 1):
+        print(f"[{n}] {row['solver']:<10} {row['scen']:<36} k={row['k']:<3} {row['status']:<8} "
+              f"{row['runtime_s']:.2f}s nodes={row['hl_expanded']}", flush=True)
+    df = pd.read_csv(a.csv)
+    print(f"\nresults: {a.csv} ({a.time_limit:g} s limit; times and nodes on instances solved by all)")
+    print(commonly_solved_table(df, a.configs))
+    if {"ICBS", "CBSH2-WDG"} <= set(a.configs):
+        ratio, n = node_ratio(df, "ICBS", "CBSH2-WDG")
+        print(f"\nCT nodes expanded, ICBS / CBSH2-WDG, over the {n} instances both solve: {ratio:.1f}x")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

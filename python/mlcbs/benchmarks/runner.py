@@ -1,0 +1,72 @@
+"""Runs solver jobs in worker processes and appends one CSV row per finished run, so that an interrupted
+benchmark loses nothing and, run again with the same CSV, resumes with the jobs not yet done."""
+
+from __future__ import annotations
+
+import csv
+import os
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Iterator
+
+import mlcbs
+
+RUN_COLUMNS = ["map", "scen", "k", "solver", "seed", "status", "cost", "lower_bound"]
+
+
+@dataclass(frozen=True)
+class Job:
+    map_path: str
+    scen_path: str
+    k: int
+    config: str                      # a name for the options, written in the `solver` column
+    options: dict = field(default_factory=dict, hash=False, compare=False)
+
+    def key(self) -> tuple:
+        return (Path(self.map_path).name, Path(self.scen_path).name, str(self.k), self.config)
+
+
+def run_job(job: Job) -> dict:
+    """Solves one job; the solution is checked by the independent validator before it is reported."""
+    instance = mlcbs.Instance.load(job.map_path, job.scen_path, job.k)
+    result = mlcbs.solve(instance, **job.options)
+    if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
+        raise AssertionError(f"{job.scen_path} k={job.k} {job.config}: validated cost differs from the reported one")
+    row = {"map": Path(job.map_path).name, "scen": Path(job.scen_path).name, "k": job.k, "solver": job.config,
+           "seed": job.options.get("seed", 0), "status": result.status,
+           "cost": "" if result.cost is None else result.cost, "lower_bound": result.lower_bound}
+    row.update(result.stats)
+    return row
+
+
+def _done_keys(csv_path: Path) -> set:
+    if not csv_path.exists() or csv_path.stat().st_size == 0:
+        return set()
+    with open(csv_path, newline="") as f:
+        return {(r["map"], r["scen"], r["k"], r["solver"]) for r in csv.DictReader(f)}
+
+
+def run_jobs(jobs: Iterable[Job], csv_path: Path, workers: int = 1) -> Iterator[dict]:
+    """Runs the jobs not yet in `csv_path`, appending each row as it finishes; yields the new rows."""
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
+    done = _done_keys(csv_path)
+    todo = [j for j in jobs if j.key() not in done]
+    new_file = not csv_path.exists() or csv_path.stat().st_size == 0
+    with open(csv_path, "a", newline="") as out, ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
+        writer = None
+        futures = {pool.submit(run_job, j): j for j in todo}
+        for future in as_completed(futures):
+            row = future.result()
+            if writer is None:
+                writer = csv.DictWriter(out, fieldnames=list(row))
+                if new_file:
+                    writer.writeheader()
+            writer.writerow(row)
+            out.flush()
+            os.fsync(out.fileno())
+            yield row
+
+
+def default_workers() -> int:
+    return max(1, (os.cpu_count() or 1))
