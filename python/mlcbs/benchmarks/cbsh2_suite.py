@@ -37,10 +37,11 @@ SUITE = [
 
 def jobs(maps: Path, time_limit: float, configs: list[str]) -> list[Job]:
     out = []
-    for map_name, scens, ks in SUITE:
-        for k in ks:
-            for i in scens:
-                for c in configs:
+    # The strongest configuration first, so that an interrupted run has its figures for the most instances.
+    for c in sorted(configs, key=lambda c: -list(CONFIGS).index(c)):
+        for map_name, scens, ks in SUITE:
+            for k in ks:
+                for i in scens:
                     out.append(Job(str(maps / f"{map_name}.map"), str(maps / f"{map_name}-random-{i}.scen"), k, c,
                                    {**CONFIGS[c], "time_limit": time_limit}))
     return out
