@@ -1,0 +1,45 @@
+"""Every configuration agrees on the optimum of real MovingAI instances, and the limits stop cleanly."""
+
+from __future__ import annotations
+
+import pytest
+
+import mlcbs
+from conftest import solve_checked
+from test_solver_small import CONFIGS
+
+CASES = [("random-32-32-20", i, 20) for i in (1, 2, 3)] + [("room-32-32-4", i, 15) for i in (1, 2)] + \
+        [("warehouse-10-20-10-2-1", 1, 30), ("maze-128-128-2", 1, 10), ("den312d", 1, 20)]
+
+
+@pytest.mark.parametrize("map_name,scen,k", CASES)
+def test_configurations_agree_on_the_optimum(map_name, scen, k, maps):
+    inst = mlcbs.Instance.load(str(maps / f"{map_name}.map"), str(maps / f"{map_name}-random-{scen}.scen"), k)
+    costs = {}
+    for name, options in CONFIGS.items():
+        r = solve_checked(inst, time_limit=10 if name == "CBSH2-WDG" else 4, **options)
+        if r.solved:
+            costs[name] = r.cost
+            assert r.stats["root_h"] <= r.cost - r.stats["root_cost"]
+        else:
+            assert r.status == "timeout"
+    assert "CBSH2-WDG" in costs, "CBSH2-WDG must solve these within 10 s"
+    assert len(set(costs.values())) == 1, costs
+
+
+def test_memory_limit_is_a_status_not_a_crash(maps):
+    inst = mlcbs.Instance.load(str(maps / "room-32-32-4.map"), str(maps / "room-32-32-4-random-2.scen"), 30)
+    r = solve_checked(inst, time_limit=30, memory_limit_mb=1)
+    assert r.status == "memory_limit" and r.cost is None and r.lower_bound >= r.stats["root_cost"]
+
+
+def test_statistics_of_the_cbsh2_issue_are_reported(maps):
+    inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / "random-32-32-20-random-1.scen"), 30)
+    r = solve_checked(inst)
+    s = r.stats
+    assert r.solver == "CBSH2-WDG" and s["root_h"] > 0
+    assert s["hl_expanded"] > 0 and s["hl_generated"] >= s["hl_expanded"] and s["ll_expanded"] > 0
+    assert s["pair_searches"] > 0 and s["pair_memo_hits"] + s["pair_parent_reuses"] > 0
+    split = s["time_low_level_s"] + s["time_heuristic_s"] + s["time_conflicts_s"] + s["time_other_s"]
+    assert split == pytest.approx(s["runtime_s"], rel=0.05, abs=1e-3)
+    assert s["peak_rss_mb"] > 0
