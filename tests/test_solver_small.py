@@ -7,19 +7,13 @@ import random
 import pytest
 
 import mlcbs
+import mlcbs.configs
 from brute_force import optimal_sum_of_costs
 from conftest import solve_checked
 
 
 # The configurations of the CBSH2 issue; every one must return the optimum.
-CONFIGS = {
-    "CBS": dict(heuristic="none", selector="earliest", bypass=False),
-    "ICBS": dict(heuristic="none", selector="o0"),
-    "CBSH-CG": dict(heuristic="cg"),
-    "CBSH-DG": dict(heuristic="dg"),
-    "CBSH2-WDG": dict(heuristic="wdg"),
-    "CBSH2-WDG+random": dict(heuristic="wdg", selector="random", seed=3),
-}
+CONFIGS = {**mlcbs.configs.CONFIGS, "CBSH2-WDG+random": dict(heuristic="wdg", selector="random", seed=3)}
 
 
 def instance(rows, starts, goals):

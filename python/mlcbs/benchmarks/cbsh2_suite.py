@@ -15,16 +15,10 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..configs import CONFIGS
 from .report import commonly_solved_table, node_ratio
 from .runner import Job, default_workers, run_jobs
 
-CONFIGS = {
-    "CBS": dict(heuristic="none", selector="earliest", bypass=False),
-    "ICBS": dict(heuristic="none", selector="o0", bypass=True),
-    "CBSH-CG": dict(heuristic="cg"),
-    "CBSH-DG": dict(heuristic="dg"),
-    "CBSH2-WDG": dict(heuristic="wdg"),
-}
 
 # (map, scenarios, agent counts)
 SUITE = [

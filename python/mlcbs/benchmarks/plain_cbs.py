@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 import mlcbs
+from mlcbs.configs import CONFIGS
 
 
 def run(maps: Path, map_name: str, scens: range, ks: list[int], time_limit: float, csv_path: Path | None):
@@ -29,7 +30,7 @@ def run(maps: Path, map_name: str, scens: range, ks: list[int], time_limit: floa
         for i in scens:
             scen = maps / f"{map_name}-random-{i}.scen"
             inst = mlcbs.Instance.from_scen(grid, str(scen), k)
-            res = mlcbs.solve(inst, time_limit=time_limit)
+            res = mlcbs.solve(inst, time_limit=time_limit, **CONFIGS["CBS"])
             if res.solved and mlcbs.validate(inst, res.paths) != res.cost:
                 raise AssertionError(f"{scen} k={k}: validated cost differs from the reported cost")
             row = (map_name, i, k, res.status, res.cost, res.lower_bound, res.stats["hl_expanded"], res.stats["runtime_s"])
