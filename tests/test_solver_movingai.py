@@ -43,3 +43,18 @@ def test_statistics_of_the_cbsh2_issue_are_reported(maps):
     split = s["time_low_level_s"] + s["time_heuristic_s"] + s["time_conflicts_s"] + s["time_other_s"]
     assert split == pytest.approx(s["runtime_s"], rel=0.05, abs=1e-3)
     assert s["peak_rss_mb"] > 0
+
+
+def test_solve_releases_the_gil(maps):
+    # While a solve of about a second runs in a thread, the main thread must keep running Python code.
+    import threading
+
+    inst = mlcbs.Instance.load(str(maps / "room-32-32-4.map"), str(maps / "room-32-32-4-random-1.scen"), 30)
+    done = threading.Event()
+    worker = threading.Thread(target=lambda: (mlcbs.solve(inst, heuristic="none", time_limit=1.0), done.set()))
+    ticks = 0
+    worker.start()
+    while not done.is_set():
+        ticks += 1
+    worker.join()
+    assert ticks > 2_000_000  # a held GIL would allow only the ~5 ms before the solve starts (~100k ticks)
