@@ -31,8 +31,9 @@ SUITE = [
 
 def jobs(maps: Path, time_limit: float, configs: list[str]) -> list[Job]:
     out = []
-    # The strongest configuration first, so that an interrupted run has its figures for the most instances.
-    for c in sorted(configs, key=lambda c: -list(CONFIGS).index(c)):
+    # CBSH2-WDG and its ICBS baseline first, so that an interrupted run already has the main comparison.
+    priority = ["CBSH2-WDG", "ICBS", "CBSH-DG", "CBSH-CG", "CBS"]
+    for c in sorted(configs, key=priority.index):
         for map_name, scens, ks in SUITE:
             for k in ks:
                 for i in scens:
