@@ -1,0 +1,33 @@
+"""The benchmark runner appends rows as runs finish and resumes without redoing finished runs."""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from mlcbs.benchmarks.report import commonly_solved_table, node_ratio
+from mlcbs.benchmarks.runner import Job, run_jobs
+from mlcbs.configs import CONFIGS
+
+
+def jobs(maps, scens, configs):
+    m = str(maps / "empty-16-16.map")
+    return [Job(m, str(maps / f"empty-16-16-random-{i}.scen"), 8, c, {**CONFIGS[c], "time_limit": 10})
+            for c in configs for i in scens]
+
+
+def test_rows_are_appended_and_a_rerun_resumes(tmp_path, maps):
+    out = tmp_path / "runs.csv"
+    first = list(run_jobs(jobs(maps, [1, 2], ["ICBS"]), out))
+    assert len(first) == 2
+    again = list(run_jobs(jobs(maps, [1, 2, 3], ["ICBS", "CBSH2-WDG"]), out))
+    assert len(again) == 4  # only the runs not yet in the file
+    df = pd.read_csv(out)
+    assert len(df) == 6 and df["status"].eq("optimal").all()
+    assert set(df.columns) >= {"map", "scen", "k", "solver", "status", "cost", "hl_expanded", "runtime_s"}
+    # both configurations are optimal, so they agree on every cost
+    assert (df.groupby("scen")["cost"].nunique() == 1).all()
+    table = commonly_solved_table(df, ["ICBS", "CBSH2-WDG"])
+    assert "empty-16-16.map  k=8  (3 instances, 3 solved by all)" in table
+    ratio, n = node_ratio(df, "ICBS", "CBSH2-WDG")
+    icbs, wdg = (df[df["solver"] == c]["hl_expanded"].sum() for c in ("ICBS", "CBSH2-WDG"))
+    assert n == 3 and ratio == icbs / max(1, wdg)
