@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from mlcbs.benchmarks.report import commonly_solved_table, node_ratio
+from mlcbs.benchmarks.report import commonly_solved_table, cost_disagreements, node_ratio
 from mlcbs.benchmarks.runner import Job, run_jobs
 from mlcbs.configs import CONFIGS
 
@@ -25,7 +25,10 @@ def test_rows_are_appended_and_a_rerun_resumes(tmp_path, maps):
     assert len(df) == 6 and df["status"].eq("optimal").all()
     assert set(df.columns) >= {"map", "scen", "k", "solver", "status", "cost", "hl_expanded", "runtime_s"}
     # both configurations are optimal, so they agree on every cost
-    assert (df.groupby("scen")["cost"].nunique() == 1).all()
+    assert cost_disagreements(df).empty
+    wrong = df.copy()
+    wrong.loc[0, "cost"] += 1
+    assert len(cost_disagreements(wrong)) == 1
     table = commonly_solved_table(df, ["ICBS", "CBSH2-WDG"])
     assert "empty-16-16.map  k=8  (3 instances, 3 solved by all)" in table
     ratio, n = node_ratio(df, "ICBS", "CBSH2-WDG")

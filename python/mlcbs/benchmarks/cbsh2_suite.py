@@ -16,7 +16,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..configs import CONFIGS
-from .report import commonly_solved_table, node_ratio
+from .report import commonly_solved_table, cost_disagreements, node_ratio
 from .runner import Job, default_workers, run_jobs
 
 
@@ -59,6 +59,10 @@ def main(argv: list[str] | None = None) -> int:
     if {"ICBS", "CBSH2-WDG"} <= set(a.configs):
         ratio, n = node_ratio(df, "ICBS", "CBSH2-WDG")
         print(f"\nCT nodes expanded, ICBS / CBSH2-WDG, over the {n} instances both solve: {ratio:.1f}x")
+    disagree = cost_disagreements(df)
+    print(f"instances where solved costs disagree between configurations: {len(disagree)}")
+    if len(disagree):
+        print(disagree.to_string())
     return 0
 
 

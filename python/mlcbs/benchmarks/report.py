@@ -37,3 +37,10 @@ def node_ratio(df: pd.DataFrame, baseline: str, config: str) -> tuple[float, int
     if len(both) == 0:
         return float("nan"), 0
     return float(a[both].sum()) / max(1.0, float(b[both].sum())), len(both)
+
+
+def cost_disagreements(df: pd.DataFrame) -> pd.DataFrame:
+    """Instances on which configurations that solved them report different costs (must be empty)."""
+    solved = df[df["status"] == "optimal"]
+    costs = solved.groupby(["map", "scen", "k"])["cost"].nunique()
+    return costs[costs > 1].reset_index()
