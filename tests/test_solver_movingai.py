@@ -9,7 +9,7 @@ from conftest import solve_checked
 from test_solver_small import CONFIGS
 
 CASES = [("random-32-32-20", i, 20) for i in (1, 2, 3)] + [("room-32-32-4", i, 15) for i in (1, 2)] + \
-        [("warehouse-10-20-10-2-1", 1, 30), ("maze-128-128-2", 1, 10), ("den312d", 1, 20)]
+        [("warehouse-10-20-10-2-1", 1, 30), ("maze-128-128-2", 4, 10), ("den312d", 1, 20)]
 
 
 @pytest.mark.parametrize("map_name,scen,k", CASES)
