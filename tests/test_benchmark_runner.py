@@ -34,3 +34,16 @@ def test_rows_are_appended_and_a_rerun_resumes(tmp_path, maps):
     ratio, n = node_ratio(df, "ICBS", "CBSH2-WDG")
     icbs, wdg = (df[df["solver"] == c]["hl_expanded"].sum() for c in ("ICBS", "CBSH2-WDG"))
     assert n == 3 and ratio == icbs / max(1, wdg)
+
+
+def test_a_csv_with_other_columns_is_refused_and_kept(tmp_path, maps):
+    out = tmp_path / "old.csv"
+    out.write_text("map,scen,k,solver,cost\nx.map,x.scen,8,ICBS,3\n")
+    before = out.read_text()
+    try:
+        list(run_jobs(jobs(maps, [1], ["ICBS"]), out))
+    except ValueError as e:
+        assert str(out) in str(e) and "columns" in str(e)
+    else:
+        raise AssertionError("a CSV with foreign columns was appended to")
+    assert out.read_text() == before

@@ -40,7 +40,7 @@ def test_statistics_of_the_cbsh2_issue_are_reported(maps):
     assert r.solver == "CBSH2-WDG" and s["root_h"] > 0
     assert s["hl_expanded"] > 0 and s["hl_generated"] >= s["hl_expanded"] and s["ll_expanded"] > 0
     assert s["pair_searches"] > 0 and s["pair_memo_hits"] + s["pair_parent_reuses"] > 0
-    split = s["time_low_level_s"] + s["time_heuristic_s"] + s["time_conflicts_s"] + s["time_other_s"]
+    split = s["time_low_level_s"] + s["time_heuristic_s"] + s["time_conflicts_s"] + s["time_oracle_s"] + s["time_other_s"]
     assert split == pytest.approx(s["runtime_s"], rel=0.05, abs=1e-3)
     assert s["peak_rss_mb"] > 0
 
@@ -58,3 +58,17 @@ def test_solve_releases_the_gil(maps):
         ticks += 1
     worker.join()
     assert ticks > 2_000_000  # a held GIL would allow only the ~5 ms before the solve starts (~100k ticks)
+
+
+@pytest.mark.parametrize("selector", ["o1", "o2", "o1o2"])
+def test_lookahead_oracles_report_their_time_apart(selector, maps):
+    inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / "random-32-32-20-random-1.scen"), 30)
+    base = solve_checked(inst, time_limit=20)
+    r = solve_checked(inst, time_limit=20, selector=selector)
+    assert r.solved and r.cost == base.cost and r.solver == f"CBSH2-WDG+{selector}"
+    s = r.stats
+    assert s["time_oracle_s"] > 0 and base.stats["time_oracle_s"] == 0
+    split = s["time_low_level_s"] + s["time_heuristic_s"] + s["time_conflicts_s"] + s["time_oracle_s"] + s["time_other_s"]
+    assert split == pytest.approx(s["runtime_s"], rel=0.05, abs=1e-3)
+    # The oracle builds both children of every conflict of each expanded node: many more low-level calls.
+    assert s["ll_calls"] > 2 * s["hl_expanded"] + inst.num_agents

@@ -12,8 +12,10 @@ from brute_force import optimal_sum_of_costs
 from conftest import solve_checked
 
 
-# The configurations of the CBSH2 issue; every one must return the optimum.
-CONFIGS = {**mlcbs.configs.CONFIGS, "CBSH2-WDG+random": dict(heuristic="wdg", selector="random", seed=3)}
+# The configurations of the CBSH2 issue and the lookahead oracles; every one must return the optimum.
+CONFIGS = {**mlcbs.configs.CONFIGS, "CBSH2-WDG+random": dict(heuristic="wdg", selector="random", seed=3),
+           "CBSH2-WDG+o1": dict(heuristic="wdg", selector="o1"), "CBSH2-WDG+o2": dict(heuristic="wdg", selector="o2"),
+           "CBSH2-WDG+o1o2": dict(heuristic="wdg", selector="o1o2"), "ICBS+o1": dict(heuristic="none", selector="o1")}
 
 
 def instance(rows, starts, goals):

@@ -18,7 +18,7 @@ namespace {
 
 const char* kUsage =
     "usage: mlcbs -m MAP -a SCEN -k N [-t SECONDS] [-o stats.csv] [--outputPaths paths.txt] [--seed S]\n"
-    "             [--heuristic none|cg|dg|wdg] [--selector o0|earliest|random] [--bypass 0|1] [--nodeLimit N]\n"
+    "             [--heuristic none|cg|dg|wdg] [--selector o0|earliest|random|o1|o2|o1o2] [--bypass 0|1] [--nodeLimit N]\n"
     "  -m, --map          MovingAI .map file\n"
     "  -a, --agents       MovingAI .scen file; the first N rows are the agents\n"
     "  -k, --agentNum     number of agents N (>= 1)\n"
@@ -28,7 +28,8 @@ const char* kUsage =
     "  --seed             seed of all tie-breaking (default 0)\n"
     "  --nodeLimit        stop after expanding this many CT nodes (default: no limit)\n"
     "  --heuristic        CT-node heuristic (default wdg)\n"
-    "  --selector         conflict selection: o0 = cardinal first (default), earliest, random\n"
+    "  --selector         conflict selection: o0 = cardinal first (default), earliest, random, or a lookahead\n"
+    "                     oracle: o1 = tightest child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2\n"
     "  --bypass           adopt equally cheap child paths with fewer conflicts (default 1)\n"
     "  --pairBudget       CT expansions per 2-agent WDG sub-search (default 16)\n"
     "  --memoryLimit      stop at this resident memory in MB (default: 80% of physical memory)\n"

@@ -36,7 +36,7 @@ std::string solver_name(const SolverOptions& o) {
 }
 
 std::vector<std::pair<std::string, double>> SolverStats::named() const {
-  const double other = std::max(0.0, runtime_s - low_level_s - heuristic_s - conflicts_s);
+  const double other = std::max(0.0, runtime_s - low_level_s - heuristic_s - conflicts_s - oracle_s);
   auto n = [](std::uint64_t v) { return static_cast<double>(v); };
   return {{"root_cost", root_cost},
           {"hl_expanded", n(hl_expanded)},
@@ -56,6 +56,7 @@ std::vector<std::pair<std::string, double>> SolverStats::named() const {
           {"time_low_level_s", low_level_s},
           {"time_heuristic_s", heuristic_s},
           {"time_conflicts_s", conflicts_s},
+          {"time_oracle_s", oracle_s},
           {"time_other_s", other}};
 }
 

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "mlcbs/error.hpp"
+#include "mlcbs/oracle.hpp"
 
 namespace mlcbs {
 
@@ -15,22 +16,10 @@ class RandomSelector : public ConflictSelector {
   }
 };
 
-// Picks uniformly at random among the conflicts with the smallest key.
-template <class Key>
-std::size_t random_among_smallest(const std::vector<Conflict>& conflicts, SelectionContext& context, Key key) {
-  std::vector<std::size_t> best;
-  for (std::size_t i = 0; i < conflicts.size(); ++i) {
-    if (!best.empty() && key(conflicts[best[0]]) < key(conflicts[i])) continue;
-    if (!best.empty() && key(conflicts[i]) < key(conflicts[best[0]])) best.clear();
-    best.push_back(i);
-  }
-  return best[context.rng.below(best.size())];
-}
-
 class EarliestSelector : public ConflictSelector {
  public:
   std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) override {
-    return random_among_smallest(conflicts, context, [](const Conflict& c) { return c.t; });
+    return random_among_smallest(conflicts.size(), context.rng, [&](std::size_t i) { return conflicts[i].t; });
   }
 };
 
@@ -38,8 +27,7 @@ class O0Selector : public ConflictSelector {
  public:
   std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) override {
     // Cardinal < SemiCardinal < NonCardinal in the enum order; Unknown is never left when this runs.
-    return random_among_smallest(conflicts, context,
-                                 [](const Conflict& c) { return std::make_pair(static_cast<int>(c.cardinality), c.t); });
+    return random_among_smallest(conflicts.size(), context.rng, [&](std::size_t i) { return o0_key(conflicts[i]); });
   }
   bool needs_cardinality() const override { return true; }
 };
@@ -47,7 +35,7 @@ class O0Selector : public ConflictSelector {
 }  // namespace
 
 const std::vector<std::string>& selector_names() {
-  static const std::vector<std::string> names{"o0", "earliest", "random"};
+  static const std::vector<std::string> names{"o0", "earliest", "random", "o1", "o2", "o1o2"};
   return names;
 }
 
@@ -55,6 +43,9 @@ std::unique_ptr<ConflictSelector> make_selector(const std::string& name) {
   if (name == "o0") return std::make_unique<O0Selector>();
   if (name == "earliest") return std::make_unique<EarliestSelector>();
   if (name == "random") return std::make_unique<RandomSelector>();
+  if (name == "o1") return make_oracle_selector(OracleKind::O1);
+  if (name == "o2") return make_oracle_selector(OracleKind::O2);
+  if (name == "o1o2") return make_oracle_selector(OracleKind::O1O2);
   std::string known;
   for (const auto& n : selector_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("", 0, "unknown conflict selector '" + name + "' (known: " + known + ")");

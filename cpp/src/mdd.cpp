@@ -1,7 +1,8 @@
 #include "mlcbs/mdd.hpp"
 
 #include <algorithm>
-#include <unordered_set>
+
+#include "mlcbs/flat_map.hpp"
 
 namespace mlcbs {
 
@@ -81,34 +82,37 @@ Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, 
 
 bool mdds_dependent(const Mdd& a, const Mdd& b) {
   const int last = std::max(a.cost(), b.cost());
-  // Node of an MDD at level t, or its goal node once past its cost (the agent rests there).
-  auto successors = [](const Mdd& m, int node, int t, std::vector<int>& out) {
-    out.clear();
-    if (t >= m.cost()) out.push_back(node);
-    else out.assign(m.children_begin(node), m.children_end(node));
+  // Depth-first through the product of the two MDDs, stopping at the first conflict-free joint path: when the
+  // agents are independent (the common answer) this visits about one path instead of the whole product.
+  // A state (node of a, node of b) fixes its time step (an MDD past its cost stays at its goal node), so a
+  // state already pushed is never pushed again: it has been, or will be, explored from the stack.
+  struct State {
+    int x, y, t;
   };
-  std::vector<std::pair<int, int>> frontier{{a.level_begin(0), b.level_begin(0)}}, next;
-  if (a.loc(frontier[0].first) == b.loc(frontier[0].second)) return true;
-  std::unordered_set<std::uint64_t> seen;
-  std::vector<int> sa, sb;
-  for (int t = 0; t < last; ++t) {
-    next.clear();
-    seen.clear();
-    for (auto [u, v] : frontier) {
-      successors(a, u, t, sa);
-      successors(b, v, t, sb);
-      for (int x : sa)
-        for (int y : sb) {
-          const int lx = a.loc(x), ly = b.loc(y);
-          if (lx == ly || (lx == b.loc(v) && ly == a.loc(u))) continue;  // vertex or swap conflict
-          if (seen.insert((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint32_t>(y)).second)
-            next.emplace_back(x, y);
-        }
-    }
-    if (next.empty()) return true;
-    frontier.swap(next);
+  const int ra = a.level_begin(0), rb = b.level_begin(0);
+  if (a.loc(ra) == b.loc(rb)) return true;
+  if (last == 0) return false;
+  FlatMap seen(64);
+  std::vector<State> stack{{ra, rb, 0}};
+  seen.insert((static_cast<std::uint64_t>(ra) << 32) | static_cast<std::uint32_t>(rb), 1);
+  while (!stack.empty()) {
+    const State s = stack.back();
+    stack.pop_back();
+    const int* xa = s.t >= a.cost() ? &s.x : a.children_begin(s.x);
+    const int* xe = s.t >= a.cost() ? &s.x + 1 : a.children_end(s.x);
+    const int* ya = s.t >= b.cost() ? &s.y : b.children_begin(s.y);
+    const int* ye = s.t >= b.cost() ? &s.y + 1 : b.children_end(s.y);
+    const int la = a.loc(s.x), lb = b.loc(s.y);
+    for (const int* x = xa; x != xe; ++x)
+      for (const int* y = ya; y != ye; ++y) {
+        const int lx = a.loc(*x), ly = b.loc(*y);
+        if (lx == ly || (lx == lb && ly == la)) continue;  // vertex or swap conflict
+        if (s.t + 1 == last) return false;                  // both reached the last level without a conflict
+        if (seen.insert((static_cast<std::uint64_t>(*x) << 32) | static_cast<std::uint32_t>(*y), 1))
+          stack.push_back({*x, *y, s.t + 1});
+      }
   }
-  return false;
+  return true;
 }
 
 std::shared_ptr<const Mdd> MddCache::get(int agent, int start, int goal, int cost, const std::vector<int>& h,

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstdio>
 
 #include "mlcbs/error.hpp"
@@ -133,18 +135,99 @@ CTNode* Search::make_root() {
   return nodes_.back().get();
 }
 
+// The children of the node being expanded, built on demand for a lookahead oracle and kept, so that the
+// chosen conflict's children are not built twice.
+class Search::NodeLookahead : public Lookahead {
+ public:
+  NodeLookahead(Search& search, const CTNode& node, const std::vector<const AgentState*>& view)
+      : search_(search), node_(node), view_(view), slots_(node.conflicts.size()) {}
+
+  ChildOutcome child(std::size_t conflict, int side, bool with_heuristic) override {
+    Slot& slot = slots_.at(conflict).at(side);
+    if (!slot.built) {
+      slot.node = search_.make_child(node_, view_, node_.conflicts[conflict], side);
+      slot.built = true;
+    }
+    if (slot.node == nullptr) return {};
+    if (with_heuristic && !slot.node->h_computed) search_.evaluate_child(*slot.node);
+    return {true, slot.node->g, slot.node->h, slot.node->num_conflicts};
+  }
+
+  // The child of (conflict, side): the one the oracle built, else a new one; null when infeasible.
+  std::unique_ptr<CTNode> take(std::size_t conflict, int side) {
+    Slot& slot = slots_.at(conflict).at(side);
+    if (!slot.built) return search_.make_child(node_, view_, node_.conflicts[conflict], side);
+    return std::move(slot.node);
+  }
+
+ private:
+  struct Slot {
+    bool built = false;
+    std::unique_ptr<CTNode> node;  // null when built and infeasible
+  };
+  Search& search_;
+  const CTNode& node_;
+  const std::vector<const AgentState*>& view_;
+  std::vector<std::array<Slot, 2>> slots_;
+};
+
+namespace {
+// Charges a scope to the oracle alone: the low-level, heuristic and conflict time spent inside it is taken
+// back out of those accumulators, so that the runtime split stays a partition.
+class OracleTimer {
+ public:
+  explicit OracleTimer(SolverStats& stats)
+      : stats_(stats),
+        low_level_s_(stats.low_level_s),
+        heuristic_s_(stats.heuristic_s),
+        conflicts_s_(stats.conflicts_s),
+        start_(Deadline::Clock::now()) {}
+  ~OracleTimer() {
+    stats_.oracle_s += std::chrono::duration<double>(Deadline::Clock::now() - start_).count();
+    stats_.low_level_s = low_level_s_;
+    stats_.heuristic_s = heuristic_s_;
+    stats_.conflicts_s = conflicts_s_;
+  }
+  OracleTimer(const OracleTimer&) = delete;
+  OracleTimer& operator=(const OracleTimer&) = delete;
+
+ private:
+  SolverStats& stats_;
+  double low_level_s_, heuristic_s_, conflicts_s_;
+  Deadline::Clock::time_point start_;
+};
+}  // namespace
+
+std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead) {
+  SelectionContext context{rng_, lookahead};
+  if (lookahead == nullptr) {
+    ScopedTimer timer(stats_.conflicts_s);
+    return selector_->select(node.conflicts, context);
+  }
+  OracleTimer timer(stats_);
+  return selector_->select(node.conflicts, context);
+}
+
+// What the search itself does when it first pops a node, done early for a lookahead: classify the child's
+// conflicts and compute its heuristic.
+void Search::evaluate_child(CTNode& child) {
+  child.h_computed = true;
+  if (heuristic_kind_ == HeuristicKind::None) return;  // its h stays the pathmax bound
+  const std::vector<const AgentState*> view = collect_view(child, static_cast<int>(problem_.starts.size()));
+  classify(child, view);
+  child.h = std::max(child.h, evaluate_heuristic(child, view));
+}
+
 void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
   ++stats_.hl_expanded;
   for (const AgentState* s : view) avoid_.set_path(s->agent, &s->path);
   std::unique_ptr<CTNode> children[2];
   while (true) {
-    Conflict conflict;
-    {
-      ScopedTimer timer(stats_.conflicts_s);
-      SelectionContext context{rng_};
-      conflict = node.conflicts[selector_->select(node.conflicts, context)];
-    }
-    for (int side = 0; side < 2; ++side) children[side] = make_child(node, view, conflict, side);
+    std::unique_ptr<NodeLookahead> lookahead;
+    if (selector_->needs_lookahead()) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
+    const std::size_t chosen = choose_conflict(node, lookahead.get());
+    for (int side = 0; side < 2; ++side)
+      children[side] = lookahead != nullptr ? lookahead->take(chosen, side) : make_child(node, view, node.conflicts[chosen], side);
     const CTNode* bypass = nullptr;
     if (options_.bypass)
       for (const auto& child : children)
@@ -172,7 +255,6 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
   }
   for (auto& child : children) {
     if (child == nullptr) continue;
-    child->h = std::max(0, node.f() - child->g);  // pathmax until its own heuristic is computed
     child->id = stats_.hl_generated++;
     open_.push(child.get());
     nodes_.push_back(std::move(child));
@@ -191,6 +273,7 @@ std::unique_ptr<CTNode> Search::make_child(const CTNode& parent, const std::vect
   child->parent = &parent;
   child->depth = parent.depth + 1;
   child->g = parent.g - view[agent]->cost() + path_cost(path);
+  child->h = std::max(0, parent.f() - child->g);  // pathmax until its own heuristic is computed
   {
     ScopedTimer timer(stats_.conflicts_s);
     // Conflicts between other agents are unchanged, classification included (their MDDs are the same).

@@ -36,7 +36,10 @@ class Search {
  private:
   Status search(SolveResult& result);
   CTNode* make_root();
+  class NodeLookahead;
   void expand(CTNode& node, std::vector<const AgentState*>& view);
+  std::size_t choose_conflict(const CTNode& node, NodeLookahead* lookahead);
+  void evaluate_child(CTNode& child);
   std::unique_ptr<CTNode> make_child(const CTNode& parent, const std::vector<const AgentState*>& view,
                                      const Conflict& conflict, int side);
   void find_agent_conflicts(int agent, const Path& path, const std::vector<const AgentState*>& view,

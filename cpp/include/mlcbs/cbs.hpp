@@ -19,7 +19,7 @@ struct SolverOptions {
   double time_limit_s = 60.0;     // wall clock, covers everything the solver does
   std::uint64_t node_limit = 0;   // CT nodes expanded; 0 = unlimited
   std::uint64_t seed = 0;         // the only source of randomness (tie-breaking)
-  std::string selector = "o0";    // o0 | earliest | random
+  std::string selector = "o0";    // o0 | earliest | random | o1 | o2 | o1o2
   std::string heuristic = "wdg";  // none | cg | dg | wdg
   bool bypass = true;
   int pair_node_budget = 16;      // CT expansions of each 2-agent WDG sub-search before its bound is used
@@ -41,6 +41,7 @@ struct SolverStats {
   double low_level_s = 0;     // space-time A* of the main search
   double heuristic_s = 0;     // CG/DG/WDG, including 2-agent sub-searches and the MDDs they need
   double conflicts_s = 0;     // conflict detection, classification (with its MDDs) and selection
+  double oracle_s = 0;        // lookahead oracles: building and evaluating the children of every candidate
   double peak_rss_mb = 0;     // of the whole process, at the end of the solve
   // Name/value pairs, in the order of the stats CSV (after the run columns).
   std::vector<std::pair<std::string, double>> named() const;

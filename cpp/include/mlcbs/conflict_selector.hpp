@@ -1,6 +1,7 @@
 #pragma once
-// Which conflict of a CT node to split on. One interface for every strategy; later strategies (MDD-based
-// O0, lookahead oracles, a learned ranker) get their inputs through SelectionContext.
+// Which conflict of a CT node to split on. One interface for every strategy: the cheap rules (O0, earliest,
+// random), the lookahead oracles O1 and O2 (which look at the children each conflict would produce), and
+// later a learned ranker. Everything a strategy may use reaches it through SelectionContext.
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -11,8 +12,24 @@
 
 namespace mlcbs {
 
+// What splitting on a conflict would produce on one side: the child as the search would generate it.
+struct ChildOutcome {
+  bool feasible = false;  // false: the constrained agent has no path, the child is never generated
+  int g = 0;              // sum of costs
+  int h = 0;              // the search's heuristic of the child (computed only when asked for)
+  int num_conflicts = 0;
+};
+
+// Builds children on demand for the node being expanded; `side` 0 constrains a1, 1 constrains a2.
+class Lookahead {
+ public:
+  virtual ~Lookahead() = default;
+  virtual ChildOutcome child(std::size_t conflict, int side, bool with_heuristic) = 0;
+};
+
 struct SelectionContext {
-  Rng& rng;  // the search's seeded generator: the only source of randomness in tie-breaking
+  Rng& rng;                          // the search's seeded generator: the only source of randomness in tie-breaking
+  Lookahead* lookahead = nullptr;    // set when the selector needs_lookahead()
 };
 
 class ConflictSelector {
@@ -22,12 +39,30 @@ class ConflictSelector {
   virtual std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) = 0;
   // Whether the conflicts must be classified (cardinal / semi / non) before select() is called.
   virtual bool needs_cardinality() const { return false; }
+  // Whether select() looks at the children of the conflicts (context.lookahead must be set).
+  virtual bool needs_lookahead() const { return false; }
 };
 
 // "o0": cardinal, then semi-cardinal, then non-cardinal; ties to the smallest time step, then uniformly at
 // random (oracle O0 of the paper). "earliest": smallest time step, ties at random. "random": uniformly at random.
+// "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
 // Throws InputError for an unknown name, listing the known ones.
 std::unique_ptr<ConflictSelector> make_selector(const std::string& name);
 const std::vector<std::string>& selector_names();
+
+// Index of a uniformly random conflict among those with the smallest key(conflict index).
+template <class Key>
+std::size_t random_among_smallest(std::size_t count, Rng& rng, Key key) {
+  std::vector<std::size_t> best;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!best.empty() && key(best[0]) < key(i)) continue;
+    if (!best.empty() && key(i) < key(best[0])) best.clear();
+    best.push_back(i);
+  }
+  return best[rng.below(best.size())];
+}
+
+// The O0 key of a conflict: cardinality class (cardinal first), then time step.
+inline std::pair<int, int> o0_key(const Conflict& c) { return {static_cast<int>(c.cardinality), c.t}; }
 
 }  // namespace mlcbs

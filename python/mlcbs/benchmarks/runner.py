@@ -40,8 +40,15 @@ def run_job(job: Job) -> dict:
     return row
 
 
-def _done_keys(csv_path: Path) -> set:
+def _header(csv_path: Path) -> list[str] | None:
     if not csv_path.exists() or csv_path.stat().st_size == 0:
+        return None
+    with open(csv_path, newline="") as f:
+        return next(csv.reader(f), None)
+
+
+def _done_keys(csv_path: Path) -> set:
+    if _header(csv_path) is None:
         return set()
     with open(csv_path, newline="") as f:
         return {(r["map"], r["scen"], r["k"], r["solver"]) for r in csv.DictReader(f)}
@@ -56,16 +63,25 @@ def run_jobs(jobs: Iterable[Job], csv_path: Path, workers: int = 1) -> Iterator[
     with open(csv_path, "a", newline="") as out, ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
         writer = None
         futures = {pool.submit(run_job, j): j for j in todo}
-        for future in as_completed(futures):
-            row = future.result()
-            if writer is None:
-                writer = csv.DictWriter(out, fieldnames=list(row))
-                if new_file:
-                    writer.writeheader()
-            writer.writerow(row)
-            out.flush()
-            os.fsync(out.fileno())
-            yield row
+        try:
+            for future in as_completed(futures):
+                row = future.result()
+                if writer is None:
+                    header = _header(csv_path)
+                    if header is not None and header != list(row):
+                        raise ValueError(f"{csv_path}: its columns are not those this version writes "
+                                         f"(differing: {sorted(set(header) ^ set(row))}); use a new file")
+                    writer = csv.DictWriter(out, fieldnames=list(row))
+                    if new_file:
+                        writer.writeheader()
+                writer.writerow(row)
+                out.flush()
+                os.fsync(out.fileno())
+                yield row
+        except BaseException:
+            for f in futures:  # do not wait for runs that have not started
+                f.cancel()
+            raise
 
 
 def default_workers() -> int:

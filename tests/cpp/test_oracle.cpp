@@ -1,0 +1,84 @@
+// The lookahead oracles' scores and choices, on children given by hand.
+#include <limits>
+#include <map>
+#include <utility>
+
+#include "check.hpp"
+#include "mlcbs/oracle.hpp"
+
+using namespace mlcbs;
+
+namespace {
+
+// Children set by hand; counts the calls so that laziness can be checked.
+class FakeLookahead : public Lookahead {
+ public:
+  std::map<std::pair<std::size_t, int>, ChildOutcome> children;
+  int heuristic_requests = 0;
+  ChildOutcome child(std::size_t conflict, int side, bool with_heuristic) override {
+    heuristic_requests += with_heuristic;
+    return children.at({conflict, side});
+  }
+};
+
+ChildOutcome feasible(int g, int h, int conflicts) { return {true, g, h, conflicts}; }
+
+Conflict vertex_conflict(int t, Cardinality cardinality) {
+  Conflict c{0, 1, ConflictKind::Vertex, 5, -1, t};
+  c.cardinality = cardinality;
+  return c;
+}
+
+}  // namespace
+
+TEST(o1_scores_are_the_smaller_child_bound_and_ignore_infeasible_children) {
+  FakeLookahead look;
+  look.children[{0, 0}] = feasible(10, 2, 4);  // f 12
+  look.children[{0, 1}] = feasible(11, 0, 1);  // f 11
+  look.children[{1, 0}] = ChildOutcome{};      // infeasible
+  look.children[{1, 1}] = feasible(10, 3, 0);  // f 13
+  look.children[{2, 0}] = ChildOutcome{};
+  look.children[{2, 1}] = ChildOutcome{};
+  const auto s = o1_scores(3, look);
+  CHECK_EQ(s[0], 11.0);
+  CHECK_EQ(s[1], 13.0);
+  CHECK(s[2] == std::numeric_limits<double>::infinity());
+  CHECK_EQ(look.heuristic_requests, 6);
+}
+
+TEST(o2_scores_are_the_fewer_child_conflicts_and_a_dead_node_scores_best) {
+  FakeLookahead look;
+  look.children[{0, 0}] = feasible(10, 2, 4);
+  look.children[{0, 1}] = feasible(11, 0, 1);
+  look.children[{1, 0}] = ChildOutcome{};
+  look.children[{1, 1}] = feasible(10, 3, 6);
+  look.children[{2, 0}] = ChildOutcome{};
+  look.children[{2, 1}] = ChildOutcome{};
+  const auto s = o2_scores(3, look);
+  CHECK_EQ(s[0], 1.0);
+  CHECK_EQ(s[1], 6.0);
+  CHECK_EQ(s[2], -1.0);
+  CHECK_EQ(look.heuristic_requests, 0);  // O2 never asks for a heuristic
+}
+
+TEST(oracle_selectors_pick_the_best_score_and_break_ties_as_documented) {
+  // Conflict 0 and 1 tie on O1 (f 12); 1 has fewer child conflicts; 2 is cardinal but has a worse O1 score;
+  // 3 ties with 0 and 1 on O1 and is cardinal.
+  std::vector<Conflict> conflicts{vertex_conflict(4, Cardinality::NonCardinal), vertex_conflict(6, Cardinality::SemiCardinal),
+                                  vertex_conflict(1, Cardinality::Cardinal), vertex_conflict(9, Cardinality::Cardinal)};
+  FakeLookahead look;
+  look.children[{0, 0}] = feasible(10, 2, 5);
+  look.children[{0, 1}] = feasible(10, 3, 5);
+  look.children[{1, 0}] = feasible(12, 0, 1);
+  look.children[{1, 1}] = feasible(12, 1, 1);
+  look.children[{2, 0}] = feasible(10, 0, 0);
+  look.children[{2, 1}] = feasible(11, 0, 0);
+  look.children[{3, 0}] = feasible(12, 0, 3);
+  look.children[{3, 1}] = feasible(11, 1, 3);
+  Rng rng(1);
+  SelectionContext context{rng, &look};
+  CHECK_EQ(make_selector("o1")->select(conflicts, context), std::size_t{3});    // O1 tie -> cardinal first
+  CHECK_EQ(make_selector("o1o2")->select(conflicts, context), std::size_t{1});  // O1 tie -> fewest child conflicts
+  CHECK_EQ(make_selector("o2")->select(conflicts, context), std::size_t{2});    // 0 child conflicts
+  CHECK(make_selector("o1")->needs_lookahead() && !make_selector("o0")->needs_lookahead());
+}
