@@ -244,6 +244,10 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
     if (mine != node.changed.end()) mine->path = adopted.path;
     else node.changed.push_back({adopted.agent, adopted.path, std::move(own_constraints)});
     node.conflicts = bypass->conflicts;
+    // A lookahead may have classified the adopted agent's conflicts with its MDD under the child's extra
+    // constraint; under this node's constraints its MDD can be wider, so they are classified afresh.
+    for (Conflict& c : node.conflicts)
+      if (c.a1 == adopted.agent || c.a2 == adopted.agent) c.cardinality = Cardinality::Unknown;
     node.num_conflicts = bypass->num_conflicts;
     view = collect_view(node, static_cast<int>(view.size()));
     if (node.conflicts.empty()) {  // the bypass solved it: back to the open list for the goal test
