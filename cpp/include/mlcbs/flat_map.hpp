@@ -16,10 +16,12 @@ class FlatMap {
 
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
-  // Removes all entries, keeping the capacity (O(capacity)).
+  // Removes all entries. The table shrinks to fit the entries it held, so that clearing costs O(size):
+  // a scratch table (a closed list) that once grew large stays cheap to clear after small uses.
   void clear() {
     if (size_ == 0) return;
-    std::fill(keys_.begin(), keys_.end(), kEmpty);
+    if (size_ * 8 < keys_.size()) reset_capacity(size_);  // no reallocation: assign() reuses the storage
+    else std::fill(keys_.begin(), keys_.end(), kEmpty);
     size_ = 0;
   }
 
