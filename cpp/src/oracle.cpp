@@ -6,33 +6,42 @@
 
 namespace mlcbs {
 
-std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead) {
-  std::vector<double> scores(num_conflicts);
-  for (std::size_t i = 0; i < num_conflicts; ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    for (int side = 0; side < 2; ++side) {
-      const ChildOutcome child = lookahead.child(i, side, /*with_heuristic=*/true);
-      if (child.feasible) best = std::min(best, static_cast<double>(child.g + child.h));
-    }
-    scores[i] = best;
-  }
-  return scores;
-}
-
-std::vector<double> o2_scores(std::size_t num_conflicts, Lookahead& lookahead) {
-  std::vector<double> scores(num_conflicts);
-  for (std::size_t i = 0; i < num_conflicts; ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    for (int side = 0; side < 2; ++side) {
-      const ChildOutcome child = lookahead.child(i, side, /*with_heuristic=*/false);
-      if (child.feasible) best = std::min(best, static_cast<double>(child.num_conflicts));
-    }
-    scores[i] = best == std::numeric_limits<double>::infinity() ? -1.0 : best;
-  }
-  return scores;
-}
-
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// g + h of one child; +infinity when it is infeasible (a closed branch).
+double child_bound(Lookahead& lookahead, std::size_t conflict, int side) {
+  const ChildOutcome child = lookahead.child(conflict, side, /*with_heuristic=*/true);
+  return child.feasible ? static_cast<double>(child.g + child.h) : kInfinity;
+}
+
+double o2_score(Lookahead& lookahead, std::size_t conflict) {
+  double fewest = kInfinity;
+  for (int side = 0; side < 2; ++side) {
+    const ChildOutcome child = lookahead.child(conflict, side, /*with_heuristic=*/false);
+    if (child.feasible) fewest = std::min(fewest, static_cast<double>(child.num_conflicts));
+  }
+  return fewest == kInfinity ? -1.0 : fewest;
+}
+
+// O1 scores that are exact for every conflict attaining the maximum and below the maximum for the others,
+// which is all an argmax needs. Conflicts are visited in O0 order (cardinal ones tend to score high early),
+// and once one child's bound falls below the best score so far the other child is not built.
+std::vector<double> o1_scores_for_argmax(const std::vector<Conflict>& conflicts, Lookahead& lookahead) {
+  std::vector<std::size_t> order(conflicts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return o0_key(conflicts[a]) < o0_key(conflicts[b]); });
+  std::vector<double> scores(conflicts.size());
+  double best = -kInfinity;
+  for (std::size_t i : order) {
+    const double left = child_bound(lookahead, i, 0);
+    scores[i] = left < best ? left : std::min(left, child_bound(lookahead, i, 1));
+    best = std::max(best, scores[i]);
+  }
+  return scores;
+}
 
 class OracleSelector : public ConflictSelector {
  public:
@@ -40,14 +49,19 @@ class OracleSelector : public ConflictSelector {
 
   std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) override {
     const std::size_t n = conflicts.size();
-    // Smaller keys win, so O1 scores enter negated.
+    Lookahead& lookahead = *context.lookahead;
+    // Smaller keys win, so O1 scores enter negated. The O2 tie-break of O1O2 is needed only among the
+    // conflicts that share the best O1 score, whose children have all been built.
     std::vector<double> primary, secondary(n, 0.0);
     if (kind_ == OracleKind::O2) {
-      primary = o2_scores(n, *context.lookahead);
+      primary = o2_scores(n, lookahead);
     } else {
-      primary = o1_scores(n, *context.lookahead);
+      primary = o1_scores_for_argmax(conflicts, lookahead);
       for (double& s : primary) s = -s;
-      if (kind_ == OracleKind::O1O2) secondary = o2_scores(n, *context.lookahead);
+      const double best = *std::min_element(primary.begin(), primary.end());
+      if (kind_ == OracleKind::O1O2)
+        for (std::size_t i = 0; i < n; ++i)
+          if (primary[i] == best) secondary[i] = o2_score(lookahead, i);
     }
     return random_among_smallest(n, context.rng, [&](std::size_t i) {
       return std::make_tuple(primary[i], secondary[i], o0_key(conflicts[i]));
@@ -61,6 +75,19 @@ class OracleSelector : public ConflictSelector {
 };
 
 }  // namespace
+
+std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead) {
+  std::vector<double> scores(num_conflicts);
+  for (std::size_t i = 0; i < num_conflicts; ++i)
+    scores[i] = std::min(child_bound(lookahead, i, 0), child_bound(lookahead, i, 1));
+  return scores;
+}
+
+std::vector<double> o2_scores(std::size_t num_conflicts, Lookahead& lookahead) {
+  std::vector<double> scores(num_conflicts);
+  for (std::size_t i = 0; i < num_conflicts; ++i) scores[i] = o2_score(lookahead, i);
+  return scores;
+}
 
 std::unique_ptr<ConflictSelector> make_oracle_selector(OracleKind kind) { return std::make_unique<OracleSelector>(kind); }
 

@@ -1,6 +1,7 @@
 // The lookahead oracles' scores and choices, on children given by hand.
 #include <limits>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "check.hpp"
@@ -81,4 +82,33 @@ TEST(oracle_selectors_pick_the_best_score_and_break_ties_as_documented) {
   CHECK_EQ(make_selector("o1o2")->select(conflicts, context), std::size_t{1});  // O1 tie -> fewest child conflicts
   CHECK_EQ(make_selector("o2")->select(conflicts, context), std::size_t{2});    // 0 child conflicts
   CHECK(make_selector("o1")->needs_lookahead() && !make_selector("o0")->needs_lookahead());
+}
+
+TEST(o1_selection_equals_the_argmax_of_full_scores_while_building_fewer_children) {
+  // Random children; the selector skips children that cannot matter, yet must choose exactly what the
+  // argmax of the full O1 scores (ties by the O0 key, then the generator) chooses.
+  Rng gen(7);
+  int requests_full = 0, requests_selector = 0;
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 1 + gen.below(12);
+    std::vector<Conflict> conflicts;
+    FakeLookahead look;
+    for (std::size_t i = 0; i < n; ++i) {
+      conflicts.push_back(vertex_conflict(static_cast<int>(gen.below(4)), static_cast<Cardinality>(1 + gen.below(3))));
+      for (int side = 0; side < 2; ++side)
+        look.children[{i, side}] = gen.below(8) == 0 ? ChildOutcome{}
+                                                     : feasible(10 + static_cast<int>(gen.below(3)), static_cast<int>(gen.below(3)), 0);
+    }
+    const std::vector<double> full = o1_scores(n, look);
+    requests_full += look.heuristic_requests;
+    look.heuristic_requests = 0;
+    Rng a(round), b(round);
+    const std::size_t expected = random_among_smallest(n, a, [&](std::size_t i) {
+      return std::make_tuple(-full[i], o0_key(conflicts[i]));
+    });
+    SelectionContext context{b, &look};
+    CHECK_EQ(make_selector("o1")->select(conflicts, context), expected);
+    requests_selector += look.heuristic_requests;
+  }
+  CHECK(requests_selector < requests_full);
 }
