@@ -1,0 +1,107 @@
+// The 67 features on a hand-made CT node where every value is worked out by hand (see the comments).
+#include "check.hpp"
+#include "mlcbs/constraint_set.hpp"
+#include "mlcbs/features.hpp"
+
+using namespace mlcbs;
+
+namespace {
+
+// 5x3 open grid. Agent 0 goes (0,1) -> (4,1) straight (cost 4, optimal 4); agent 1 goes (2,0) -> (2,2) with
+// one wait (cost 3, optimal 2); agent 2 rests at (4,2) (cost 0). Conflict c: agents 0 and 1 at (2,1), t = 2,
+// semi-cardinal; a second conflict c2: agents 0 and 2 at (4,1), t = 4. One earlier choice of c was recorded.
+struct Node {
+  Grid grid = Grid::from_rows({".....", ".....", "....."});
+  std::vector<Path> paths{{5, 6, 7, 8, 9}, {2, 2, 7, 12}, {14}};
+  std::vector<int> individual{4, 2, 0};
+  std::vector<Conflict> conflicts{{0, 1, ConflictKind::Vertex, 7, -1, 2, Cardinality::SemiCardinal},
+                                  {0, 2, ConflictKind::Vertex, 9, -1, 4, Cardinality::Cardinal}};
+  std::vector<PairWeight> weights{{0, 1, 2}};
+  ResolutionCounts counts{3, 15};
+  std::vector<Mdd> mdds;
+
+  Node() {
+    counts.record(conflicts[0]);
+    MddBuilder builder(grid);
+    for (int a = 0; a < 3; ++a) {
+      const int goal = paths[a].back();
+      mdds.push_back(builder.build(paths[a][0], goal, path_cost(paths[a]), grid.distances_from(goal),
+                                   ConstraintTable(grid.width(), goal), Deadline(10)));
+    }
+  }
+  Eigen::MatrixXd features() {
+    FeatureInput in{&grid, &conflicts, {&paths[0], &paths[1], &paths[2]}, &individual, 7,
+                    [this](int a) -> const Mdd& { return mdds[a]; }, &weights, &counts};
+    return conflict_features(in);
+  }
+};
+
+}  // namespace
+
+TEST(features_of_a_hand_made_node) {
+  Node node;
+  const Eigen::MatrixXd f = node.features();
+  CHECK_EQ(f.rows(), 2);
+  CHECK_EQ(f.cols(), kNumFeatures);
+  const double expected[kNumFeatures] = {
+      0, 1, 0, 1, 0,             // 1-5: vertex, semi-cardinal
+      1, 1, 2,                   // 6-8: agents 0 and 1 were each in one chosen conflict
+      1, 1, 1,                   // 9-11: (2,1) was chosen once; one cell: min = max = sum
+      1, 2, 3,                   // 12-14: agent 0 is in 2 conflicts, agent 1 in 1
+      2, 0.5,                    // 15-16: t = 2, makespan 4
+      3, 4, 7, 1, 0.75,          // 17-21: costs 4 and 3
+      0, 1, 1, 1.5,              // 22-25: 4 - 4, 3 - 2; 4 / 4, 3 / 2
+      3.0 / 7, 4.0 / 7,          // 26-27: node cost 7
+      1, 0,                      // 28-29: neither has arrived by t = 2
+      1, 2, 1.5, 2,              // 30-33: 3 - 2, 4 - 2; 3 / 2, 4 / 2
+      1, 0, 1, 0, 0, 0,          // 34-39: itself at 0; c2 at graph distance 2, 2 steps later: 2
+      2, 2, 2, 3, 3, 3,          // 40-45: agents 0 and 1 reach every distance; agent 2 (at distance 3) 3, 4, 5
+      1, 0, 1, 0, 0, 0,          // 46-51: itself at 0, c2 at 2
+      1, 1, 1, 2, 1, 2, 1, 1, 1, 1,  // 52-61: agent 1's MDD has width 2 at levels 1 and 2, all else 1
+      4, 6, 4, 0, 0,             // 62-66: cells at distance 1..5 from (2,1)
+      2};                        // 67: the pair's weight
+  for (int i = 0; i < kNumFeatures; ++i)
+    if (std::abs(f(0, i) - expected[i]) > 1e-12) {
+      CHECK_EQ(feature_names()[i] + " = " + std::to_string(f(0, i)),
+               feature_names()[i] + " = " + std::to_string(expected[i]));
+    }
+  // c2's counts from its own side: itself, and c at graph distance 2 and time distance 2.
+  CHECK_EQ(f(1, 33), 1.0);
+  CHECK_EQ(f(1, 35), 1.0);
+  CHECK_EQ(f(1, 2), 1.0);   // cardinal
+  CHECK_EQ(f(1, 66), 0.0);  // no weight recorded for the pair (0, 2)
+}
+
+TEST(edge_conflicts_count_both_cells) {
+  Node node;
+  node.conflicts[0] = {0, 1, ConflictKind::Edge, 7, 12, 2, Cardinality::NonCardinal};
+  node.counts.record(node.conflicts[0]);  // cells 7 and 12
+  const Eigen::MatrixXd f = node.features();
+  CHECK_EQ(f(0, 0), 1.0);
+  CHECK_EQ(f(0, 4), 1.0);
+  CHECK_EQ(f(0, 8), 1.0);   // min of cell 12 (1) and cell 7 (2)
+  CHECK_EQ(f(0, 9), 2.0);
+  CHECK_EQ(f(0, 10), 3.0);
+  CHECK_EQ(f(0, 61), 5.0);  // cells at distance 1 from {(2,1), (2,2)}: (1,1) (3,1) (2,0) (1,2) (3,2)
+}
+
+TEST(per_node_normalisation_maps_each_column_to_the_unit_interval) {
+  Eigen::MatrixXd f(3, 2);
+  f << 3, 5, 1, 5, 2, 5;
+  normalize_per_node(f);
+  CHECK_EQ(f(0, 0), 1.0);
+  CHECK_EQ(f(1, 0), 0.0);
+  CHECK_EQ(f(2, 0), 0.5);
+  CHECK_EQ(f.col(1).cwiseAbs().sum(), 0.0);  // a constant column becomes 0
+}
+
+TEST(feature_names_are_unique_and_complete) {
+  const auto& names = feature_names();
+  for (int i = 0; i < kNumFeatures; ++i) {
+    CHECK(!names[i].empty());
+    for (int j = 0; j < i; ++j) CHECK(names[i] != names[j]);
+  }
+  CHECK_EQ(names[0], std::string("is_edge"));
+  CHECK_EQ(names[22], std::string("cost_minus_individual_max"));
+  CHECK_EQ(names[66], std::string("dependency_weight"));
+}
