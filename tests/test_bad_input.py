@@ -198,7 +198,7 @@ CLI_ARG_CASES = [
     ("unknown_option_last", ["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "--frobnicate"],
      "unknown option --frobnicate"),
     ("unknown_selector", ["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "--selector", "best"],
-     "unknown conflict selector 'best' (known: o0, earliest, random, o1, o2, o1o2)"),
+     "unknown conflict selector 'best' (known: o0, earliest, random, o1, o2, o1o2, linear)"),
     ("unknown_heuristic", ["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "--heuristic", "xyz"],
      "unknown heuristic 'xyz' (known: none, cg, dg, wdg)"),
     ("bad_bypass", ["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "--bypass", "yes"],

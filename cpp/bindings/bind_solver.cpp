@@ -4,6 +4,7 @@
 #include "bindings.hpp"
 #include "mlcbs/cbs.hpp"
 #include "mlcbs/error.hpp"
+#include "mlcbs/features.hpp"
 #include "mlcbs/solution.hpp"
 
 namespace py = pybind11;
@@ -82,7 +83,7 @@ void bind_solver(py::module_& m) {
   m.def("solve",
         [](const Instance& instance, double time_limit, std::uint64_t node_limit, std::uint64_t seed,
            const std::string& selector, const std::string& heuristic, bool bypass, int pair_node_budget,
-           double memory_limit_mb) {
+           double memory_limit_mb, const std::vector<double>& linear_weights) {
           SolverOptions options;
           options.time_limit_s = time_limit;
           options.node_limit = node_limit;
@@ -92,6 +93,7 @@ void bind_solver(py::module_& m) {
           options.bypass = bypass;
           options.pair_node_budget = pair_node_budget;
           options.memory_limit_mb = memory_limit_mb;
+          options.linear_weights = linear_weights;
           PyResult r{SolveResult{}, instance.grid_ptr(), solver_name(options)};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL
@@ -102,9 +104,16 @@ void bind_solver(py::module_& m) {
         py::arg("instance"), py::kw_only(), py::arg("time_limit") = 60.0, py::arg("node_limit") = 0,
         py::arg("seed") = 0, py::arg("selector") = "o0", py::arg("heuristic") = "wdg", py::arg("bypass") = true,
         py::arg("pair_node_budget") = 16, py::arg("memory_limit_mb") = 0.0,
+        py::arg("linear_weights") = std::vector<double>{},
         "Solve optimally (sum of costs) within the limits; node_limit 0 means none, memory_limit_mb 0 means\n"
         "80% of physical memory. Defaults are CBSH2-WDG with O0 selection and bypass; plain CBS is\n"
-        "heuristic='none', selector='earliest', bypass=False. Raises InputError for unknown names.");
+        "heuristic='none', selector='earliest', bypass=False. selector='linear' ranks conflicts by\n"
+        "features . linear_weights (one weight per name in feature_names(), features normalised per node).\n"
+        "Raises InputError for unknown names or weights of the wrong size.");
+
+  m.def("feature_names", [] { return std::vector<std::string>(feature_names().begin(), feature_names().end()); },
+        "The conflict features' names; index i is feature i + 1 of the paper.");
+  m.attr("FEATURE_SCHEMA_VERSION") = kFeatureSchemaVersion;
 
   m.def("check_solution",
         [](const Instance& instance, const std::vector<std::vector<std::pair<int, int>>>& paths) {

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "mlcbs/error.hpp"
+#include "mlcbs/features.hpp"
 #include "mlcbs/oracle.hpp"
 
 namespace mlcbs {
@@ -32,14 +33,36 @@ class O0Selector : public ConflictSelector {
   bool needs_cardinality() const override { return true; }
 };
 
+class LinearSelector : public ConflictSelector {
+ public:
+  explicit LinearSelector(const std::vector<double>& weights)
+      : weights_(Eigen::Map<const Eigen::VectorXd>(weights.data(), static_cast<Eigen::Index>(weights.size()))) {}
+  std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) override {
+    const Eigen::VectorXd scores = context.features->normalized() * weights_;
+    return random_among_smallest(conflicts.size(), context.rng,
+                                 [&](std::size_t i) { return std::make_pair(-scores[static_cast<Eigen::Index>(i)], o0_key(conflicts[i])); });
+  }
+  bool needs_cardinality() const override { return true; }
+  bool needs_features() const override { return true; }
+
+ private:
+  Eigen::VectorXd weights_;
+};
+
 }  // namespace
 
 const std::vector<std::string>& selector_names() {
-  static const std::vector<std::string> names{"o0", "earliest", "random", "o1", "o2", "o1o2"};
+  static const std::vector<std::string> names{"o0", "earliest", "random", "o1", "o2", "o1o2", "linear"};
   return names;
 }
 
-std::unique_ptr<ConflictSelector> make_selector(const std::string& name) {
+std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights) {
+  if (name == "linear") {
+    if (weights.size() != static_cast<std::size_t>(kNumFeatures))
+      throw InputError("", 0, "the linear selector needs " + std::to_string(kNumFeatures) + " weights, got " +
+                                  std::to_string(weights.size()));
+    return std::make_unique<LinearSelector>(weights);
+  }
   if (name == "o0") return std::make_unique<O0Selector>();
   if (name == "earliest") return std::make_unique<EarliestSelector>();
   if (name == "random") return std::make_unique<RandomSelector>();

@@ -87,8 +87,8 @@ const std::array<std::string, kNumFeatures>& feature_names() {
 void ResolutionCounts::record(const Conflict& c) {
   ++by_agent_[c.a1];
   ++by_agent_[c.a2];
-  ++by_cell_[c.loc1];
-  if (c.kind == ConflictKind::Edge) ++by_cell_[c.loc2];
+  by_cell_.add(static_cast<std::uint64_t>(c.loc1), 1);
+  if (c.kind == ConflictKind::Edge) by_cell_.add(static_cast<std::uint64_t>(c.loc2), 1);
 }
 
 Eigen::MatrixXd conflict_features(const FeatureInput& in) {

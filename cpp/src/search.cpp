@@ -44,15 +44,18 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       heuristic_kind_(parse_heuristic(options.heuristic)),
       deadline_(deadline),
       rng_(options.seed),
-      selector_(make_selector(options.selector)),
+      selector_(make_selector(options.selector, options.linear_weights)),
       astar_(*problem.grid),
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
       heuristic_(heuristic_kind_),
       avoid_(*problem.grid, static_cast<int>(problem.starts.size())),
+      resolved_(static_cast<int>(problem.starts.size())),
       memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
   if (!(options.time_limit_s > 0)) throw InputError("", 0, "time limit must be positive");
   if (options.pair_node_budget < 1) throw InputError("", 0, "pair node budget must be at least 1");
+  for (std::size_t a = 0; a < problem.starts.size(); ++a)
+    individual_costs_.push_back((*problem.distance_to_goal[a])[problem.starts[a]]);
 }
 
 SolveResult Search::run(bool propagate_timeout) {
@@ -198,8 +201,58 @@ class OracleTimer {
 };
 }  // namespace
 
-std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead) {
-  SelectionContext context{rng_, lookahead};
+// The features of the node being expanded, computed once when a selector first asks for them.
+class Search::NodeFeatures : public FeatureSource {
+ public:
+  NodeFeatures(Search& search, CTNode& node, const std::vector<const AgentState*>& view)
+      : search_(search), node_(node), view_(view) {}
+  const Eigen::MatrixXd& normalized() override {
+    if (!computed_) {
+      matrix_ = search_.node_features(node_, view_);
+      normalize_per_node(matrix_);
+      computed_ = true;
+    }
+    return matrix_;
+  }
+
+ private:
+  Search& search_;
+  CTNode& node_;
+  const std::vector<const AgentState*>& view_;
+  bool computed_ = false;
+  Eigen::MatrixXd matrix_;
+};
+
+Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const AgentState*>& view) {
+  // Feature 67 needs a weight for every conflicting pair; after a bypass some pairs may be new.
+  if (heuristic_kind_ != HeuristicKind::None) {
+    for (const Conflict& c : node.conflicts) {
+      const auto& pw = node.pair_weights;
+      if (std::none_of(pw.begin(), pw.end(), [&](const PairWeight& w) {
+            return w.a == std::min(c.a1, c.a2) && w.b == std::max(c.a1, c.a2);
+          })) {
+        const double before = stats_.heuristic_s;
+        evaluate_heuristic(node, view);
+        stats_.conflicts_s -= stats_.heuristic_s - before;  // runs inside selection's timer: count it once
+        break;
+      }
+    }
+  }
+  const int k = static_cast<int>(view.size());
+  std::vector<const Path*> paths;
+  for (const AgentState* s : view) paths.push_back(&s->path);
+  std::vector<std::shared_ptr<const Mdd>> mdds(k);
+  const FeatureInput input{problem_.grid, &node.conflicts, std::move(paths), &individual_costs_, node.g,
+                           [&](int a) -> const Mdd& {
+                             if (mdds[a] == nullptr) mdds[a] = mdd_of(*view[a]);
+                             return *mdds[a];
+                           },
+                           &node.pair_weights, &resolved_};
+  return conflict_features(input);
+}
+
+std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features) {
+  SelectionContext context{rng_, lookahead, features};
   if (lookahead == nullptr) {
     ScopedTimer timer(stats_.conflicts_s);
     return selector_->select(node.conflicts, context);
@@ -225,14 +278,19 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
   while (true) {
     std::unique_ptr<NodeLookahead> lookahead;
     if (selector_->needs_lookahead()) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
-    const std::size_t chosen = choose_conflict(node, lookahead.get());
+    std::unique_ptr<NodeFeatures> features;
+    if (selector_->needs_features()) features = std::make_unique<NodeFeatures>(*this, node, view);
+    const std::size_t chosen = choose_conflict(node, lookahead.get(), features.get());
     for (int side = 0; side < 2; ++side)
       children[side] = lookahead != nullptr ? lookahead->take(chosen, side) : make_child(node, view, node.conflicts[chosen], side);
     const CTNode* bypass = nullptr;
     if (options_.bypass)
       for (const auto& child : children)
         if (child != nullptr && child->g == node.g && child->num_conflicts < node.num_conflicts) bypass = child.get();
-    if (bypass == nullptr) break;
+    if (bypass == nullptr) {
+      resolved_.record(node.conflicts[chosen]);
+      break;
+    }
     // Bypass: adopt the child's equally cheap path with fewer conflicts, keep this node's constraints, and
     // choose again. The child's path is cost-minimal under a superset of this node's constraints.
     ++stats_.bypasses;

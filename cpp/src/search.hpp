@@ -9,6 +9,7 @@
 #include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/ct_node.hpp"
 #include "mlcbs/deadline.hpp"
+#include "mlcbs/features.hpp"
 #include "mlcbs/heuristic.hpp"
 #include "mlcbs/low_level.hpp"
 #include "mlcbs/mdd.hpp"
@@ -37,8 +38,10 @@ class Search {
   Status search(SolveResult& result);
   CTNode* make_root();
   class NodeLookahead;
+  class NodeFeatures;
+  Eigen::MatrixXd node_features(CTNode& node, const std::vector<const AgentState*>& view);
   void expand(CTNode& node, std::vector<const AgentState*>& view);
-  std::size_t choose_conflict(const CTNode& node, NodeLookahead* lookahead);
+  std::size_t choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features);
   void evaluate_child(CTNode& child);
   std::unique_ptr<CTNode> make_child(const CTNode& parent, const std::vector<const AgentState*>& view,
                                      const Conflict& conflict, int side);
@@ -66,6 +69,8 @@ class Search {
   MddCache* mdds_;
   PairwiseHeuristic heuristic_;
   ConflictAvoidanceTable avoid_;  // follows the paths of the node being expanded
+  ResolutionCounts resolved_;     // conflicts split on so far (features 6-11)
+  std::vector<int> individual_costs_;
   std::vector<std::unique_ptr<CTNode>> nodes_;
   std::priority_queue<CTNode*, std::vector<CTNode*>, WorseNode> open_;
   SolverStats stats_;

@@ -10,9 +10,11 @@
 Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line and problem.
 """
 
-from ._core import Grid, InputError, Instance, SolveResult, check_solution, solve, sum_of_costs
+from ._core import (FEATURE_SCHEMA_VERSION, Grid, InputError, Instance, SolveResult, check_solution, feature_names,
+                    solve, sum_of_costs)
 
-__all__ = ["Grid", "InputError", "Instance", "SolveResult", "check_solution", "solve", "sum_of_costs", "validate"]
+__all__ = ["FEATURE_SCHEMA_VERSION", "Grid", "InputError", "Instance", "SolveResult", "check_solution", "feature_names",
+           "solve", "sum_of_costs", "validate"]
 
 
 def validate(instance: Instance, paths) -> int:

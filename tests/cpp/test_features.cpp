@@ -17,7 +17,7 @@ struct Node {
   std::vector<Conflict> conflicts{{0, 1, ConflictKind::Vertex, 7, -1, 2, Cardinality::SemiCardinal},
                                   {0, 2, ConflictKind::Vertex, 9, -1, 4, Cardinality::Cardinal}};
   std::vector<PairWeight> weights{{0, 1, 2}};
-  ResolutionCounts counts{3, 15};
+  ResolutionCounts counts{3};
   std::vector<Mdd> mdds;
 
   Node() {

@@ -19,7 +19,8 @@ struct SolverOptions {
   double time_limit_s = 60.0;     // wall clock, covers everything the solver does
   std::uint64_t node_limit = 0;   // CT nodes expanded; 0 = unlimited
   std::uint64_t seed = 0;         // the only source of randomness (tie-breaking)
-  std::string selector = "o0";    // o0 | earliest | random | o1 | o2 | o1o2
+  std::string selector = "o0";    // o0 | earliest | random | o1 | o2 | o1o2 | linear
+  std::vector<double> linear_weights;  // the "linear" selector's weights, one per feature (features.hpp)
   std::string heuristic = "wdg";  // none | cg | dg | wdg
   bool bypass = true;
   int pair_node_budget = 16;      // CT expansions of each 2-agent WDG sub-search before its bound is used

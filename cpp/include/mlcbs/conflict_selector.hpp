@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "mlcbs/conflict.hpp"
 #include "mlcbs/rng.hpp"
 
@@ -27,9 +29,17 @@ class Lookahead {
   virtual ChildOutcome child(std::size_t conflict, int side, bool with_heuristic) = 0;
 };
 
+// The node's conflict features (features.hpp), normalised per node, one row per conflict; computed on demand.
+class FeatureSource {
+ public:
+  virtual ~FeatureSource() = default;
+  virtual const Eigen::MatrixXd& normalized() = 0;
+};
+
 struct SelectionContext {
   Rng& rng;                          // the search's seeded generator: the only source of randomness in tie-breaking
   Lookahead* lookahead = nullptr;    // set when the selector needs_lookahead()
+  FeatureSource* features = nullptr; // set when the selector needs_features()
 };
 
 class ConflictSelector {
@@ -41,13 +51,17 @@ class ConflictSelector {
   virtual bool needs_cardinality() const { return false; }
   // Whether select() looks at the children of the conflicts (context.lookahead must be set).
   virtual bool needs_lookahead() const { return false; }
+  // Whether select() reads the conflicts' features (context.features must be set).
+  virtual bool needs_features() const { return false; }
 };
 
 // "o0": cardinal, then semi-cardinal, then non-cardinal; ties to the smallest time step, then uniformly at
 // random (oracle O0 of the paper). "earliest": smallest time step, ties at random. "random": uniformly at random.
 // "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
-// Throws InputError for an unknown name, listing the known ones.
-std::unique_ptr<ConflictSelector> make_selector(const std::string& name);
+// "linear": the highest score features . weights (a learned ranker; `weights` must have one entry per feature),
+// ties by the O0 key, then at random.
+// Throws InputError for an unknown name, listing the known ones, or for weights of the wrong size.
+std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights = {});
 const std::vector<std::string>& selector_names();
 
 // Index of a uniformly random conflict among those with the smallest key(conflict index).

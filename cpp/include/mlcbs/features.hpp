@@ -26,6 +26,7 @@
 
 #include "mlcbs/conflict.hpp"
 #include "mlcbs/ct_node.hpp"
+#include "mlcbs/flat_map.hpp"
 #include "mlcbs/grid.hpp"
 #include "mlcbs/mdd.hpp"
 
@@ -39,14 +40,15 @@ const std::array<std::string, kNumFeatures>& feature_names();
 // Search-wide counts of the conflicts chosen for expansion so far, per agent and per cell (features 6-11).
 class ResolutionCounts {
  public:
-  ResolutionCounts(int num_agents, int num_cells) : by_agent_(num_agents, 0), by_cell_(num_cells, 0) {}
-  // Called each time the search chooses `c` to split on; an edge conflict counts at both its cells.
+  explicit ResolutionCounts(int num_agents) : by_agent_(num_agents, 0) {}
+  // Called each time the search splits a node on `c`; an edge conflict counts at both its cells.
   void record(const Conflict& c);
   int agent(int a) const { return by_agent_[a]; }
-  int cell(int v) const { return by_cell_[v]; }
+  int cell(int v) const { return by_cell_.get(static_cast<std::uint64_t>(v)); }
 
  private:
-  std::vector<int> by_agent_, by_cell_;
+  std::vector<int> by_agent_;
+  FlatMap by_cell_;  // sparse: most cells never see a conflict
 };
 
 // Everything the features of one CT node's conflicts are computed from.

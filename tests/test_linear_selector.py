@@ -1,0 +1,51 @@
+"""The learned-ranker path: features computed in the search feed a linear selector."""
+
+from __future__ import annotations
+
+import pytest
+
+import mlcbs
+from conftest import solve_checked
+
+
+def weights(**by_name) -> list[float]:
+    names = mlcbs.feature_names()
+    w = [0.0] * len(names)
+    for name, value in by_name.items():
+        w[names.index(name)] = value
+    return w
+
+
+def test_feature_names_follow_the_paper_indices():
+    names = mlcbs.feature_names()
+    assert len(names) == 67 == len(set(names)) and mlcbs.FEATURE_SCHEMA_VERSION >= 1
+    assert names[0] == "is_edge" and names[2] == "is_cardinal" and names[66] == "dependency_weight"
+
+
+@pytest.mark.parametrize("scen,k", [(1, 40), (2, 35)])
+def test_cardinality_weights_reproduce_o0_exactly(scen, k, maps):
+    # Cardinal scores 1, semi-cardinal 0.5, non-cardinal 0: the linear order is O0's class order, and the
+    # remaining ties go by O0's key and the same generator, so the whole search must be identical.
+    inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / f"random-32-32-20-random-{scen}.scen"), k)
+    o0 = solve_checked(inst, time_limit=20)
+    lin = solve_checked(inst, time_limit=20, selector="linear",
+                        linear_weights=weights(is_cardinal=1.0, is_semi_cardinal=0.5))
+    assert o0.solved and lin.solved and lin.solver == "CBSH2-WDG+linear"
+    assert (lin.cost, lin.paths) == (o0.cost, o0.paths)
+    for key in ("hl_expanded", "hl_generated", "ll_calls", "bypasses"):
+        assert lin.stats[key] == o0.stats[key], key
+
+
+def test_a_different_ranking_changes_the_search_but_not_the_optimum(maps):
+    inst = mlcbs.Instance.load(str(maps / "room-32-32-4.map"), str(maps / "room-32-32-4-random-1.scen"), 20)
+    o0 = solve_checked(inst, time_limit=20)
+    late = solve_checked(inst, time_limit=20, selector="linear", linear_weights=weights(t=1.0))  # latest first
+    assert late.solved and late.cost == o0.cost
+    assert late.stats["hl_expanded"] != o0.stats["hl_expanded"]
+
+
+@pytest.mark.parametrize("bad", [[], [1.0] * 66, [1.0] * 68])
+def test_weights_of_the_wrong_size_are_refused(bad, maps):
+    inst = mlcbs.Instance.load(str(maps / "empty-16-16.map"), str(maps / "empty-16-16-random-1.scen"), 4)
+    with pytest.raises(ValueError, match="67 weights"):
+        mlcbs.solve(inst, selector="linear", linear_weights=bad)
