@@ -3,6 +3,7 @@
 
 #include "bindings.hpp"
 #include "mlcbs/cbs.hpp"
+#include "mlcbs/dataset.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/features.hpp"
 #include "mlcbs/solution.hpp"
@@ -83,7 +84,7 @@ void bind_solver(py::module_& m) {
   m.def("solve",
         [](const Instance& instance, double time_limit, std::uint64_t node_limit, std::uint64_t seed,
            const std::string& selector, const std::string& heuristic, bool bypass, int pair_node_budget,
-           double memory_limit_mb, const std::vector<double>& linear_weights) {
+           double memory_limit_mb, const std::vector<double>& linear_weights, DatasetWriter* recorder) {
           SolverOptions options;
           options.time_limit_s = time_limit;
           options.node_limit = node_limit;
@@ -97,19 +98,34 @@ void bind_solver(py::module_& m) {
           PyResult r{SolveResult{}, instance.grid_ptr(), solver_name(options)};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL
-            r.result = solve(instance, options);
+            r.result = solve(instance, options, recorder);
           }
           return r;
         },
         py::arg("instance"), py::kw_only(), py::arg("time_limit") = 60.0, py::arg("node_limit") = 0,
         py::arg("seed") = 0, py::arg("selector") = "o0", py::arg("heuristic") = "wdg", py::arg("bypass") = true,
         py::arg("pair_node_budget") = 16, py::arg("memory_limit_mb") = 0.0,
-        py::arg("linear_weights") = std::vector<double>{},
+        py::arg("linear_weights") = std::vector<double>{}, py::arg("recorder") = nullptr,
         "Solve optimally (sum of costs) within the limits; node_limit 0 means none, memory_limit_mb 0 means\n"
         "80% of physical memory. Defaults are CBSH2-WDG with O0 selection and bypass; plain CBS is\n"
         "heuristic='none', selector='earliest', bypass=False. selector='linear' ranks conflicts by\n"
         "features . linear_weights (one weight per name in feature_names(), features normalised per node).\n"
-        "Raises InputError for unknown names or weights of the wrong size.");
+        "With a recorder (DatasetWriter), every\n"
+        "conflict selection is written as training data. Raises InputError for unknown names or weights of\n"
+        "the wrong size.");
+
+  py::class_<DatasetWriter>(m, "DatasetWriter",
+                            "Writes SVMrank training data (labels from the O1 ranking) and a CSV sidecar of the\n"
+                            "nodes a solve(..., recorder=...) observes. Never overwrites a file.")
+      .def(py::init<const std::string&, const std::string&, std::string, int, double>(), py::arg("svmrank_path"),
+           py::arg("sidecar_path"), py::arg("instance_name"), py::arg("first_qid") = 1,
+           py::arg("label_fraction") = 0.2)
+      .def_property_readonly("next_qid", &DatasetWriter::next_qid)
+      .def_property_readonly("nodes_written", &DatasetWriter::nodes_written)
+      .def_property_readonly("nodes_skipped", &DatasetWriter::nodes_skipped)
+      .def("close", &DatasetWriter::close)
+      .def("__enter__", [](DatasetWriter& w) -> DatasetWriter& { return w; }, py::return_value_policy::reference)
+      .def("__exit__", [](DatasetWriter& w, py::args) { w.close(); });
 
   m.def("feature_names", [] { return std::vector<std::string>(feature_names().begin(), feature_names().end()); },
         "The conflict features' names; index i is feature i + 1 of the paper.");

@@ -60,7 +60,7 @@ std::vector<std::pair<std::string, double>> SolverStats::named() const {
           {"time_other_s", other}};
 }
 
-SolveResult solve(const Instance& instance, const SolverOptions& options) {
+SolveResult solve(const Instance& instance, const SolverOptions& options, NodeObserver* observer) {
   const Deadline deadline(options.time_limit_s);
   const int k = instance.num_agents();
   std::vector<std::vector<int>> distances;
@@ -70,7 +70,7 @@ SolveResult solve(const Instance& instance, const SolverOptions& options) {
     distances.push_back(instance.grid().distances_from(instance.goal(a)));
   }
   for (const auto& d : distances) problem.distance_to_goal.push_back(&d);
-  SolveResult result = Search(problem, options, deadline, nullptr).run();
+  SolveResult result = Search(problem, options, deadline, nullptr, observer).run();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   result.stats.peak_rss_mb = usage.ru_maxrss / 1024.0;  // Linux reports kilobytes

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "mlcbs/error.hpp"
+#include "mlcbs/oracle.hpp"
 
 namespace mlcbs {
 
@@ -38,7 +39,8 @@ bool Search::WorseNode::operator()(const CTNode* a, const CTNode* b) const {
   return a->id < b->id;
 }
 
-Search::Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds)
+Search::Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
+               NodeObserver* observer)
     : problem_(problem),
       options_(options),
       heuristic_kind_(parse_heuristic(options.heuristic)),
@@ -50,6 +52,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
       heuristic_(heuristic_kind_),
       avoid_(*problem.grid, static_cast<int>(problem.starts.size())),
+      observer_(observer),
       resolved_(static_cast<int>(problem.starts.size())),
       memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
   if (!(options.time_limit_s > 0)) throw InputError("", 0, "time limit must be positive");
@@ -85,7 +88,8 @@ Status Search::search(SolveResult& result) {
   stats_.root_cost = root->g;
   result.lower_bound = std::max(result.lower_bound, root->g);
   open_.push(root);
-  const bool classify_all = heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality();
+  const bool classify_all =
+      heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer_ != nullptr;
   while (!open_.empty()) {
     CTNode* node = open_.top();
     open_.pop();
@@ -206,13 +210,18 @@ class Search::NodeFeatures : public FeatureSource {
  public:
   NodeFeatures(Search& search, CTNode& node, const std::vector<const AgentState*>& view)
       : search_(search), node_(node), view_(view) {}
-  const Eigen::MatrixXd& normalized() override {
+  const Eigen::MatrixXd& raw() {
     if (!computed_) {
-      matrix_ = search_.node_features(node_, view_);
-      normalize_per_node(matrix_);
+      raw_ = search_.node_features(node_, view_);
+      normalized_ = raw_;
+      normalize_per_node(normalized_);
       computed_ = true;
     }
-    return matrix_;
+    return raw_;
+  }
+  const Eigen::MatrixXd& normalized() override {
+    raw();
+    return normalized_;
   }
 
  private:
@@ -220,7 +229,7 @@ class Search::NodeFeatures : public FeatureSource {
   CTNode& node_;
   const std::vector<const AgentState*>& view_;
   bool computed_ = false;
-  Eigen::MatrixXd matrix_;
+  Eigen::MatrixXd raw_, normalized_;
 };
 
 Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const AgentState*>& view) {
@@ -251,6 +260,15 @@ Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const Agen
   return conflict_features(input);
 }
 
+void Search::report_selection(const CTNode& node, NodeLookahead& lookahead, NodeFeatures& features,
+                              std::size_t chosen) {
+  OracleTimer timer(stats_);
+  const std::vector<double> scores = o1_scores(node.conflicts.size(), lookahead);
+  const NodeObservation observation{node.id,           node.depth,          node.g, node.h, &node.conflicts,
+                                    &features.raw(),   &features.normalized(), &scores, chosen};
+  observer_->observe(observation);
+}
+
 std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features) {
   SelectionContext context{rng_, lookahead, features};
   if (lookahead == nullptr) {
@@ -277,10 +295,12 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
   std::unique_ptr<CTNode> children[2];
   while (true) {
     std::unique_ptr<NodeLookahead> lookahead;
-    if (selector_->needs_lookahead()) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
+    if (selector_->needs_lookahead() || observer_ != nullptr) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
     std::unique_ptr<NodeFeatures> features;
-    if (selector_->needs_features()) features = std::make_unique<NodeFeatures>(*this, node, view);
-    const std::size_t chosen = choose_conflict(node, lookahead.get(), features.get());
+    if (selector_->needs_features() || observer_ != nullptr) features = std::make_unique<NodeFeatures>(*this, node, view);
+    const std::size_t chosen =
+        choose_conflict(node, selector_->needs_lookahead() ? lookahead.get() : nullptr, features.get());
+    if (observer_ != nullptr) report_selection(node, *lookahead, *features, chosen);
     for (int side = 0; side < 2; ++side)
       children[side] = lookahead != nullptr ? lookahead->take(chosen, side) : make_child(node, view, node.conflicts[chosen], side);
     const CTNode* bypass = nullptr;
@@ -313,7 +333,8 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
       return;
     }
     for (const AgentState& s : node.changed) avoid_.set_path(s.agent, &s.path);
-    if (heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality()) classify(node, view);
+    if (heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer_ != nullptr)
+      classify(node, view);
   }
   for (auto& child : children) {
     if (child == nullptr) continue;

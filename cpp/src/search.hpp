@@ -13,6 +13,7 @@
 #include "mlcbs/heuristic.hpp"
 #include "mlcbs/low_level.hpp"
 #include "mlcbs/mdd.hpp"
+#include "mlcbs/node_observer.hpp"
 #include "mlcbs/rng.hpp"
 
 namespace mlcbs {
@@ -30,7 +31,9 @@ struct SearchProblem {
 class Search {
  public:
   // `mdds` may be shared with an enclosing search (same grid and agent ids); null: a private cache.
-  Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds);
+  // `observer` (optional) is told of every conflict selection.
+  Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
+         NodeObserver* observer = nullptr);
   // Runs to a status. With propagate_timeout, TimeLimitReached escapes (sub-searches), else it is a status.
   SolveResult run(bool propagate_timeout = false);
 
@@ -42,6 +45,7 @@ class Search {
   Eigen::MatrixXd node_features(CTNode& node, const std::vector<const AgentState*>& view);
   void expand(CTNode& node, std::vector<const AgentState*>& view);
   std::size_t choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features);
+  void report_selection(const CTNode& node, NodeLookahead& lookahead, NodeFeatures& features, std::size_t chosen);
   void evaluate_child(CTNode& child);
   std::unique_ptr<CTNode> make_child(const CTNode& parent, const std::vector<const AgentState*>& view,
                                      const Conflict& conflict, int side);
@@ -69,6 +73,7 @@ class Search {
   MddCache* mdds_;
   PairwiseHeuristic heuristic_;
   ConflictAvoidanceTable avoid_;  // follows the paths of the node being expanded
+  NodeObserver* observer_;
   ResolutionCounts resolved_;     // conflicts split on so far (features 6-11)
   std::vector<int> individual_costs_;
   std::vector<std::unique_ptr<CTNode>> nodes_;

@@ -10,10 +10,10 @@
 Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line and problem.
 """
 
-from ._core import (FEATURE_SCHEMA_VERSION, Grid, InputError, Instance, SolveResult, check_solution, feature_names,
+from ._core import (FEATURE_SCHEMA_VERSION, DatasetWriter, Grid, InputError, Instance, SolveResult, check_solution, feature_names,
                     solve, sum_of_costs)
 
-__all__ = ["FEATURE_SCHEMA_VERSION", "Grid", "InputError", "Instance", "SolveResult", "check_solution", "feature_names",
+__all__ = ["FEATURE_SCHEMA_VERSION", "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "check_solution", "feature_names",
            "solve", "sum_of_costs", "validate"]
 
 

@@ -58,6 +58,9 @@ struct SolveResult {
 
 // Solves optimally (sum of costs) within the limits. Deterministic for given inputs and options; the time
 // limit alone can change where an unsolved run stops. Throws InputError for bad options.
-SolveResult solve(const Instance& instance, const SolverOptions& options);
+// With an observer, every conflict selection is reported to it (node_observer.hpp); the extra lookahead this
+// takes is oracle time, and the memoised pair weights it leaves may steer the search slightly differently.
+class NodeObserver;
+SolveResult solve(const Instance& instance, const SolverOptions& options, NodeObserver* observer = nullptr);
 
 }  // namespace mlcbs

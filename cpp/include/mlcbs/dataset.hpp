@@ -1,0 +1,38 @@
+#pragma once
+// Training data for a conflict ranker: one SVMrank query per informative CT node (features normalised per node,
+// labels from the O1 ranking), plus a CSV sidecar with each conflict's identity and raw oracle score.
+//   SVMrank line:  label qid:Q 1:v1 2:v2 ... 67:v67
+//   sidecar row:   qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen
+// Nodes with fewer than two conflicts or with all scores equal are skipped (they carry no ranking).
+#include <cstdio>
+#include <string>
+
+#include "mlcbs/node_observer.hpp"
+
+namespace mlcbs {
+
+class DatasetWriter : public NodeObserver {
+ public:
+  // Creates both files; an existing file is never overwritten (InputError). Queries are numbered from first_qid.
+  DatasetWriter(const std::string& svmrank_path, const std::string& sidecar_path, std::string instance_name,
+                int first_qid, double label_fraction);
+  ~DatasetWriter() override;
+  DatasetWriter(const DatasetWriter&) = delete;
+  DatasetWriter& operator=(const DatasetWriter&) = delete;
+
+  void observe(const NodeObservation& observation) override;
+  // Flushes and closes both files (also done by the destructor); observing afterwards is an error.
+  void close();
+  int next_qid() const { return next_qid_; }
+  int nodes_written() const { return written_; }
+  int nodes_skipped() const { return skipped_; }
+
+ private:
+  std::FILE* svmrank_ = nullptr;
+  std::FILE* sidecar_ = nullptr;
+  std::string instance_;
+  int next_qid_, written_ = 0, skipped_ = 0;
+  double label_fraction_;
+};
+
+}  // namespace mlcbs
