@@ -17,7 +17,7 @@ import pandas as pd
 
 from ..configs import CONFIGS
 from .report import commonly_solved_table, cost_disagreements, node_ratio
-from .runner import Job, default_workers, run_jobs
+from .runner import Job, default_workers, run_with_progress
 
 
 # (map, scenarios, agent counts)
@@ -50,9 +50,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=default_workers())
     p.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=list(CONFIGS))
     a = p.parse_args(argv)
-    for n, row in enumerate(run_jobs(jobs(a.maps, a.time_limit, a.configs), a.csv, a.workers), 1):
-        print(f"[{n}] {row['solver']:<10} {row['scen']:<36} k={row['k']:<3} {row['status']:<8} "
-              f"{row['runtime_s']:.2f}s nodes={row['hl_expanded']}", flush=True)
+    run_with_progress(jobs(a.maps, a.time_limit, a.configs), a.csv, a.workers)
     df = pd.read_csv(a.csv)
     print(f"\nresults: {a.csv} ({a.time_limit:g} s limit; times and nodes on instances solved by all)")
     print(commonly_solved_table(df, a.configs))

@@ -21,7 +21,7 @@ from pathlib import Path
 import pandas as pd
 
 from .report import cost_disagreements
-from .runner import Job, default_workers, run_jobs
+from .runner import Job, default_workers, run_with_progress
 
 SELECTORS = ["o0", "o1", "o2", "o1o2"]
 # set name -> (k, [(map file, scenario file)])
@@ -78,9 +78,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--time-limit", type=float, default=60.0)
     p.add_argument("--workers", type=int, default=default_workers())
     a = p.parse_args(argv)
-    for n, row in enumerate(run_jobs(jobs(a.maps, a.sets, a.time_limit), a.csv, a.workers), 1):
-        print(f"[{n}] {row['solver']:<16} {row['scen']:<36} k={row['k']:<3} {row['status']:<8} "
-              f"{row['runtime_s']:.2f}s nodes={row['hl_expanded']}", flush=True)
+    run_with_progress(jobs(a.maps, a.sets, a.time_limit), a.csv, a.workers)
     df = pd.read_csv(a.csv)
     print(f"\nresults: {a.csv} ({a.time_limit:g} s limit; means over the instances solved by all)")
     print(oracle_table(df, [config_name(s) for s in SELECTORS]))

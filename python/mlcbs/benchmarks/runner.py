@@ -84,5 +84,12 @@ def run_jobs(jobs: Iterable[Job], csv_path: Path, workers: int = 1) -> Iterator[
             raise
 
 
+def run_with_progress(jobs: Iterable[Job], csv_path: Path, workers: int = 1) -> None:
+    """run_jobs, printing one line per finished run."""
+    for n, row in enumerate(run_jobs(jobs, csv_path, workers), 1):
+        print(f"[{n}] {row['solver']:<16} {row['scen']:<36} k={row['k']:<3} {row['status']:<8} "
+              f"{row['runtime_s']:.2f}s nodes={row['hl_expanded']}", flush=True)
+
+
 def default_workers() -> int:
     return max(1, (os.cpu_count() or 1))
