@@ -1,0 +1,77 @@
+"""The RankSVM ranker: metrics by hand, training that recovers a planted rule, model files, end to end."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import mlcbs
+from conftest import REPO, solve_checked
+from mlcbs.collect import CollectJob, collect, merge
+from mlcbs.ranker import RankData, load_model, load_svmrank, main, metrics, save_model, train
+
+NF = len(mlcbs.feature_names())
+
+
+def test_metrics_by_hand():
+    x = np.zeros((5, NF))
+    x[:, 0] = [3, 1, 2, 0, 5]
+    data = RankData(x, np.array([1, 0, 0, 0, 1]), np.array([1, 1, 1, 2, 2]))
+    w = np.zeros(NF)
+    w[0] = 1.0
+    m = metrics(data, w)
+    # query 1: the labelled conflict scores 3 > 1, 2: no swaps, top pick right; query 2: 5 > 0, right.
+    assert m == {"queries": 2, "swapped_pairs": 0.0, "top_pick_accuracy": 1.0}
+    m = metrics(data, -w)
+    assert m["swapped_pairs"] == 1.0 and m["top_pick_accuracy"] == 0.0
+
+
+def test_training_recovers_a_planted_rule():
+    rng = np.random.default_rng(0)
+    x = rng.random((600, NF))
+    qid = np.repeat(np.arange(1, 61), 10)
+    y = np.zeros(600, dtype=int)
+    for q in range(60):  # the best of each node is the conflict with the largest feature 3
+        rows = slice(10 * q, 10 * q + 10)
+        y[10 * q + np.argmax(x[rows, 2])] = 1
+    weights, settings = train(RankData(x, y, qid), c=100.0)
+    assert np.argmax(weights) == 2 and settings["queries"] == 60
+    assert metrics(RankData(x, y, qid), weights)["top_pick_accuracy"] > 0.8
+
+
+def test_model_files_are_checked(tmp_path):
+    path = tmp_path / "m.json"
+    save_model(path, np.arange(NF, dtype=float), {"C": 1}, {})
+    assert load_model(path) == [float(i) for i in range(NF)]
+    with pytest.raises(ValueError, match="refusing to overwrite"):
+        save_model(path, np.zeros(NF), {}, {})
+    model = json.loads(path.read_text())
+    for change, message in [(dict(schema_version=99), "feature schema"), (dict(weights=[1.0]), "1 weights"),
+                            (dict(feature_names=["x"] * NF), "features differ")]:
+        bad = tmp_path / f"bad{len(message)}.json"
+        bad.write_text(json.dumps({**model, **change}))
+        with pytest.raises(ValueError, match=message) as e:
+            load_model(bad)
+        assert str(bad) in str(e.value)
+    garbage = tmp_path / "garbage.json"
+    garbage.write_text("{")
+    with pytest.raises(ValueError, match="not a model file"):
+        load_model(garbage)
+    with pytest.raises(ValueError, match="not SVMrank data"):
+        load_svmrank(garbage)
+
+
+def test_collect_train_and_solve_with_the_model(tmp_path, capsys):
+    m = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+    list(collect([CollectJob(m, 18, s) for s in (1, 5)], tmp_path / "d", workers=2, time_limit=20))
+    merge([tmp_path / "d"], tmp_path / "train")
+    assert main([str(tmp_path / "train.svmrank"), "--out", str(tmp_path / "model.json"), "--test",
+                 str(tmp_path / "train.svmrank")]) == 0
+    assert "top-pick accuracy" in capsys.readouterr().out
+    weights = load_model(tmp_path / "model.json")
+    inst = mlcbs.Instance.random(mlcbs.Grid.load(m), 18, 29)
+    base = solve_checked(inst, time_limit=20)
+    learned = solve_checked(inst, time_limit=20, selector="linear", linear_weights=weights)
+    assert learned.solved and learned.cost == base.cost
