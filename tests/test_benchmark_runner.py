@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
+import mlcbs
+from conftest import REPO
+from mlcbs.benchmarks import learned
 from mlcbs.benchmarks.report import commonly_solved_table, cost_disagreements, node_ratio
 from mlcbs.benchmarks.runner import Job, run_jobs
 from mlcbs.configs import CONFIGS
+from mlcbs.ranker import save_model
 
 
 def jobs(maps, scens, configs):
@@ -47,3 +52,16 @@ def test_a_csv_with_other_columns_is_refused_and_kept(tmp_path, maps):
     else:
         raise AssertionError("a CSV with foreign columns was appended to")
     assert out.read_text() == before
+
+
+def test_learned_benchmark_on_random_instances(tmp_path, capsys):
+    weights = np.zeros(len(mlcbs.feature_names()))
+    weights[mlcbs.feature_names().index("is_cardinal")] = 1.0
+    save_model(tmp_path / "cardinal.json", weights, {}, {})
+    args = [str(tmp_path / "cardinal.json"), str(REPO / "maps" / "paper" / "random-20-20-25-v1.map"), "--k", "10",
+            "--seeds", "1-3", "--time-limit", "10", "--csv", str(tmp_path / "runs.csv"), "--workers", "1"]
+    assert learned.main(args) == 0
+    out = capsys.readouterr().out
+    assert "(3 instances, 3 solved by all)" in out and "PAR10 ML:cardinal" in out
+    df = pd.read_csv(tmp_path / "runs.csv")
+    assert set(df["scen"]) == {"random:1", "random:2", "random:3"} and len(df) == 6

@@ -17,6 +17,8 @@ RUN_COLUMNS = ["map", "scen", "k", "solver", "seed", "status", "cost", "lower_bo
 
 @dataclass(frozen=True)
 class Job:
+    """One solve. The instance is the first k rows of `scen_path`, or, when `scen_path` is "random:S", k
+    start/goal pairs drawn with seed S in the map's largest component (the paper's protocol)."""
     map_path: str
     scen_path: str
     k: int
@@ -24,16 +26,24 @@ class Job:
     options: dict = field(default_factory=dict, hash=False, compare=False)
 
     def key(self) -> tuple:
-        return (Path(self.map_path).name, Path(self.scen_path).name, str(self.k), self.config)
+        return (Path(self.map_path).name, self.scen_name(), str(self.k), self.config)
+
+    def scen_name(self) -> str:
+        return self.scen_path if self.scen_path.startswith("random:") else Path(self.scen_path).name
+
+    def instance(self) -> mlcbs.Instance:
+        if self.scen_path.startswith("random:"):
+            return mlcbs.Instance.random(mlcbs.Grid.load(self.map_path), self.k, int(self.scen_path[len("random:"):]))
+        return mlcbs.Instance.load(self.map_path, self.scen_path, self.k)
 
 
 def run_job(job: Job) -> dict:
     """Solves one job; the solution is checked by the independent validator before it is reported."""
-    instance = mlcbs.Instance.load(job.map_path, job.scen_path, job.k)
+    instance = job.instance()
     result = mlcbs.solve(instance, **job.options)
     if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
         raise AssertionError(f"{job.scen_path} k={job.k} {job.config}: validated cost differs from the reported one")
-    row = {"map": Path(job.map_path).name, "scen": Path(job.scen_path).name, "k": job.k, "solver": job.config,
+    row = {"map": Path(job.map_path).name, "scen": job.scen_name(), "k": job.k, "solver": job.config,
            "seed": job.options.get("seed", 0), "status": result.status,
            "cost": "" if result.cost is None else result.cost, "lower_bound": result.lower_bound}
     row.update(result.stats)

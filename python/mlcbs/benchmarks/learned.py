@@ -1,0 +1,57 @@
+"""A learned ranker against CBSH2-WDG (O0) on random instances of one map, in one command:
+
+    python -m mlcbs.benchmarks.learned MODEL.json MAP --k 18 --seeds 101-150 [--time-limit 60]
+                                       [--csv results/learned.csv] [--workers 2]
+
+Instances are k start/goal pairs drawn with each seed in the map's largest component. Prints the solved
+counts, runtime and CT nodes on the instances both solve, and PAR10 (an unsolved run counts 10 x the limit).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from ..collect import parse_seeds
+from ..ranker import load_model
+from .report import commonly_solved_table, cost_disagreements, node_ratio
+from .runner import Job, default_workers, run_with_progress
+
+
+def par10(df: pd.DataFrame, config: str, time_limit: float) -> float:
+    runs = df[df["solver"] == config]
+    return float(runs["runtime_s"].where(runs["status"] == "optimal", 10 * time_limit).mean())
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("model", type=Path)
+    p.add_argument("map", type=Path)
+    p.add_argument("--k", type=int, required=True)
+    p.add_argument("--seeds", type=parse_seeds, default=parse_seeds("101-150"))
+    p.add_argument("--time-limit", type=float, default=60.0)
+    p.add_argument("--csv", type=Path, default=Path("results/learned.csv"))
+    p.add_argument("--workers", type=int, default=default_workers())
+    a = p.parse_args(argv)
+    learned = f"ML:{a.model.stem}"
+    configs = {"CBSH2-WDG": {}, learned: {"selector": "linear", "linear_weights": load_model(a.model)}}
+    jobs = [Job(str(a.map), f"random:{s}", a.k, name, {**options, "seed": s, "time_limit": a.time_limit})
+            for name, options in configs.items() for s in a.seeds]
+    run_with_progress(jobs, a.csv, a.workers)
+    df = pd.read_csv(a.csv)
+    df = df[(df["map"] == a.map.name) & (df["k"] == a.k)]
+    print(f"\nresults: {a.csv} ({a.time_limit:g} s limit)")
+    print(commonly_solved_table(df, list(configs)))
+    for name in configs:
+        print(f"PAR10 {name}: {par10(df, name, a.time_limit):.3f} s")
+    ratio, n = node_ratio(df, "CBSH2-WDG", learned)
+    print(f"CT nodes, CBSH2-WDG / {learned}, over the {n} instances both solve: {ratio:.2f}x")
+    print(f"instances where solved costs disagree: {len(cost_disagreements(df))}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
