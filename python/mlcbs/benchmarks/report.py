@@ -15,14 +15,15 @@ def commonly_solved_table(df: pd.DataFrame, configs: list[str]) -> str:
         present = [c for c in configs if c in runs.columns]
         common = runs.index[runs[present].fillna(False).all(axis=1)] if present else []
         lines.append(f"\n{map_name}  k={k}  ({len(runs)} instances, {len(common)} solved by all)")
-        lines.append(f"  {'solver':<12} {'solved':>7} {'med_s':>8} {'mean_s':>8} {'med_nodes':>10} {'mean_nodes':>11}")
+        width = max([12, *(len(c) for c in present)])
+        lines.append(f"  {'solver':<{width}} {'solved':>7} {'med_s':>8} {'mean_s':>8} {'med_nodes':>10} {'mean_nodes':>11}")
         for c in present:
             mine = group[group["solver"] == c]
             solved = mine[mine["solved"]]
             both = mine[mine["scen"].isin(common)]
             cell = lambda s, f: f"{f(s):.3f}" if len(s) else "-"
             nodes = lambda s, f: f"{f(s):.0f}" if len(s) else "-"
-            lines.append(f"  {c:<12} {len(solved):>3}/{len(mine):<3} {cell(both['runtime_s'], pd.Series.median):>8} "
+            lines.append(f"  {c:<{width}} {len(solved):>3}/{len(mine):<3} {cell(both['runtime_s'], pd.Series.median):>8} "
                          f"{cell(both['runtime_s'], pd.Series.mean):>8} {nodes(both['hl_expanded'], pd.Series.median):>10} "
                          f"{nodes(both['hl_expanded'], pd.Series.mean):>11}")
     return "\n".join(lines)
