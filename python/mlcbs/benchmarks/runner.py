@@ -26,7 +26,7 @@ class Job:
     options: dict = field(default_factory=dict, hash=False, compare=False)
 
     def key(self) -> tuple:
-        return (Path(self.map_path).name, self.scen_name(), str(self.k), self.config)
+        return (Path(self.map_path).name, self.scen_name(), str(self.k), self.config, str(self.options.get("seed", 0)))
 
     def scen_name(self) -> str:
         return self.scen_path if self.scen_path.startswith("random:") else Path(self.scen_path).name
@@ -57,36 +57,46 @@ def _header(csv_path: Path) -> list[str] | None:
         return next(csv.reader(f), None)
 
 
-def _done_keys(csv_path: Path) -> set:
-    if _header(csv_path) is None:
+def done_keys(csv_path: Path) -> set:
+    """The Job.key()s of the runs already in `csv_path`."""
+    header = _header(csv_path)
+    if header is None:
         return set()
+    missing = {"map", "scen", "k", "solver", "seed"} - set(header)
+    if missing:
+        raise ValueError(f"{csv_path}: its columns are not those this version writes (missing {sorted(missing)}); "
+                         "use a new file")
     with open(csv_path, newline="") as f:
-        return {(r["map"], r["scen"], r["k"], r["solver"]) for r in csv.DictReader(f)}
+        return {(r["map"], r["scen"], r["k"], r["solver"], r["seed"]) for r in csv.DictReader(f)}
+
+
+def append_row(csv_path: Path, row: dict) -> None:
+    """Appends one run's row (a new file gets the header first) and syncs it to disk. A file with other
+    columns (an older version's) is refused, never mixed."""
+    header = _header(csv_path)
+    if header is not None and header != list(row):
+        raise ValueError(f"{csv_path}: its columns are not those this version writes "
+                         f"(differing: {sorted(set(header) ^ set(row))}); use a new file")
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
+    with open(csv_path, "a", newline="") as out:
+        writer = csv.DictWriter(out, fieldnames=list(row))
+        if header is None:
+            writer.writeheader()
+        writer.writerow(row)
+        out.flush()
+        os.fsync(out.fileno())
 
 
 def run_jobs(jobs: Iterable[Job], csv_path: Path, workers: int = 1) -> Iterator[dict]:
     """Runs the jobs not yet in `csv_path`, appending each row as it finishes; yields the new rows."""
-    csv_path.parent.mkdir(parents=True, exist_ok=True)
-    done = _done_keys(csv_path)
+    done = done_keys(csv_path)
     todo = [j for j in jobs if j.key() not in done]
-    new_file = not csv_path.exists() or csv_path.stat().st_size == 0
-    with open(csv_path, "a", newline="") as out, ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
-        writer = None
-        futures = {pool.submit(run_job, j): j for j in todo}
+    with ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
+        futures = [pool.submit(run_job, j) for j in todo]
         try:
             for future in as_completed(futures):
                 row = future.result()
-                if writer is None:
-                    header = _header(csv_path)
-                    if header is not None and header != list(row):
-                        raise ValueError(f"{csv_path}: its columns are not those this version writes "
-                                         f"(differing: {sorted(set(header) ^ set(row))}); use a new file")
-                    writer = csv.DictWriter(out, fieldnames=list(row))
-                    if new_file:
-                        writer.writeheader()
-                writer.writerow(row)
-                out.flush()
-                os.fsync(out.fileno())
+                append_row(csv_path, row)
                 yield row
         except BaseException:
             for f in futures:  # do not wait for runs that have not started

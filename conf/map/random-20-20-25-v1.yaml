@@ -1,0 +1,2 @@
+path: maps/paper/random-20-20-25-v1.map
+scen_pattern: maps/paper/random-20-20-25-v1-test{scen}.scen

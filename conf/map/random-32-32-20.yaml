@@ -1,0 +1,2 @@
+path: maps/movingai/random-32-32-20.map
+scen_pattern: maps/movingai/random-32-32-20-random-{scen}.scen

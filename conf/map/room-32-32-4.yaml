@@ -1,0 +1,2 @@
+path: maps/movingai/room-32-32-4.map
+scen_pattern: maps/movingai/room-32-32-4-random-{scen}.scen

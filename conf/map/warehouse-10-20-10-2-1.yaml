@@ -1,0 +1,2 @@
+path: maps/movingai/warehouse-10-20-10-2-1.map
+scen_pattern: maps/movingai/warehouse-10-20-10-2-1-random-{scen}.scen

@@ -1,0 +1,5 @@
+name: CBS
+heuristic: none
+selector: earliest
+bypass: false
+model: null

@@ -1,0 +1,5 @@
+name: ICBS
+heuristic: none
+selector: o0
+bypass: true
+model: null
