@@ -49,3 +49,14 @@ def test_weights_of_the_wrong_size_are_refused(bad, maps):
     inst = mlcbs.Instance.load(str(maps / "empty-16-16.map"), str(maps / "empty-16-16-random-1.scen"), 4)
     with pytest.raises(ValueError, match="67 weights"):
         mlcbs.solve(inst, selector="linear", linear_weights=bad)
+
+
+def test_o0_at_nodes_with_cardinal_conflicts_is_an_explicit_option(maps):
+    # The authors' solver used O0 whenever a node had two or more cardinal conflicts; here it is opt-in.
+    inst = mlcbs.Instance.load(str(maps / "room-32-32-4.map"), str(maps / "room-32-32-4-random-1.scen"), 20)
+    latest = weights(t=1.0)
+    plain = solve_checked(inst, time_limit=20, selector="linear", linear_weights=latest)
+    mixed = solve_checked(inst, time_limit=20, selector="linear", linear_weights=latest, o0_when_cardinals=True)
+    assert plain.solved and mixed.solved and mixed.cost == plain.cost
+    assert mixed.solver == "CBSH2-WDG+linear+o0cardinals" and plain.solver == "CBSH2-WDG+linear"
+    assert mixed.stats["hl_expanded"] != plain.stats["hl_expanded"]

@@ -84,7 +84,8 @@ void bind_solver(py::module_& m) {
   m.def("solve",
         [](const Instance& instance, double time_limit, std::uint64_t node_limit, std::uint64_t seed,
            const std::string& selector, const std::string& heuristic, bool bypass, int pair_node_budget,
-           double memory_limit_mb, const std::vector<double>& linear_weights, DatasetWriter* recorder) {
+           double memory_limit_mb, const std::vector<double>& linear_weights, bool o0_when_cardinals,
+           DatasetWriter* recorder) {
           SolverOptions options;
           options.time_limit_s = time_limit;
           options.node_limit = node_limit;
@@ -95,6 +96,7 @@ void bind_solver(py::module_& m) {
           options.pair_node_budget = pair_node_budget;
           options.memory_limit_mb = memory_limit_mb;
           options.linear_weights = linear_weights;
+          options.o0_when_cardinals = o0_when_cardinals;
           PyResult r{SolveResult{}, instance.grid_ptr(), solver_name(options)};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL
@@ -105,11 +107,13 @@ void bind_solver(py::module_& m) {
         py::arg("instance"), py::kw_only(), py::arg("time_limit") = 60.0, py::arg("node_limit") = 0,
         py::arg("seed") = 0, py::arg("selector") = "o0", py::arg("heuristic") = "wdg", py::arg("bypass") = true,
         py::arg("pair_node_budget") = 16, py::arg("memory_limit_mb") = 0.0,
-        py::arg("linear_weights") = std::vector<double>{}, py::arg("recorder") = nullptr,
+        py::arg("linear_weights") = std::vector<double>{}, py::arg("o0_when_cardinals") = false,
+        py::arg("recorder") = nullptr,
         "Solve optimally (sum of costs) within the limits; node_limit 0 means none, memory_limit_mb 0 means\n"
         "80% of physical memory. Defaults are CBSH2-WDG with O0 selection and bypass; plain CBS is\n"
         "heuristic='none', selector='earliest', bypass=False. selector='linear' ranks conflicts by\n"
-        "features . linear_weights (one weight per name in feature_names(), features normalised per node).\n"
+        "features . linear_weights (one weight per name in feature_names(), features normalised per node);\n"
+        "o0_when_cardinals=True decides nodes with two or more cardinal conflicts by O0 instead.\n"
         "With a recorder (DatasetWriter), every\n"
         "conflict selection is written as training data. Raises InputError for unknown names or weights of\n"
         "the wrong size.");

@@ -32,6 +32,7 @@ std::string solver_name(const SolverOptions& o) {
   if (plain && o.selector != "earliest") name += "+" + o.selector;
   if (plain && o.bypass) name += "+bypass";
   if (!plain && !o.bypass) name += "-nobypass";
+  if (o.selector == "linear" && o.o0_when_cardinals) name += "+o0cardinals";
   return name;
 }
 

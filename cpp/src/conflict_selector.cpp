@@ -1,5 +1,6 @@
 #include "mlcbs/conflict_selector.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "mlcbs/error.hpp"
@@ -35,9 +36,14 @@ class O0Selector : public ConflictSelector {
 
 class LinearSelector : public ConflictSelector {
  public:
-  explicit LinearSelector(const std::vector<double>& weights)
-      : weights_(Eigen::Map<const Eigen::VectorXd>(weights.data(), static_cast<Eigen::Index>(weights.size()))) {}
+  LinearSelector(const std::vector<double>& weights, bool o0_when_cardinals)
+      : weights_(Eigen::Map<const Eigen::VectorXd>(weights.data(), static_cast<Eigen::Index>(weights.size()))),
+        o0_when_cardinals_(o0_when_cardinals) {}
   std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) override {
+    if (o0_when_cardinals_ && std::count_if(conflicts.begin(), conflicts.end(), [](const Conflict& c) {
+          return c.cardinality == Cardinality::Cardinal;
+        }) >= 2)
+      return O0Selector().select(conflicts, context);
     const Eigen::VectorXd scores = context.features->normalized() * weights_;
     return random_among_smallest(conflicts.size(), context.rng,
                                  [&](std::size_t i) { return std::make_pair(-scores[static_cast<Eigen::Index>(i)], o0_key(conflicts[i])); });
@@ -47,6 +53,7 @@ class LinearSelector : public ConflictSelector {
 
  private:
   Eigen::VectorXd weights_;
+  bool o0_when_cardinals_;
 };
 
 }  // namespace
@@ -56,12 +63,13 @@ const std::vector<std::string>& selector_names() {
   return names;
 }
 
-std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights) {
+std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights,
+                                                bool o0_when_cardinals) {
   if (name == "linear") {
     if (weights.size() != static_cast<std::size_t>(kNumFeatures))
       throw InputError("", 0, "the linear selector needs " + std::to_string(kNumFeatures) + " weights, got " +
                                   std::to_string(weights.size()));
-    return std::make_unique<LinearSelector>(weights);
+    return std::make_unique<LinearSelector>(weights, o0_when_cardinals);
   }
   if (name == "o0") return std::make_unique<O0Selector>();
   if (name == "earliest") return std::make_unique<EarliestSelector>();

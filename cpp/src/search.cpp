@@ -46,7 +46,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       heuristic_kind_(parse_heuristic(options.heuristic)),
       deadline_(deadline),
       rng_(options.seed),
-      selector_(make_selector(options.selector, options.linear_weights)),
+      selector_(make_selector(options.selector, options.linear_weights, options.o0_when_cardinals)),
       astar_(*problem.grid),
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),

@@ -21,6 +21,8 @@ struct SolverOptions {
   std::uint64_t seed = 0;         // the only source of randomness (tie-breaking)
   std::string selector = "o0";    // o0 | earliest | random | o1 | o2 | o1o2 | linear
   std::vector<double> linear_weights;  // the "linear" selector's weights, one per feature (features.hpp)
+  bool o0_when_cardinals = false;      // "linear": choose by O0 at nodes with two or more cardinal conflicts
+                                       // (what the authors' code did silently; off by default)
   std::string heuristic = "wdg";  // none | cg | dg | wdg
   bool bypass = true;
   int pair_node_budget = 16;      // CT expansions of each 2-agent WDG sub-search before its bound is used

@@ -59,9 +59,11 @@ class ConflictSelector {
 // random (oracle O0 of the paper). "earliest": smallest time step, ties at random. "random": uniformly at random.
 // "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
 // "linear": the highest score features . weights (a learned ranker; `weights` must have one entry per feature),
-// ties by the O0 key, then at random.
+// ties by the O0 key, then at random; with o0_when_cardinals, nodes with two or more cardinal conflicts are
+// decided by O0 instead.
 // Throws InputError for an unknown name, listing the known ones, or for weights of the wrong size.
-std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights = {});
+std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights = {},
+                                                bool o0_when_cardinals = false);
 const std::vector<std::string>& selector_names();
 
 // Index of a uniformly random conflict among those with the smallest key(conflict index).
