@@ -53,6 +53,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       heuristic_(heuristic_kind_),
       avoid_(*problem.grid, static_cast<int>(problem.starts.size())),
       observer_(observer),
+      classify_all_(heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer != nullptr),
       resolved_(static_cast<int>(problem.starts.size())),
       memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
   if (!(options.time_limit_s > 0)) throw InputError("", 0, "time limit must be positive");
@@ -88,8 +89,6 @@ Status Search::search(SolveResult& result) {
   stats_.root_cost = root->g;
   result.lower_bound = std::max(result.lower_bound, root->g);
   open_.push(root);
-  const bool classify_all =
-      heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer_ != nullptr;
   while (!open_.empty()) {
     CTNode* node = open_.top();
     open_.pop();
@@ -103,7 +102,7 @@ Status Search::search(SolveResult& result) {
     deadline_.check();
     if ((stats_.hl_expanded & 63) == 0 && resident_mb() > memory_limit_mb_) return Status::MemoryLimit;
     std::vector<const AgentState*> view = collect_view(*node, k);
-    if (classify_all) classify(*node, view);
+    if (classify_all_) classify(*node, view);
     if (heuristic_kind_ != HeuristicKind::None && !node->h_computed) {
       const int h = evaluate_heuristic(*node, view);
       node->h_computed = true;
@@ -333,8 +332,7 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
       return;
     }
     for (const AgentState& s : node.changed) avoid_.set_path(s.agent, &s.path);
-    if (heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer_ != nullptr)
-      classify(node, view);
+    if (classify_all_) classify(node, view);
   }
   for (auto& child : children) {
     if (child == nullptr) continue;

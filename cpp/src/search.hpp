@@ -74,6 +74,7 @@ class Search {
   PairwiseHeuristic heuristic_;
   ConflictAvoidanceTable avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
+  bool classify_all_;             // every conflict needs its cardinality (heuristic, selector or recorder)
   ResolutionCounts resolved_;     // conflicts split on so far (features 6-11)
   std::vector<int> individual_costs_;
   std::vector<std::unique_ptr<CTNode>> nodes_;

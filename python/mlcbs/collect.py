@@ -18,15 +18,14 @@ import csv
 import os
 import random
 import sys
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import Iterable, Iterator
 
 import mlcbs
 
-MANIFEST_COLUMNS = ["name", "map", "k", "seed", "status", "cost", "nodes_written", "nodes_skipped", "runtime_s",
-                    "time_oracle_s"]
+from .benchmarks.runner import run_in_pool
 
 
 @dataclass(frozen=True)
@@ -45,17 +44,17 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
     """Solves one instance following `selector`, recording it; returns its manifest row."""
     instance = mlcbs.Instance.random(mlcbs.Grid.load(job.map_path), job.k, job.seed)
     final = {ext: out_dir / f"{job.name}.{ext}" for ext in ("svmrank", "csv")}
-    partial = {ext: out_dir / f"{job.name}.{ext}.partial" for ext in final}
-    for p in partial.values():  # left by an interrupted run of this same job
+    unfinished = {ext: out_dir / f"{job.name}.{ext}.partial" for ext in final}
+    for p in unfinished.values():  # left by an interrupted run of this same job
         p.unlink(missing_ok=True)
-    with mlcbs.DatasetWriter(str(partial["svmrank"]), str(partial["csv"]), job.name,
+    with mlcbs.DatasetWriter(str(unfinished["svmrank"]), str(unfinished["csv"]), job.name,
                              label_fraction=label_fraction) as writer:
         result = mlcbs.solve(instance, time_limit=time_limit, selector=selector, recorder=writer, seed=job.seed)
         written, skipped = writer.nodes_written, writer.nodes_skipped
     if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
         raise AssertionError(f"{job.name}: validated cost differs from the reported one")
     for ext in final:
-        os.replace(partial[ext], final[ext])
+        os.replace(unfinished[ext], final[ext])
     return {"name": job.name, "map": Path(job.map_path).name, "k": job.k, "seed": job.seed, "status": result.status,
             "cost": "" if result.cost is None else result.cost, "nodes_written": written, "nodes_skipped": skipped,
             "runtime_s": result.stats["runtime_s"], "time_oracle_s": result.stats["time_oracle_s"]}
@@ -72,24 +71,9 @@ def done_names(out_dir: Path) -> set[str]:
 def collect(jobs: Iterable[CollectJob], out_dir: Path, workers: int = 1, **options) -> Iterator[dict]:
     """Collects the jobs not yet in out_dir/manifest.csv, appending a row as each finishes; yields the rows."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    manifest = out_dir / "manifest.csv"
     todo = [j for j in jobs if j.name not in done_names(out_dir)]
-    new_file = not manifest.exists()
-    with open(manifest, "a", newline="") as out, ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
-        writer = csv.DictWriter(out, fieldnames=MANIFEST_COLUMNS)
-        if new_file:
-            writer.writeheader()
-        futures = [pool.submit(collect_instance, j, out_dir, **options) for j in todo]
-        try:
-            for future in as_completed(futures):
-                row = future.result()
-                writer.writerow(row)
-                out.flush()
-                yield row
-        except BaseException:
-            for f in futures:
-                f.cancel()
-            raise
+    yield from run_in_pool(partial(collect_instance, out_dir=out_dir, **options), todo, out_dir / "manifest.csv",
+                           workers)
 
 
 def merge(sources: list[Path], into: Path, max_nodes: int | None = None, seed: int = 0) -> int:

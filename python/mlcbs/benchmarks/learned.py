@@ -1,10 +1,11 @@
 """A learned ranker against CBSH2-WDG (O0) on random instances of one map, in one command:
 
     python -m mlcbs.benchmarks.learned MODEL.json MAP --k 18 --seeds 101-150 [--time-limit 60]
-                                       [--csv results/learned.csv] [--workers 2]
+                                       [--csv results/learned.csv] [--workers 2] [--o0-when-cardinals]
 
 Instances are k start/goal pairs drawn with each seed in the map's largest component. Prints the solved
-counts, runtime and CT nodes on the instances both solve, and PAR10 (an unsolved run counts 10 x the limit).
+counts, runtime and CT nodes on the instances all solve, and PAR10 (an unsolved run counts 10 x the limit).
+--o0-when-cardinals adds the model with the authors' override (O0 at nodes with 2+ cardinal conflicts).
 """
 
 from __future__ import annotations
@@ -35,9 +36,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--time-limit", type=float, default=60.0)
     p.add_argument("--csv", type=Path, default=Path("results/learned.csv"))
     p.add_argument("--workers", type=int, default=default_workers())
+    p.add_argument("--o0-when-cardinals", action="store_true")
     a = p.parse_args(argv)
     learned = f"ML:{a.model.stem}"
-    configs = {"CBSH2-WDG": {}, learned: {"selector": "linear", "linear_weights": load_model(a.model)}}
+    model = {"selector": "linear", "linear_weights": load_model(a.model)}
+    configs = {"CBSH2-WDG": {}, learned: model}
+    if a.o0_when_cardinals:
+        configs[f"{learned}+o0cardinals"] = {**model, "o0_when_cardinals": True}
     jobs = [Job(str(a.map), f"random:{s}", a.k, name, {**options, "seed": s, "time_limit": a.time_limit})
             for name, options in configs.items() for s in a.seeds]
     run_with_progress(jobs, a.csv, a.workers)

@@ -87,21 +87,26 @@ def append_row(csv_path: Path, row: dict) -> None:
         os.fsync(out.fileno())
 
 
-def run_jobs(jobs: Iterable[Job], csv_path: Path, workers: int = 1) -> Iterator[dict]:
-    """Runs the jobs not yet in `csv_path`, appending each row as it finishes; yields the new rows."""
-    done = done_keys(csv_path)
-    todo = [j for j in jobs if j.key() not in done]
+def run_in_pool(work, items: list, csv_path: Path, workers: int = 1) -> Iterator[dict]:
+    """Runs work(item) for every item in worker processes, appending each returned row to `csv_path` as it
+    finishes (append_row); yields the rows. On an error, runs not yet started are cancelled."""
     with ProcessPoolExecutor(max_workers=max(1, workers)) as pool:
-        futures = [pool.submit(run_job, j) for j in todo]
+        futures = [pool.submit(work, item) for item in items]
         try:
             for future in as_completed(futures):
                 row = future.result()
                 append_row(csv_path, row)
                 yield row
         except BaseException:
-            for f in futures:  # do not wait for runs that have not started
+            for f in futures:
                 f.cancel()
             raise
+
+
+def run_jobs(jobs: Iterable[Job], csv_path: Path, workers: int = 1) -> Iterator[dict]:
+    """Runs the jobs not yet in `csv_path`, appending each row as it finishes; yields the new rows."""
+    done = done_keys(csv_path)
+    yield from run_in_pool(run_job, [j for j in jobs if j.key() not in done], csv_path, workers)
 
 
 def run_with_progress(jobs: Iterable[Job], csv_path: Path, workers: int = 1) -> None:
