@@ -32,8 +32,26 @@ if(NOT Eigen3_FOUND)
   message(FATAL_ERROR "Eigen 3 not found: install it (apt install libeigen3-dev) or `pip install cmeel-eigen`.")
 endif()
 
+# CI builds with MLCBS_WERROR=ON so that a new warning fails the build instead of scrolling past.
+option(MLCBS_WERROR "Treat compiler warnings as errors" OFF)
+# MLCBS_SANITIZE=ON instruments every target with ASan + UBSan (gcc or clang); any report aborts the process.
+option(MLCBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The parser fuzz driver (tests/fuzz), for the sanitizer job; off in normal builds.
+option(MLCBS_BUILD_FUZZ "Build the map/scenario parser fuzz driver" OFF)
+
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra)
+  if(MLCBS_WERROR)
+    add_compile_options(-Werror)
+  endif()
+  if(MLCBS_SANITIZE)
+    # _GLIBCXX_ASSERTIONS adds bounds checks on std containers, which ASan misses inside a vector's capacity.
+    set(MLCBS_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_compile_options(${MLCBS_SANITIZER_FLAGS} -D_GLIBCXX_ASSERTIONS)
+    add_link_options(${MLCBS_SANITIZER_FLAGS})
+  endif()
+elseif(MLCBS_WERROR OR MLCBS_SANITIZE)
+  message(FATAL_ERROR "MLCBS_WERROR and MLCBS_SANITIZE need gcc or clang")
 endif()
 
 file(GLOB MLCBS_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/src/*.cpp)
@@ -79,4 +97,9 @@ if(MLCBS_BUILD_TESTS)
   target_link_libraries(mlcbs_tests PRIVATE mlcbs_core)
   target_compile_definitions(mlcbs_tests PRIVATE MLCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME mlcbs_tests COMMAND mlcbs_tests)
+endif()
+
+if(MLCBS_BUILD_FUZZ)
+  add_executable(fuzz_parsers tests/fuzz/fuzz_parsers.cpp)
+  target_link_libraries(fuzz_parsers PRIVATE mlcbs_core)
 endif()

@@ -39,7 +39,7 @@ MAP_CASES = [
      "map_row_length.map:6: map row 1 has 5 characters, expected width 4"),
     ("map_unknown_character", "map_unknown_char.map",
      "map_unknown_char.map:6: unknown map character 'x' at column 2"),
-    ("map_missing", "no_such_file.map", "no_such_file.map: cannot open file for reading"),
+    ("map_missing", "no_such_file.map", "no_such_file.map: cannot open file for reading: No such file or directory"),
 ]
 
 SCEN_CASES = [
@@ -68,7 +68,7 @@ SCEN_CASES = [
     ("k_larger_than_scen", GOOD_SCEN, 4, "good.scen: k = 4 agents requested but the scenario has only 3"),
     ("k_zero", GOOD_SCEN, 0, "good.scen: number of agents k = 0 must be at least 1"),
     ("k_negative", GOOD_SCEN, -3, "good.scen: number of agents k = -3 must be at least 1"),
-    ("scen_missing", "no_such_file.scen", 3, "no_such_file.scen: cannot open file for reading"),
+    ("scen_missing", "no_such_file.scen", 3, "no_such_file.scen: cannot open file for reading: No such file or directory"),
 ]
 
 # Every case as (id, map, scen, k, message); map errors are paired with the good scen.
@@ -136,7 +136,8 @@ def test_directory_instead_of_file():
 # ---------------------------------------------------------------- CLI
 
 MLCBS = shutil.which("mlcbs")
-needs_cli = pytest.mark.skipif(MLCBS is None, reason="mlcbs executable not on PATH")
+if MLCBS is None:  # the CLI cases must fail, not skip, without it: `pip install .` puts it on PATH
+    pytest.fail("the mlcbs executable is not on PATH (pip install .)", pytrace=False)
 
 
 def snapshot(paths):
@@ -164,14 +165,12 @@ def assert_bad_input(proc, pattern):
     assert re.search(pattern, err), (pattern, err)
 
 
-@needs_cli
 def test_cli_good_base_solves(work):
     proc = run(["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "-t", "5"], work)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.startswith("optimal cost=15 ")
 
 
-@needs_cli
 @pytest.mark.parametrize("case", ALL_CASES, ids=[c[0] for c in ALL_CASES])
 def test_cli_reports(case, work):
     _, map_name, scen_name, k, msg = case
@@ -211,7 +210,6 @@ CLI_ARG_CASES = [
 ]
 
 
-@needs_cli
 @pytest.mark.parametrize("args, msg", [c[1:] for c in CLI_ARG_CASES], ids=[c[0] for c in CLI_ARG_CASES])
 def test_cli_argument_errors(args, msg, work):
     before = snapshot([work / GOOD_MAP, work / GOOD_SCEN])
@@ -219,7 +217,6 @@ def test_cli_argument_errors(args, msg, work):
     assert snapshot([work / GOOD_MAP, work / GOOD_SCEN]) == before
 
 
-@needs_cli
 @pytest.mark.parametrize("flag", ["-o", "--output", "--outputPaths"])
 @pytest.mark.parametrize("target", [GOOD_MAP, GOOD_SCEN, "sub/../" + GOOD_MAP, "./" + GOOD_SCEN])
 def test_cli_refuses_to_overwrite_an_input(flag, target, work):
@@ -230,7 +227,6 @@ def test_cli_refuses_to_overwrite_an_input(flag, target, work):
     assert snapshot([work / GOOD_MAP, work / GOOD_SCEN]) == before
 
 
-@needs_cli
 def test_cli_refuses_output_through_a_symlink(work):
     os.symlink(work / GOOD_MAP, work / "alias.csv")
     before = snapshot([work / GOOD_MAP, work / GOOD_SCEN])

@@ -12,7 +12,8 @@ import pytest
 import mlcbs
 
 EXE = shutil.which("mlcbs")
-pytestmark = pytest.mark.skipif(EXE is None, reason="the mlcbs executable is not on PATH (pip install .)")
+if EXE is None:  # these tests must fail, not skip, without it: `pip install .` puts it on PATH
+    pytest.fail("the mlcbs executable is not on PATH (pip install .)", pytrace=False)
 
 EXPECTED_COLUMNS = ["map", "scen", "k", "solver", "seed", "status", "cost", "lower_bound", "root_cost",
                     "hl_expanded", "hl_generated", "ll_expanded", "runtime_s", "peak_rss_mb"]

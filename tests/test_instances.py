@@ -26,6 +26,6 @@ def test_written_scen_reloads_to_the_same_agents_and_is_never_overwritten(tmp_pa
     assert row[1:4] == ["room-32-32-4.map", "32", "32"]
     assert int(row[8]) == grid.distance(inst.starts[0], inst.goals[0])  # a 4-connected length
     before = path.read_bytes()
-    with pytest.raises(ValueError, match="refusing to overwrite an existing file"):
+    with pytest.raises(ValueError, match="refusing to overwrite it"):
         inst.write_scen(str(path), "room-32-32-4.map")
     assert path.read_bytes() == before

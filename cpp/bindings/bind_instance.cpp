@@ -1,5 +1,8 @@
 #include <pybind11/stl.h>
 
+#include <limits>
+
+#include "arguments.hpp"
 #include "bindings.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/grid.hpp"
@@ -32,10 +35,18 @@ std::vector<int> to_cells(const Grid& grid, const std::vector<XY>& xy, const cha
 }
 }  // namespace
 
+// The grid argument of a constructor: None is refused here, before anything dereferences it.
+std::shared_ptr<Grid> grid_arg(const std::shared_ptr<Grid>& grid) {
+  if (grid == nullptr) throw InputError("", 0, "argument grid must be a Grid, got None");
+  return grid;
+}
+
 void bind_instance(py::module_& m) {
+  // k is range-checked by the C++ constructors, whose messages name the scenario.
+  constexpr long long kMinAgents = std::numeric_limits<int>::min(), kMaxAgents = std::numeric_limits<int>::max();
   py::class_<Grid, std::shared_ptr<Grid>>(m, "Grid", "A MovingAI grid map (x = column, y = row).")
-      .def_static("load", [](const std::string& path) { return std::make_shared<Grid>(Grid::load(path)); },
-                  py::arg("path"), "Read a .map file; raises InputError (a ValueError) on bad input.")
+      .def_static("load", [](const py::object& path) { return std::make_shared<Grid>(Grid::load(path_arg(path, "path"))); },
+                  py::arg("path"), "Read a .map file (str or os.PathLike); raises InputError (a ValueError) on bad input.")
       .def_static("from_rows",
                   [](const std::vector<std::string>& rows, const std::string& name) {
                     return std::make_shared<Grid>(Grid::from_rows(rows, name));
@@ -43,10 +54,13 @@ void bind_instance(py::module_& m) {
                   py::arg("rows"), py::arg("name") = "<rows>")
       .def_property_readonly("width", &Grid::width)
       .def_property_readonly("height", &Grid::height)
-      .def_property_readonly("path", &Grid::path)
+      .def_property_readonly("path", [](const Grid& g) { return path_str(g.path()); })
       .def_property_readonly("num_passable", &Grid::num_passable)
-      .def("passable", [](const Grid& g, int x, int y) { return g.in_bounds(x, y) && g.passable(g.id(x, y)); },
-           py::arg("x"), py::arg("y"))
+      .def("passable", [](const Grid& g, const py::object& x, const py::object& y) {
+             const long long xi = int_arg(x, "x", INT32_MIN, INT32_MAX), yi = int_arg(y, "y", INT32_MIN, INT32_MAX);
+             return g.in_bounds(static_cast<int>(xi), static_cast<int>(yi)) &&
+                    g.passable(g.id(static_cast<int>(xi), static_cast<int>(yi)));
+           }, py::arg("x"), py::arg("y"))
       .def("distance", [](const Grid& g, XY a, XY b) {
              if (!g.in_bounds(a.first, a.second) || !g.in_bounds(b.first, b.second))
                throw InputError(g.path(), 0, "distance query outside the map");
@@ -55,35 +69,45 @@ void bind_instance(py::module_& m) {
            }, py::arg("a"), py::arg("b"), "4-connected distance, None when unreachable.");
 
   py::class_<Instance>(m, "Instance", "A grid and k agents with distinct starts and distinct goals.")
-      .def_static("load", &Instance::load, py::arg("map_path"), py::arg("scen_path"), py::arg("k"),
-                  "The first k agents of a .scen file on a .map file.")
+      .def_static("load",
+                  [](const py::object& map_path, const py::object& scen_path, const py::object& k) {
+                    return Instance::load(path_arg(map_path, "map_path"), path_arg(scen_path, "scen_path"),
+                                          static_cast<int>(int_arg(k, "k", kMinAgents, kMaxAgents)));
+                  },
+                  py::arg("map_path"), py::arg("scen_path"), py::arg("k"),
+                  "The first k agents of a .scen file on a .map file (paths: str or os.PathLike).")
       .def_static("from_scen",
-                  [](std::shared_ptr<Grid> grid, const std::string& scen, int k) {
-                    return Instance::from_scen(std::move(grid), scen, k);
+                  [](const std::shared_ptr<Grid>& grid, const py::object& scen, const py::object& k) {
+                    return Instance::from_scen(grid_arg(grid), path_arg(scen, "scen_path"),
+                                               static_cast<int>(int_arg(k, "k", kMinAgents, kMaxAgents)));
                   },
                   py::arg("grid"), py::arg("scen_path"), py::arg("k"))
       .def_static("random",
-                  [](std::shared_ptr<Grid> grid, int k, std::uint64_t seed) {
-                    return Instance::random(std::move(grid), k, seed);
+                  [](const std::shared_ptr<Grid>& grid, const py::object& k, const py::object& seed) {
+                    return Instance::random(grid_arg(grid), static_cast<int>(int_arg(k, "k", kMinAgents, kMaxAgents)),
+                                            seed_arg(seed, "seed"));
                   },
                   py::arg("grid"), py::arg("k"), py::arg("seed"),
                   "k agents paired at random in the largest connected component (the paper's protocol).")
       .def_static("from_agents",
-                  [](std::shared_ptr<Grid> grid, const std::vector<XY>& starts, const std::vector<XY>& goals) {
-                    const Grid& g = *grid;
-                    return Instance::from_cells(std::move(grid), to_cells(g, starts, "start"),
-                                                to_cells(g, goals, "goal"));
+                  [](const std::shared_ptr<Grid>& grid, const std::vector<XY>& starts, const std::vector<XY>& goals) {
+                    const std::shared_ptr<Grid> g = grid_arg(grid);
+                    return Instance::from_cells(g, to_cells(*g, starts, "start"), to_cells(*g, goals, "goal"));
                   },
                   py::arg("grid"), py::arg("starts"), py::arg("goals"), "Agents from (x, y) starts and goals.")
       .def_property_readonly("grid", [](const Instance& i) { return std::const_pointer_cast<Grid>(i.grid_ptr()); })
       .def_property_readonly("num_agents", &Instance::num_agents)
       .def_property_readonly("starts", [](const Instance& i) { return to_xy(i.grid(), i.starts()); })
       .def_property_readonly("goals", [](const Instance& i) { return to_xy(i.grid(), i.goals()); })
-      .def_property_readonly("source", &Instance::source)
-      .def("write_scen", &Instance::write_scen, py::arg("path"), py::arg("map_name"),
-           "Write a .scen file; refuses to overwrite an existing file.")
+      .def_property_readonly("source", [](const Instance& i) { return path_str(i.source()); })
+      .def("write_scen",
+           [](const Instance& i, const py::object& path, const py::object& map_name) {
+             i.write_scen(path_arg(path, "path"), str_arg(map_name, "map_name"));
+           },
+           py::arg("path"), py::arg("map_name"), "Write a .scen file; refuses to overwrite an existing file.")
       .def("__repr__", [](const Instance& i) {
-        return "<Instance " + i.grid().path() + " k=" + std::to_string(i.num_agents()) + " from " + i.source() + ">";
+        return "<Instance " + printable(i.grid().path()) + " k=" + std::to_string(i.num_agents()) + " from " +
+               printable(i.source()) + ">";
       });
 }
 

@@ -1,11 +1,13 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "arguments.hpp"
 #include "bindings.hpp"
 #include "mlcbs/cbs.hpp"
 #include "mlcbs/dataset.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/features.hpp"
+#include "mlcbs/memory.hpp"
 #include "mlcbs/solution.hpp"
 
 namespace py = pybind11;
@@ -82,46 +84,54 @@ void bind_solver(py::module_& m) {
       });
 
   m.def("solve",
-        [](const Instance& instance, double time_limit, std::uint64_t node_limit, std::uint64_t seed,
-           const std::string& selector, const std::string& heuristic, bool bypass, int pair_node_budget,
-           double memory_limit_mb, const std::vector<double>& linear_weights, bool o0_when_cardinals,
-           DatasetWriter* recorder) {
+        [](const Instance* instance, const py::object& time_limit, const py::object& node_limit, const py::object& seed,
+           const py::object& selector, const py::object& heuristic, const py::object& bypass,
+           const py::object& pair_node_budget, const py::object& memory_limit_mb, const py::object& linear_weights,
+           const py::object& o0_when_cardinals, DatasetWriter* recorder) {
+          if (instance == nullptr) throw InputError("", 0, "argument instance must be an Instance, got None");
           SolverOptions options;
-          options.time_limit_s = time_limit;
-          options.node_limit = node_limit;
-          options.seed = seed;
-          options.selector = selector;
-          options.heuristic = heuristic;
-          options.bypass = bypass;
-          options.pair_node_budget = pair_node_budget;
-          options.memory_limit_mb = memory_limit_mb;
-          options.linear_weights = linear_weights;
-          options.o0_when_cardinals = o0_when_cardinals;
-          PyResult r{SolveResult{}, instance.grid_ptr(), solver_name(options)};
+          options.time_limit_s = number_arg(time_limit, "time_limit");
+          options.node_limit = static_cast<std::uint64_t>(int_arg(node_limit, "node_limit", 0, INT64_MAX));
+          options.seed = seed_arg(seed, "seed");
+          options.selector = str_arg(selector, "selector");
+          options.heuristic = str_arg(heuristic, "heuristic");
+          options.bypass = bool_arg(bypass, "bypass");
+          options.pair_node_budget = static_cast<int>(int_arg(pair_node_budget, "pair_node_budget", 1, INT32_MAX));
+          options.memory_limit_mb = number_arg(memory_limit_mb, "memory_limit_mb");
+          options.linear_weights = numbers_arg(linear_weights, "linear_weights");
+          options.o0_when_cardinals = bool_arg(o0_when_cardinals, "o0_when_cardinals");
+          validate_options(options);
+          PyResult r{SolveResult{}, instance->grid_ptr(), solver_name(options)};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL
-            r.result = solve(instance, options, recorder);
+            r.result = solve(*instance, options, recorder);
           }
           return r;
         },
         py::arg("instance"), py::kw_only(), py::arg("time_limit") = 60.0, py::arg("node_limit") = 0,
         py::arg("seed") = 0, py::arg("selector") = "o0", py::arg("heuristic") = "wdg", py::arg("bypass") = true,
         py::arg("pair_node_budget") = 16, py::arg("memory_limit_mb") = 0.0,
-        py::arg("linear_weights") = std::vector<double>{}, py::arg("o0_when_cardinals") = false,
+        py::arg("linear_weights") = py::tuple(), py::arg("o0_when_cardinals") = false,
         py::arg("recorder") = nullptr,
         "Solve optimally (sum of costs) within the limits; node_limit 0 means none, memory_limit_mb 0 means\n"
-        "80% of physical memory. Defaults are CBSH2-WDG with O0 selection and bypass; plain CBS is\n"
-        "heuristic='none', selector='earliest', bypass=False. selector='linear' ranks conflicts by\n"
-        "features . linear_weights (one weight per name in feature_names(), features normalised per node);\n"
-        "o0_when_cardinals=True decides nodes with two or more cardinal conflicts by O0 instead.\n"
-        "With a recorder (DatasetWriter), every\n"
-        "conflict selection is written as training data. Raises InputError for unknown names or weights of\n"
-        "the wrong size.");
+        "80% of the smaller of physical memory and the cgroup limit. Defaults are CBSH2-WDG with O0 selection\n"
+        "and bypass; plain CBS is heuristic='none', selector='earliest', bypass=False. selector='linear' ranks\n"
+        "conflicts by features . linear_weights (one finite weight per name in feature_names(), features\n"
+        "normalised per node); o0_when_cardinals=True decides nodes with two or more cardinal conflicts by O0.\n"
+        "With a recorder (DatasetWriter), every conflict selection is written as training data. Arguments are\n"
+        "checked strictly: a wrong type or value (bypass=2, seed=-1, NaN limits or weights) raises InputError.");
 
   py::class_<DatasetWriter>(m, "DatasetWriter",
                             "Writes SVMrank training data (labels from the O1 ranking) and a CSV sidecar of the\n"
                             "nodes a solve(..., recorder=...) observes. Never overwrites a file.")
-      .def(py::init<const std::string&, const std::string&, std::string, int, double>(), py::arg("svmrank_path"),
+      .def(py::init([](const py::object& svmrank, const py::object& sidecar, const py::object& name,
+                       const py::object& first_qid, const py::object& label_fraction) {
+             return std::make_unique<DatasetWriter>(path_arg(svmrank, "svmrank_path"), path_arg(sidecar, "sidecar_path"),
+                                                    str_arg(name, "instance_name"),
+                                                    static_cast<int>(int_arg(first_qid, "first_qid", 1, INT32_MAX)),
+                                                    number_arg(label_fraction, "label_fraction"));
+           }),
+           py::arg("svmrank_path"),
            py::arg("sidecar_path"), py::arg("instance_name"), py::arg("first_qid") = 1,
            py::arg("label_fraction") = 0.2)
       .def_property_readonly("next_qid", &DatasetWriter::next_qid)
@@ -130,6 +140,12 @@ void bind_solver(py::module_& m) {
       .def("close", &DatasetWriter::close)
       .def("__enter__", [](DatasetWriter& w) -> DatasetWriter& { return w; }, py::return_value_policy::reference)
       .def("__exit__", [](DatasetWriter& w, py::args) { w.close(); });
+
+  m.def("default_memory_limit_mb", &default_memory_limit_mb,
+        "The memory limit of a solve with memory_limit_mb=0: 80% of the smaller of physical memory and the\n"
+        "process's cgroup limit (v1 or v2).");
+  m.def("cgroup_memory_limit_mb", [](const py::object& root) { return cgroup_memory_limit_mb(path_arg(root, "root")); },
+        py::arg("root") = "", "The tightest cgroup memory limit on this process in MB, None if there is none.");
 
   m.def("feature_names", [] { return std::vector<std::string>(feature_names().begin(), feature_names().end()); },
         "The conflict features' names; index i is feature i + 1 of the paper.");

@@ -1,8 +1,10 @@
-// mlcbs: the standalone solver. Exit status: 0 solved or stopped at a limit, 2 bad input, 3 internal error.
+// mlcbs: the standalone solver. Exit status: 0 solved or stopped at a limit, 2 bad input, 3 internal error,
+// 4 a result could not be written (full disk, ...).
+#include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -10,7 +12,9 @@
 #include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/heuristic.hpp"
+#include "mlcbs/deadline.hpp"
 #include "mlcbs/instance.hpp"
+#include "mlcbs/output_file.hpp"
 #include "mlcbs/solution.hpp"
 #include "mlcbs/stats_csv.hpp"
 
@@ -32,7 +36,8 @@ const char* kUsage =
     "                     oracle: o1 = tightest child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2\n"
     "  --bypass           adopt equally cheap child paths with fewer conflicts (default 1)\n"
     "  --pairBudget       CT expansions per 2-agent WDG sub-search (default 16)\n"
-    "  --memoryLimit      stop at this resident memory in MB (default: 80% of physical memory)\n"
+    "  --memoryLimit      stop at this resident memory in MB (default: 80% of the smaller of physical memory\n"
+    "                     and the container's cgroup limit)\n"
     "plain CBS: --heuristic none --selector earliest --bypass 0; ICBS: --heuristic none\n";
 
 struct Arguments {
@@ -59,6 +64,19 @@ T parse_number(const std::string& flag, const std::string& text) {
 bool parse_flag(const std::string& flag, const std::string& text) {
   if (text == "0" || text == "1") return text == "1";
   throw mlcbs::InputError("", 0, "option " + flag + ": '" + text + "' must be 0 or 1");
+}
+
+// Outputs are checked before the solve, so that a long run is never thrown away for an unwritable file.
+void check_outputs(const Arguments& args) {
+  for (const std::string* out : {&args.stats_csv, &args.paths_out}) {
+    if (out->empty()) continue;
+    for (const std::string* in : {&args.map, &args.scen})
+      if (mlcbs::same_file(*out, *in)) throw mlcbs::InputError(*out, 0, "output file is an input file; refusing to overwrite it");
+  }
+  if (!args.stats_csv.empty() && !args.paths_out.empty() && mlcbs::same_file(args.stats_csv, args.paths_out))
+    throw mlcbs::InputError(args.paths_out, 0, "-o and --outputPaths name the same file");
+  if (!args.stats_csv.empty()) mlcbs::check_csv_appendable(args.stats_csv);
+  if (!args.paths_out.empty()) mlcbs::check_writable(args.paths_out);
 }
 
 Arguments parse(int argc, char** argv) {
@@ -94,16 +112,18 @@ Arguments parse(int argc, char** argv) {
   if (args.scen.empty()) throw mlcbs::InputError("", 0, "missing -a SCEN");
   if (!have_k) throw mlcbs::InputError("", 0, "missing -k N");
   if (!(args.options.time_limit_s > 0)) throw mlcbs::InputError("", 0, "option -t: the time limit must be positive");
-  mlcbs::make_selector(args.options.selector);  // rejects unknown names before any work
-  mlcbs::parse_heuristic(args.options.heuristic);
-  if (args.options.pair_node_budget < 1) throw mlcbs::InputError("", 0, "option --pairBudget must be at least 1");
-  for (const std::string* out : {&args.stats_csv, &args.paths_out}) {
-    std::error_code ec;
-    for (const std::string* in : {&args.map, &args.scen})
-      if (!out->empty() && std::filesystem::equivalent(*out, *in, ec))
-        throw mlcbs::InputError(*out, 0, "output file is an input file; refusing to overwrite it");
-  }
+  const double memory = args.options.memory_limit_mb;
+  if (!(memory >= 0) || std::isinf(memory))
+    throw mlcbs::InputError("", 0, "option --memoryLimit: must be a finite number of MB >= 0 (0: the default)");
+  mlcbs::validate_options(args.options);  // before any work: bad names or weights
+  check_outputs(args);
   return args;
+}
+
+std::string paths_text(const mlcbs::Grid& grid, const std::vector<mlcbs::Path>& paths) {
+  std::ostringstream out;
+  mlcbs::write_paths(out, grid, paths);
+  return out.str();
 }
 
 }  // namespace
@@ -111,10 +131,18 @@ Arguments parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     const Arguments args = parse(argc, argv);
-    const mlcbs::Instance instance = mlcbs::Instance::load(args.map, args.scen, args.k);
-    const mlcbs::SolveResult result = mlcbs::solve(instance, args.options);
+    const mlcbs::Deadline deadline(args.options.time_limit_s);  // covers reading the input too
+    mlcbs::SolveResult result;
+    std::optional<mlcbs::Instance> instance;
+    try {
+      instance.emplace(mlcbs::Instance::load(args.map, args.scen, args.k, &deadline));
+    } catch (const mlcbs::TimeLimitReached&) {
+      result.status = mlcbs::Status::Timeout;
+      result.stats.runtime_s = deadline.elapsed();
+    }
+    if (instance) result = mlcbs::solve(*instance, args.options, nullptr, deadline);
     if (result.status == mlcbs::Status::Optimal) {
-      const std::string problem = mlcbs::check_solution(instance, result.paths);
+      const std::string problem = mlcbs::check_solution(*instance, result.paths);
       if (!problem.empty() || mlcbs::sum_of_costs(result.paths) != result.cost) {
         std::cerr << "mlcbs: internal error: the solution failed validation: " << problem << '\n';
         return 3;
@@ -126,22 +154,30 @@ int main(int argc, char** argv) {
               << " lower_bound=" << result.lower_bound << " root_cost=" << s.root_cost
               << " hl_expanded=" << s.hl_expanded << " hl_generated=" << s.hl_generated
               << " ll_expanded=" << s.ll_expanded << " root_h=" << s.root_h << " runtime_s=" << s.runtime_s
-              << " solver=" << mlcbs::solver_name(args.options) << '\n';
+              << " solver=" << mlcbs::solver_name(args.options) << std::endl;
+    if (!args.paths_out.empty()) {
+      if (result.status == mlcbs::Status::Optimal) {
+        mlcbs::write_file_atomically(args.paths_out, paths_text(instance->grid(), result.paths));
+      } else {  // an older file there describes another run: it must not pass for this one's paths
+        mlcbs::remove_output(args.paths_out);
+      }
+    }
     if (!args.stats_csv.empty()) {
       const mlcbs::RunLabel label{args.map, args.scen, args.k, mlcbs::solver_name(args.options), args.options.seed};
-      mlcbs::append_csv(args.stats_csv, label, result);
+      if (const std::size_t torn = mlcbs::append_csv(args.stats_csv, label, result))
+        std::cerr << "mlcbs: warning: " << mlcbs::printable(args.stats_csv) << ": cut off a torn last line (" << torn
+                  << " bytes, from an interrupted write)\n";
     }
-    if (!args.paths_out.empty() && result.status == mlcbs::Status::Optimal) {
-      std::ofstream out(args.paths_out);
-      if (!out) throw mlcbs::InputError(args.paths_out, 0, "cannot open paths file for writing");
-      mlcbs::write_paths(out, instance.grid(), result.paths);
-    }
+    if (!std::cout.flush()) throw mlcbs::OutputError("<stdout>", "write error");
     return 0;
+  } catch (const mlcbs::OutputError& e) {
+    std::cerr << "mlcbs: error: " << e.what() << '\n';
+    return 4;
   } catch (const mlcbs::InputError& e) {
     std::cerr << "mlcbs: error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "mlcbs: internal error: " << e.what() << '\n';
+    std::cerr << "mlcbs: internal error: " << mlcbs::printable(e.what()) << '\n';
     return 3;
   }
 }

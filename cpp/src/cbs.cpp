@@ -3,8 +3,12 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "mlcbs/conflict_selector.hpp"
+#include "mlcbs/error.hpp"
 #include "mlcbs/heuristic.hpp"
+#include "mlcbs/memory.hpp"
 #include "search.hpp"
 
 namespace mlcbs {
@@ -61,17 +65,60 @@ std::vector<std::pair<std::string, double>> SolverStats::named() const {
           {"time_other_s", other}};
 }
 
+void validate_options(const SolverOptions& o) {
+  if (!(o.time_limit_s > 0)) throw InputError("", 0, "the time limit must be a positive number of seconds");
+  if (!(o.memory_limit_mb >= 0) || std::isinf(o.memory_limit_mb))
+    throw InputError("", 0, "the memory limit must be a finite number of MB >= 0 (0: the default)");
+  if (o.pair_node_budget < 1) throw InputError("", 0, "the pair node budget must be at least 1");
+  parse_heuristic(o.heuristic);
+  for (std::size_t i = 0; i < o.linear_weights.size(); ++i)
+    if (!std::isfinite(o.linear_weights[i]))
+      throw InputError("", 0, "linear weight " + std::to_string(i + 1) + " is not a finite number");
+  make_selector(o.selector, o.linear_weights, o.o0_when_cardinals);  // unknown names, weight count
+}
+
+namespace {
+
+SolveResult stopped(Status status, const Deadline& deadline) {
+  SolveResult result;
+  result.status = status;
+  result.stats.runtime_s = deadline.elapsed();
+  return result;
+}
+
+}  // namespace
+
 SolveResult solve(const Instance& instance, const SolverOptions& options, NodeObserver* observer) {
-  const Deadline deadline(options.time_limit_s);
+  validate_options(options);
+  return solve(instance, options, observer, Deadline(options.time_limit_s));
+}
+
+SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObserver* observer,
+                  const Deadline& deadline) {
+  validate_options(given);
+  SolverOptions options = given;
+  if (options.memory_limit_mb == 0) options.memory_limit_mb = default_memory_limit_mb();  // resolved once
   const int k = instance.num_agents();
+  const Grid& grid = instance.grid();
+  // Every agent's distance table is built up front: refuse at once what cannot fit, rather than fail late.
+  const double tables_mb = 4.0 * k * static_cast<double>(grid.num_cells()) / (1024.0 * 1024.0);
+  if (resident_mb() + tables_mb > options.memory_limit_mb) return stopped(Status::MemoryLimit, deadline);
   std::vector<std::vector<int>> distances;
-  SearchProblem problem{&instance.grid(), {}, instance.starts(), instance.goals(), {}, {}, {}};
-  for (int a = 0; a < k; ++a) {
-    problem.agent_ids.push_back(a);
-    distances.push_back(instance.grid().distances_from(instance.goal(a)));
+  SearchProblem problem{&grid, {}, instance.starts(), instance.goals(), {}, {}, {}};
+  SolveResult result;
+  try {
+    for (int a = 0; a < k; ++a) {
+      deadline.check();
+      problem.agent_ids.push_back(a);
+      distances.push_back(grid.distances_from(instance.goal(a)));
+    }
+    for (const auto& d : distances) problem.distance_to_goal.push_back(&d);
+    result = Search(problem, options, deadline, nullptr, observer).run();
+  } catch (const TimeLimitReached&) {
+    result = stopped(Status::Timeout, deadline);
+  } catch (const std::bad_alloc&) {
+    result = stopped(Status::MemoryLimit, deadline);
   }
-  for (const auto& d : distances) problem.distance_to_goal.push_back(&d);
-  SolveResult result = Search(problem, options, deadline, nullptr, observer).run();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   result.stats.peak_rss_mb = usage.ru_maxrss / 1024.0;  // Linux reports kilobytes

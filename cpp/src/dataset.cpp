@@ -1,7 +1,11 @@
 #include "mlcbs/dataset.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
-#include <filesystem>
+#include <cstring>
 
 #include "mlcbs/error.hpp"
 #include "mlcbs/labels.hpp"
@@ -11,10 +15,24 @@ namespace mlcbs {
 namespace {
 
 std::FILE* create_new(const std::string& path) {
-  if (std::filesystem::exists(path)) throw InputError(path, 0, "already exists; refusing to overwrite it");
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw InputError(path, 0, "cannot be created");
+  if (path.find('\0') != std::string::npos) throw InputError(path, 0, "the file name contains a NUL byte");
+  // O_EXCL: an existing file is never overwritten, even one created by a concurrent run a moment ago.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == EEXIST) throw InputError(path, 0, "already exists; refusing to overwrite it");
+  if (fd < 0) throw OutputError(path, std::string("cannot be created: ") + std::strerror(errno));
+  std::FILE* f = ::fdopen(fd, "w");
+  if (f == nullptr) {
+    ::close(fd);
+    throw OutputError(path, "cannot be opened for writing");
+  }
   return f;
+}
+
+// Flushes, syncs and closes; false on any error (a full disk shows here, not at fprintf).
+bool finish(std::FILE* f) {
+  bool ok = std::fflush(f) == 0 && !std::ferror(f);
+  ok = (::fsync(::fileno(f)) == 0 || errno == EINVAL) && ok;
+  return std::fclose(f) == 0 && ok;
 }
 
 const char* kind_name(ConflictKind k) {
@@ -35,7 +53,11 @@ const char* cardinality_name(Cardinality c) {
 
 DatasetWriter::DatasetWriter(const std::string& svmrank_path, const std::string& sidecar_path, std::string instance_name,
                              int first_qid, double label_fraction)
-    : instance_(std::move(instance_name)), next_qid_(first_qid), label_fraction_(label_fraction) {
+    : svmrank_path_(svmrank_path),
+      sidecar_path_(sidecar_path),
+      instance_(std::move(instance_name)),
+      next_qid_(first_qid),
+      label_fraction_(label_fraction) {
   if (!(label_fraction > 0 && label_fraction <= 1)) throw InputError("", 0, "label fraction must be in (0, 1]");
   if (first_qid < 1) throw InputError("", 0, "the first qid must be at least 1");
   if (instance_.find_first_of(",\"\n") != std::string::npos)
@@ -50,15 +72,24 @@ DatasetWriter::DatasetWriter(const std::string& svmrank_path, const std::string&
   std::fprintf(sidecar_, "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen\n");
 }
 
-DatasetWriter::~DatasetWriter() { close(); }
+DatasetWriter::~DatasetWriter() {
+  try {
+    close();
+  } catch (const InputError&) {  // a destructor must not throw; close() explicitly to see write errors
+  }
+}
 
 void DatasetWriter::close() {
-  if (svmrank_ != nullptr) std::fclose(svmrank_);
-  if (sidecar_ != nullptr) std::fclose(sidecar_);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (svmrank_ == nullptr) return;
+  const bool svmrank_ok = finish(svmrank_), sidecar_ok = finish(sidecar_);
   svmrank_ = sidecar_ = nullptr;
+  if (!svmrank_ok) throw OutputError(svmrank_path_, "write error: the dataset is incomplete");
+  if (!sidecar_ok) throw OutputError(sidecar_path_, "write error: the sidecar is incomplete");
 }
 
 void DatasetWriter::observe(const NodeObservation& o) {
+  const std::lock_guard<std::mutex> lock(mutex_);  // one node at a time, whole, when solves share a writer
   if (svmrank_ == nullptr) throw InputError("", 0, "the dataset writer of '" + instance_ + "' is closed");
   const std::vector<double>& scores = *o.o1_scores;
   if (!informative(scores)) {
@@ -79,6 +110,8 @@ void DatasetWriter::observe(const NodeObservation& o) {
                  std::isinf(scores[i]) ? "inf" : std::to_string(static_cast<long long>(scores[i])).c_str(), labels[i],
                  i == o.chosen ? 1 : 0);
   }
+  if (std::ferror(svmrank_) || std::ferror(sidecar_))  // fail the run now rather than lose the rest of it
+    throw OutputError(std::ferror(svmrank_) ? svmrank_path_ : sidecar_path_, "write error while recording");
   ++written_;
 }
 

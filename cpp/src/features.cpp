@@ -103,6 +103,7 @@ Eigen::MatrixXd conflict_features(const FeatureInput& in) {
   BoundedDistances near(*in.grid);
 
   for (int r = 0; r < n; ++r) {
+    if (in.deadline != nullptr) in.deadline->check();
     const Conflict& c = conflicts[r];
     const int i = c.a1, j = c.a2, t = c.t;
     auto row = f.row(r);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mlcbs/error.hpp"
+#include "mlcbs/memory.hpp"
 #include "text_input.hpp"
 
 namespace mlcbs {
@@ -14,9 +15,10 @@ bool known_terrain(char c) { return c == '.' || c == 'G' || c == 'S' || c == '@'
 bool passable_terrain(char c) { return c == '.' || c == 'G' || c == 'S'; }
 
 std::vector<char> parse_rows(const std::vector<std::string>& rows, std::size_t first_row, int width, int height,
-                             const std::string& file) {
+                             const std::string& file, const Deadline* deadline) {
   std::vector<char> passable(static_cast<std::size_t>(width) * height);
   for (int y = 0; y < height; ++y) {
+    if (deadline != nullptr && (y & 255) == 0) deadline->check();
     const std::string& row = rows[first_row + y];
     const int line = static_cast<int>(first_row + y) + 1;
     if (static_cast<int>(row.size()) != width)
@@ -50,8 +52,8 @@ Grid::Grid(int width, int height, std::vector<char> passable, std::string path)
   }
 }
 
-Grid Grid::load(const std::string& path) {
-  const std::vector<std::string> lines = detail::read_lines(path);
+Grid Grid::load(const std::string& path, const Deadline* deadline) {
+  const std::vector<std::string> lines = detail::read_lines(path, deadline);
   // Header: "type <name>", then "height H" and "width W" in either order, then "map".
   std::size_t i = 0;
   auto header_fields = [&](const char* expected) {
@@ -76,6 +78,13 @@ Grid Grid::load(const std::string& path) {
     if (slot < 1 || slot > 1 << 14)
       throw InputError(path, line, "malformed header: " + f[0] + " " + f[1] + " is not in 1..16384");
   }
+  // Refused up front rather than failing late: the grid, and one distance table per agent, must fit.
+  const double needed_mb = static_cast<double>(width) * height * (bytes_per_cell() + 4) / (1024.0 * 1024.0);
+  if (needed_mb > default_memory_limit_mb())
+    throw InputError(path, height_line, "a " + std::to_string(width) + "x" + std::to_string(height) + " map needs about " +
+                                            std::to_string(static_cast<long long>(needed_mb)) +
+                                            " MB, more than the memory this process may use (" +
+                                            std::to_string(static_cast<long long>(default_memory_limit_mb())) + " MB)");
   f = header_fields("map");
   if (f.size() != 1 || f[0] != "map")
     throw InputError(path, static_cast<int>(i) + 1, "malformed header: expected 'map', got '" + lines[i] + "'");
@@ -86,13 +95,13 @@ Grid Grid::load(const std::string& path) {
   if (rows != static_cast<std::size_t>(height))
     throw InputError(path, rows > static_cast<std::size_t>(height) ? static_cast<int>(i) + height + 1 : height_line,
                      "map has " + std::to_string(rows) + " rows, header says height " + std::to_string(height));
-  return Grid(width, height, parse_rows(lines, i, width, height, path), path);
+  return Grid(width, height, parse_rows(lines, i, width, height, path, deadline), path);
 }
 
 Grid Grid::from_rows(const std::vector<std::string>& rows, const std::string& name) {
   if (rows.empty() || rows[0].empty()) throw InputError(name, 0, "map has no cells");
   return Grid(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()),
-              parse_rows(rows, 0, static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), name), name);
+              parse_rows(rows, 0, static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), name, nullptr), name);
 }
 
 bool Grid::adjacent(int u, int v) const {

@@ -27,7 +27,7 @@ const char* heuristic_name(HeuristicKind kind) {
 }
 
 int PairwiseHeuristic::evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
-                                const SolvePair& solve_pair) {
+                                const SolvePair& solve_pair, const Deadline& deadline) {
   // One entry per conflicting pair, cardinal if any of its conflicts is; ordered for determinism.
   std::map<std::pair<int, int>, bool> pairs;
   for (const Conflict& c : node.conflicts) {
@@ -37,12 +37,13 @@ int PairwiseHeuristic::evaluate(CTNode& node, const std::vector<const AgentState
   std::vector<WeightedEdge> edges;
   node.pair_weights.clear();
   for (const auto& [pair, cardinal] : pairs) {
+    deadline.check();
     const int w = kind_ == HeuristicKind::CG ? (cardinal ? 1 : 0)
                                              : pair_weight(pair.first, pair.second, cardinal, node, view, mdd_of, solve_pair);
     node.pair_weights.push_back({pair.first, pair.second, w});
     if (w > 0) edges.push_back({pair.first, pair.second, w});
   }
-  return min_weighted_vertex_cover(edges);
+  return min_weighted_vertex_cover(edges, 1 << 20, &deadline);
 }
 
 int PairwiseHeuristic::pair_weight(int a, int b, bool cardinal, const CTNode& node,

@@ -1,10 +1,11 @@
 #include "mlcbs/instance.hpp"
 
 #include <cctype>
-#include <fstream>
+#include <sstream>
 #include <unordered_map>
 
 #include "mlcbs/error.hpp"
+#include "mlcbs/output_file.hpp"
 #include "mlcbs/rng.hpp"
 #include "text_input.hpp"
 
@@ -43,9 +44,11 @@ Instance::Instance(std::shared_ptr<const Grid> grid, std::vector<int> starts, st
                    std::string source)
     : grid_(std::move(grid)), starts_(std::move(starts)), goals_(std::move(goals)), source_(std::move(source)) {}
 
-Instance Instance::from_scen(std::shared_ptr<const Grid> grid, const std::string& scen_path, int k) {
+Instance Instance::from_scen(std::shared_ptr<const Grid> grid, const std::string& scen_path, int k,
+                             const Deadline* deadline) {
+  if (grid == nullptr) throw InputError(scen_path, 0, "no grid given");
   if (k < 1) throw InputError(scen_path, 0, "number of agents k = " + std::to_string(k) + " must be at least 1");
-  const std::vector<std::string> lines = detail::read_lines(scen_path);
+  const std::vector<std::string> lines = detail::read_lines(scen_path, deadline);
   if (lines.empty()) throw InputError(scen_path, 1, "malformed header: file ends before 'version'");
   const auto header = detail::split_fields(lines[0]);
   if (header.size() != 2 || header[0] != "version" || !std::isdigit(static_cast<unsigned char>(header[1][0])) ||
@@ -80,13 +83,14 @@ Instance Instance::from_scen(std::shared_ptr<const Grid> grid, const std::string
   return Instance(std::move(grid), std::move(starts), std::move(goals), scen_path);
 }
 
-Instance Instance::load(const std::string& map_path, const std::string& scen_path, int k) {
-  return from_scen(std::make_shared<const Grid>(Grid::load(map_path)), scen_path, k);
+Instance Instance::load(const std::string& map_path, const std::string& scen_path, int k, const Deadline* deadline) {
+  return from_scen(std::make_shared<const Grid>(Grid::load(map_path, deadline)), scen_path, k, deadline);
 }
 
 Instance Instance::random(std::shared_ptr<const Grid> grid, int k, std::uint64_t seed) {
-  std::vector<int> cells = grid->largest_component();
   const std::string source = "random(k=" + std::to_string(k) + ", seed=" + std::to_string(seed) + ")";
+  if (grid == nullptr) throw InputError(source, 0, "no grid given");
+  std::vector<int> cells = grid->largest_component();
   if (k < 1) throw InputError(source, 0, "number of agents k = " + std::to_string(k) + " must be at least 1");
   if (k > static_cast<int>(cells.size()))
     throw InputError(source, 0, "k = " + std::to_string(k) + " exceeds the " + std::to_string(cells.size()) +
@@ -102,6 +106,7 @@ Instance Instance::random(std::shared_ptr<const Grid> grid, int k, std::uint64_t
 
 Instance Instance::from_cells(std::shared_ptr<const Grid> grid, std::vector<int> starts, std::vector<int> goals,
                               const std::string& source) {
+  if (grid == nullptr) throw InputError(source, 0, "no grid given");
   if (starts.size() != goals.size())
     throw InputError(source, 0, std::to_string(starts.size()) + " starts but " + std::to_string(goals.size()) + " goals");
   if (starts.empty()) throw InputError(source, 0, "number of agents k = 0 must be at least 1");
@@ -118,16 +123,16 @@ Instance Instance::from_cells(std::shared_ptr<const Grid> grid, std::vector<int>
 }
 
 void Instance::write_scen(const std::string& path, const std::string& map_name) const {
-  if (std::ifstream(path)) throw InputError(path, 0, "refusing to overwrite an existing file");
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "cannot open file for writing");
+  if (map_name.empty() || map_name.find_first_of("\t\n\r") != std::string::npos)
+    throw InputError(path, 0, "map name '" + map_name + "' must be non-empty, without tabs or line breaks");
+  std::ostringstream out;
   out << "version 1\n";
   for (int a = 0; a < num_agents(); ++a) {
     const int s = starts_[a], g = goals_[a];
     out << 0 << '\t' << map_name << '\t' << grid_->width() << '\t' << grid_->height() << '\t' << grid_->x(s) << '\t'
         << grid_->y(s) << '\t' << grid_->x(g) << '\t' << grid_->y(g) << '\t' << grid_->distances_from(g)[s] << '\n';
   }
-  if (!out) throw InputError(path, 0, "write error");
+  write_new_file(path, out.str());
 }
 
 }  // namespace mlcbs

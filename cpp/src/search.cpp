@@ -8,25 +8,12 @@
 #include <cstdio>
 
 #include "mlcbs/error.hpp"
+#include "mlcbs/memory.hpp"
 #include "mlcbs/oracle.hpp"
 
 namespace mlcbs {
 
 namespace {
-
-double resident_mb() {
-  long pages = 0, resident = 0;
-  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
-    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
-    std::fclose(f);
-  }
-  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
-
-double default_memory_limit_mb() {
-  return 0.8 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE)) /
-         (1024.0 * 1024.0);
-}
 
 constexpr std::size_t kMddCacheNodes = std::size_t(1) << 24;  // about 200 MB of cached MDDs at most
 
@@ -56,8 +43,6 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       classify_all_(heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer != nullptr),
       resolved_(static_cast<int>(problem.starts.size())),
       memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
-  if (!(options.time_limit_s > 0)) throw InputError("", 0, "time limit must be positive");
-  if (options.pair_node_budget < 1) throw InputError("", 0, "pair node budget must be at least 1");
   for (std::size_t a = 0; a < problem.starts.size(); ++a)
     individual_costs_.push_back((*problem.distance_to_goal[a])[problem.starts[a]]);
 }
@@ -69,6 +54,9 @@ SolveResult Search::run(bool propagate_timeout) {
   } catch (const TimeLimitReached&) {
     if (propagate_timeout) throw;
     result.status = Status::Timeout;
+  } catch (const MemoryLimitReached&) {
+    if (propagate_timeout) throw;
+    result.status = Status::MemoryLimit;
   } catch (const std::bad_alloc&) {
     result.status = Status::MemoryLimit;
     nodes_.clear();
@@ -100,7 +88,7 @@ Status Search::search(SolveResult& result) {
     }
     if (options_.node_limit != 0 && stats_.hl_expanded >= options_.node_limit) return Status::NodeLimit;
     deadline_.check();
-    if ((stats_.hl_expanded & 63) == 0 && resident_mb() > memory_limit_mb_) return Status::MemoryLimit;
+    if ((stats_.hl_expanded & 7) == 0 && resident_mb() > memory_limit_mb_) return Status::MemoryLimit;
     std::vector<const AgentState*> view = collect_view(*node, k);
     if (classify_all_) classify(*node, view);
     if (heuristic_kind_ != HeuristicKind::None && !node->h_computed) {
@@ -133,8 +121,10 @@ CTNode* Search::make_root() {
   }
   {
     ScopedTimer timer(stats_.conflicts_s);
-    for (int a = 0; a < k; ++a)
+    for (int a = 0; a < k; ++a) {
+      deadline_.check();
       for (int b = a + 1; b < k; ++b) find_conflicts(a, root->changed[a].path, b, root->changed[b].path, root->conflicts);
+    }
   }
   root->num_conflicts = static_cast<int>(root->conflicts.size());
   nodes_.push_back(std::move(root));
@@ -255,7 +245,7 @@ Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const Agen
                              if (mdds[a] == nullptr) mdds[a] = mdd_of(*view[a]);
                              return *mdds[a];
                            },
-                           &node.pair_weights, &resolved_};
+                           &node.pair_weights, &resolved_, &deadline_};
   return conflict_features(input);
 }
 
@@ -345,6 +335,7 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
 
 std::unique_ptr<CTNode> Search::make_child(const CTNode& parent, const std::vector<const AgentState*>& view,
                                            const Conflict& conflict, int side) {
+  if ((++children_built_ & 31) == 0 && resident_mb() > memory_limit_mb_) throw MemoryLimitReached{};
   const Constraint constraint = resolving_constraint(conflict, side);
   const int agent = constraint.agent;
   ConstraintSetPtr constraints = view[agent]->constraints->with(constraint);
@@ -386,7 +377,8 @@ void Search::classify(CTNode& node, const std::vector<const AgentState*>& view) 
 int Search::evaluate_heuristic(CTNode& node, const std::vector<const AgentState*>& view) {
   ScopedTimer timer(stats_.heuristic_s);
   return heuristic_.evaluate(
-      node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(view, a, b); });
+      node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(view, a, b); },
+      deadline_);
 }
 
 int Search::solve_pair(const std::vector<const AgentState*>& view, int a, int b) {

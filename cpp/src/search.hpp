@@ -28,13 +28,18 @@ struct SearchProblem {
   std::vector<const Path*> paths;             // empty: plan at the root
 };
 
+// Thrown when resident memory passes the limit inside a node's expansion (a lookahead can build hundreds
+// of children); caught by the top-level run() as status memory_limit.
+struct MemoryLimitReached {};
+
 class Search {
  public:
   // `mdds` may be shared with an enclosing search (same grid and agent ids); null: a private cache.
   // `observer` (optional) is told of every conflict selection.
   Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
          NodeObserver* observer = nullptr);
-  // Runs to a status. With propagate_timeout, TimeLimitReached escapes (sub-searches), else it is a status.
+  // Runs to a status. With propagate_timeout, TimeLimitReached and MemoryLimitReached escape (sub-searches),
+  // else they are a status.
   SolveResult run(bool propagate_timeout = false);
 
  private:
@@ -81,6 +86,7 @@ class Search {
   std::priority_queue<CTNode*, std::vector<CTNode*>, WorseNode> open_;
   SolverStats stats_;
   double memory_limit_mb_;
+  std::uint64_t children_built_ = 0;  // the memory limit is checked every few children
 };
 
 }  // namespace mlcbs

@@ -1,10 +1,9 @@
 #include "mlcbs/stats_csv.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
-#include "mlcbs/error.hpp"
+#include "mlcbs/output_file.hpp"
 
 namespace mlcbs {
 
@@ -55,22 +54,10 @@ std::vector<std::string> csv_row(const RunLabel& label, const SolveResult& resul
   return row;
 }
 
-void append_csv(const std::string& path, const RunLabel& label, const SolveResult& result) {
-  const std::string header = join(csv_header());
-  std::string first_line;
-  bool has_content = false;
-  {
-    std::ifstream in(path);
-    if (in && std::getline(in, first_line)) has_content = true;
-  }
-  if (!first_line.empty() && first_line.back() == '\r') first_line.pop_back();
-  if (has_content && first_line != header)
-    throw InputError(path, 1, "existing stats file has a different header; refusing to append to it");
-  std::ofstream out(path, std::ios::app);
-  if (!out) throw InputError(path, 0, "cannot open stats file for appending");
-  if (!has_content) out << header << '\n';
-  out << join(csv_row(label, result)) << '\n';
-  if (!out) throw InputError(path, 0, "write error");
+std::size_t append_csv(const std::string& path, const RunLabel& label, const SolveResult& result) {
+  return append_locked(path, join(csv_header()), join(csv_row(label, result)) + '\n');
 }
+
+void check_csv_appendable(const std::string& path) { check_appendable(path, join(csv_header())); }
 
 }  // namespace mlcbs

@@ -1,23 +1,79 @@
 #include "text_input.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
-#include <filesystem>
+#include <cstring>
 
 namespace mlcbs::detail {
 
-std::vector<std::string> read_lines(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file for reading");
+namespace {
+
+const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// Closes the descriptor on every exit path.
+struct FileDescriptor {
+  int fd;
+  ~FileDescriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::vector<std::string> read_lines(const std::string& path, const Deadline* deadline) {
+  if (path.find('\0') != std::string::npos) throw InputError(path, 0, "the file name contains a NUL byte");
+  if (path.empty()) throw InputError("<empty file name>", 0, "no file given");
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
+  FileDescriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (file.fd < 0) throw InputError(path, 0, std::string("cannot open file for reading: ") + std::strerror(errno));
+  struct stat info {};
+  if (::fstat(file.fd, &info) != 0) throw InputError(path, 0, std::string("cannot stat file: ") + std::strerror(errno));
+  if (S_ISDIR(info.st_mode)) throw InputError(path, 0, "is a directory, not a file");
+  if (!S_ISREG(info.st_mode)) throw InputError(path, 0, std::string("is ") + file_kind(info.st_mode) + ", not a regular file");
+  if (static_cast<std::uintmax_t>(info.st_size) > kMaxFileBytes)
+    throw InputError(path, 0, "is " + std::to_string(info.st_size) + " bytes, more than the " +
+                                  std::to_string(kMaxFileBytes) + " accepted");
   std::vector<std::string> lines;
   std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
+  std::size_t total = 0;
+  char buffer[1 << 16];
+  while (true) {
+    if (deadline != nullptr) deadline->check();
+    const ssize_t got = ::read(file.fd, buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw InputError(path, 0, std::string("read error: ") + std::strerror(errno));
+    if (got == 0) break;
+    if ((total += static_cast<std::size_t>(got)) > kMaxFileBytes)  // the file grew while being read
+      throw InputError(path, 0, "is more than the " + std::to_string(kMaxFileBytes) + " bytes accepted");
+    for (const char* p = buffer; p != buffer + got;) {
+      const char* end = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(buffer + got - p)));
+      line.append(p, static_cast<std::size_t>((end == nullptr ? buffer + got : end) - p));
+      if (line.size() > kMaxLineBytes)
+        throw InputError(path, static_cast<int>(lines.size()) + 1,
+                         "line is longer than " + std::to_string(kMaxLineBytes) + " bytes");
+      if (end == nullptr) break;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      lines.push_back(std::move(line));
+      line.clear();
+      p = end + 1;
+    }
   }
-  if (in.bad()) throw InputError(path, 0, "read error");
+  if (!line.empty()) {
+    if (line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+  }
   return lines;
 }
 
@@ -38,7 +94,9 @@ int parse_int(const std::string& text, const std::string& what, const std::strin
   errno = 0;
   char* end = nullptr;
   const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE || value < INT32_MIN || value > INT32_MAX)
+  // The whole field must be the number: strtol would skip leading whitespace ("\v4") and stop at a NUL ("4\0x").
+  const bool number_first = !text.empty() && ((text[0] >= '0' && text[0] <= '9') || text[0] == '-' || text[0] == '+');
+  if (!number_first || end != text.c_str() + text.size() || errno == ERANGE || value < INT32_MIN || value > INT32_MAX)
     throw InputError(file, line, what + " '" + text + "' is not an integer");
   return static_cast<int>(value);
 }

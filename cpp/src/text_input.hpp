@@ -1,15 +1,21 @@
 #pragma once
-// Line-oriented reading shared by the .map and .scen parsers: numbered lines, strict integers.
-#include <fstream>
+// Line-oriented reading shared by the .map and .scen parsers: numbered lines, strict integers, bounded input.
 #include <string>
 #include <vector>
 
+#include "mlcbs/deadline.hpp"
 #include "mlcbs/error.hpp"
 
 namespace mlcbs::detail {
 
-// Reads all lines of a text file (a trailing '\r' is dropped); throws InputError if it cannot be read.
-std::vector<std::string> read_lines(const std::string& path);
+// Longest line and largest file accepted: a 16384-wide map row fits, a runaway file does not fill memory.
+constexpr std::size_t kMaxLineBytes = std::size_t(1) << 16;
+constexpr std::size_t kMaxFileBytes = std::size_t(1) << 30;
+
+// Reads all lines of a regular text file (a trailing '\r' is dropped). Throws InputError naming the file
+// if the path holds a NUL byte, is not a regular file (directory, FIFO, device, socket), cannot be read,
+// or breaks the bounds above. With a deadline, polls it while reading (TimeLimitReached).
+std::vector<std::string> read_lines(const std::string& path, const Deadline* deadline = nullptr);
 // Splits on runs of spaces and tabs.
 std::vector<std::string> split_fields(const std::string& line);
 // Parses a whole field as a decimal int; throws InputError(file, line, "<what> '<text>' is not an integer").

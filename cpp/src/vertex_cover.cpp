@@ -11,7 +11,8 @@ namespace {
 // One connected component with local vertex ids 0..n-1 and a dense weight matrix.
 class ComponentCover {
  public:
-  ComponentCover(int n, const std::vector<WeightedEdge>& edges) : n_(n), w_(n * n, 0), x_(n, -1) {
+  ComponentCover(int n, const std::vector<WeightedEdge>& edges, const Deadline* deadline)
+      : n_(n), w_(n * n, 0), x_(n, -1), deadline_(deadline) {
     for (const auto& e : edges) {
       w_[e.a * n + e.b] = std::max(w_[e.a * n + e.b], e.weight);
       w_[e.b * n + e.a] = w_[e.a * n + e.b];
@@ -75,6 +76,7 @@ class ComponentCover {
   void search(int depth, int sum) {
     if (budget_ == 0) return;
     --budget_;
+    if (deadline_ != nullptr && (budget_ & 255) == 0) deadline_->check();
     if (depth == n_) {
       best_ = std::min(best_, sum);
       return;
@@ -94,11 +96,13 @@ class ComponentCover {
   std::vector<int> w_, x_, order_;
   int best_ = 0;
   std::uint64_t budget_ = 0;
+  const Deadline* deadline_;
 };
 
 }  // namespace
 
-int min_weighted_vertex_cover(const std::vector<WeightedEdge>& edges, std::uint64_t node_budget) {
+int min_weighted_vertex_cover(const std::vector<WeightedEdge>& edges, std::uint64_t node_budget,
+                              const Deadline* deadline) {
   // Connected components by union-find over the endpoints that carry positive weight.
   std::unordered_map<int, int> local;
   std::vector<WeightedEdge> positive;
@@ -126,7 +130,7 @@ int min_weighted_vertex_cover(const std::vector<WeightedEdge>& edges, std::uint6
     for (const auto& e : positive)
       if (find(local[e.a]) == root) mine.push_back({index[local[e.a]], index[local[e.b]], e.weight});
     bool exhausted = false;
-    total += ComponentCover(static_cast<int>(vs.size()), mine).solve(node_budget, exhausted);
+    total += ComponentCover(static_cast<int>(vs.size()), mine, deadline).solve(node_budget, exhausted);
   }
   return total;
 }

@@ -10,11 +10,11 @@
 Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line and problem.
 """
 
-from ._core import (FEATURE_SCHEMA_VERSION, DatasetWriter, Grid, InputError, Instance, SolveResult, check_solution, feature_names,
-                    solve, sum_of_costs)
+from ._core import (FEATURE_SCHEMA_VERSION, DatasetWriter, Grid, InputError, Instance, SolveResult, cgroup_memory_limit_mb,
+                    check_solution, default_memory_limit_mb, feature_names, solve, sum_of_costs)
 
-__all__ = ["FEATURE_SCHEMA_VERSION", "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "check_solution", "feature_names",
-           "solve", "sum_of_costs", "validate"]
+__all__ = ["FEATURE_SCHEMA_VERSION", "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "cgroup_memory_limit_mb",
+           "check_solution", "default_memory_limit_mb", "feature_names", "solve", "sum_of_costs", "validate"]
 
 
 def validate(instance: Instance, paths) -> int:

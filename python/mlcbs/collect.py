@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import os
 import random
 import sys
@@ -26,6 +27,8 @@ from typing import Iterable, Iterator
 import mlcbs
 
 from .benchmarks.runner import run_in_pool
+from .errors import reports_input_errors
+from .files import InputError, publish, read_rows, read_text
 
 
 @dataclass(frozen=True)
@@ -64,8 +67,7 @@ def done_names(out_dir: Path) -> set[str]:
     manifest = out_dir / "manifest.csv"
     if not manifest.exists():
         return set()
-    with open(manifest, newline="") as f:
-        return {row["name"] for row in csv.DictReader(f)}
+    return {row["name"] for row in read_rows(manifest)}
 
 
 def collect(jobs: Iterable[CollectJob], out_dir: Path, workers: int = 1, **options) -> Iterator[dict]:
@@ -78,41 +80,57 @@ def collect(jobs: Iterable[CollectJob], out_dir: Path, workers: int = 1, **optio
 
 def merge(sources: list[Path], into: Path, max_nodes: int | None = None, seed: int = 0) -> int:
     """Concatenates the instance datasets of the `sources` folders into `into`.svmrank / .csv with qids
-    1..N in order, optionally keeping a uniform random sample of `max_nodes` nodes. Returns N."""
+    1..N in order, optionally keeping a uniform random sample of `max_nodes` nodes. Returns N. The files are
+    written under temporary names and appear under their final names only when both are complete."""
     targets = [Path(f"{into}.svmrank"), Path(f"{into}.csv")]
     for t in targets:
         if t.exists():
-            raise ValueError(f"{t}: already exists; refusing to overwrite it")
+            raise InputError(f"{t}: already exists; refusing to overwrite it")
     nodes = []  # (svmrank lines, sidecar rows) per node, in instance then qid order
     header = None
     for folder in sources:
         names = sorted(done_names(folder))
         if not names:
-            raise ValueError(f"{folder}: no finished instances (no manifest.csv rows)")
+            raise InputError(f"{folder}: no finished instances (no manifest.csv rows)")
         for name in names:
             by_qid: dict[str, tuple[list[str], list[list[str]]]] = {}
-            with open(folder / f"{name}.svmrank") as f:
-                for line in f:
-                    by_qid.setdefault(line.split()[1], ([], []))[0].append(line)
-            with open(folder / f"{name}.csv", newline="") as f:
-                reader = csv.reader(f)
-                header = next(reader)
-                for row in reader:
-                    by_qid[f"qid:{row[0]}"][1].append(row)
+            svmrank = folder / f"{name}.svmrank"
+            for number, line in enumerate(read_text(svmrank).splitlines(keepends=True), 1):
+                fields = line.split()
+                if len(fields) < 2 or not fields[1].startswith("qid:"):
+                    raise InputError(f"{svmrank}:{number}: not an SVMrank line ('label qid:Q ...')")
+                by_qid.setdefault(fields[1], ([], []))[0].append(line)
+            sidecar_path = folder / f"{name}.csv"
+            reader = csv.reader(io.StringIO(read_text(sidecar_path)))
+            header = next(reader)
+            for row in reader:
+                if f"qid:{row[0]}" not in by_qid:
+                    raise InputError(f"{sidecar_path}: qid {row[0]} is not in {svmrank.name}")
+                by_qid[f"qid:{row[0]}"][1].append(row)
             nodes.extend(by_qid.values())
     if max_nodes is not None and len(nodes) > max_nodes:
         keep = sorted(random.Random(seed).sample(range(len(nodes)), max_nodes))
         nodes = [nodes[i] for i in keep]
     into.parent.mkdir(parents=True, exist_ok=True)
-    with open(targets[0], "x") as svm, open(targets[1], "x", newline="") as side:
-        sidecar = csv.writer(side)
-        sidecar.writerow(header)
-        for qid, (lines, rows) in enumerate(nodes, 1):
-            for line in lines:
-                label, _, rest = line.split(" ", 2)
-                svm.write(f"{label} qid:{qid} {rest}")
-            for row in rows:
-                sidecar.writerow([qid, *row[1:]])
+    partial = [Path(f"{t}.partial-{os.getpid()}") for t in targets]
+    try:
+        with open(partial[0], "x") as svm, open(partial[1], "x", newline="") as side:
+            sidecar = csv.writer(side)
+            sidecar.writerow(header)
+            for qid, (lines, rows) in enumerate(nodes, 1):
+                for line in lines:
+                    label, _, rest = line.split(" ", 2)
+                    svm.write(f"{label} qid:{qid} {rest}")
+                for row in rows:
+                    sidecar.writerow([qid, *row[1:]])
+            for f in (svm, side):
+                f.flush()
+                os.fsync(f.fileno())
+        for p, t in zip(partial, targets):
+            publish(p, t)
+    finally:
+        for p in partial:
+            p.unlink(missing_ok=True)
     return len(nodes)
 
 
@@ -125,6 +143,7 @@ def parse_seeds(text: str) -> list[int]:
     return seeds
 
 
+@reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("map", nargs="?", type=Path)

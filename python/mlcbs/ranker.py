@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,6 +26,8 @@ from sklearn.datasets import load_svmlight_file
 from sklearn.svm import LinearSVC
 
 import mlcbs
+from mlcbs.errors import reports_input_errors
+from mlcbs.files import InputError, read_text
 
 
 @dataclass
@@ -42,8 +45,8 @@ class RankData:
 def load_svmrank(path: Path) -> RankData:
     try:
         x, y, qid = load_svmlight_file(str(path), n_features=len(mlcbs.feature_names()), query_id=True)
-    except ValueError as e:
-        raise ValueError(f"{path}: not SVMrank data with {len(mlcbs.feature_names())} features ({e})") from None
+    except (ValueError, OSError) as e:
+        raise InputError(f"{path}: not SVMrank data with {len(mlcbs.feature_names())} features ({e})") from None
     return RankData(np.asarray(x.todense()), y.astype(int), qid)
 
 
@@ -106,20 +109,27 @@ def save_model(path: Path, weights: np.ndarray, settings: dict, metrics_by_set: 
 
 
 def load_model(path: Path) -> list[float]:
-    """The weights of a model file, for solve(..., selector='linear', linear_weights=...)."""
+    """The weights of a model file, for solve(..., selector='linear', linear_weights=...). A file that is not
+    a model of this feature schema, or has weights of the wrong number or not finite, is an InputError."""
     try:
-        model = json.loads(Path(path).read_text())
+        model = json.loads(read_text(path))
         version, names, weights = model["schema_version"], model["feature_names"], model["weights"]
-    except (OSError, json.JSONDecodeError, KeyError, TypeError) as e:
-        raise ValueError(f"{path}: not a model file ({e})") from None
+    except (json.JSONDecodeError, KeyError, TypeError) as e:
+        raise InputError(f"{path}: not a model file ({e})") from None
     if version != mlcbs.FEATURE_SCHEMA_VERSION or names != mlcbs.feature_names():
-        raise ValueError(f"{path}: made for feature schema {version}, this build uses "
+        raise InputError(f"{path}: made for feature schema {version}, this build uses "
                          f"{mlcbs.FEATURE_SCHEMA_VERSION} (features differ)")
-    if len(weights) != len(names):
-        raise ValueError(f"{path}: {len(weights)} weights for {len(names)} features")
+    if not isinstance(weights, list) or len(weights) != len(names):
+        raise InputError(f"{path}: {len(weights) if isinstance(weights, list) else 'no list of'} weights for "
+                         f"{len(names)} features")
+    bad = [i + 1 for i, v in enumerate(weights)
+           if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)]
+    if bad:
+        raise InputError(f"{path}: weights {bad[:5]} are not finite numbers")
     return [float(v) for v in weights]
 
 
+@reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("train", type=Path)

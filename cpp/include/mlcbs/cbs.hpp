@@ -26,8 +26,14 @@ struct SolverOptions {
   std::string heuristic = "wdg";  // none | cg | dg | wdg
   bool bypass = true;
   int pair_node_budget = 16;      // CT expansions of each 2-agent WDG sub-search before its bound is used
-  double memory_limit_mb = 0;     // resident memory at which the search stops; 0 = 80% of physical memory
+  double memory_limit_mb = 0;     // resident memory at which the search stops; 0 = default_memory_limit_mb()
+                                  // (80% of the smaller of physical memory and the cgroup limit)
 };
+
+// Throws InputError naming the first bad option: a time limit that is not a positive number, a negative or
+// NaN memory limit, an unknown selector or heuristic, a pair budget below 1, linear weights of the wrong
+// length or not finite. solve() calls it first; front ends call it before reading any input.
+void validate_options(const SolverOptions& options);
 
 // A short name of the configuration: CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG, with "+selector" when it is
 // not the configuration's usual one and "-nobypass" / "+bypass" when that differs from its usual setting.
@@ -64,5 +70,10 @@ struct SolveResult {
 // takes is oracle time, and the memoised pair weights it leaves may steer the search slightly differently.
 class NodeObserver;
 SolveResult solve(const Instance& instance, const SolverOptions& options, NodeObserver* observer = nullptr);
+// The same within a deadline that started earlier (the executable's also covers reading the input);
+// options.time_limit_s is then ignored.
+class Deadline;
+SolveResult solve(const Instance& instance, const SolverOptions& options, NodeObserver* observer,
+                  const Deadline& deadline);
 
 }  // namespace mlcbs

@@ -5,6 +5,7 @@
 //   sidecar row:   qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen
 // Nodes with fewer than two conflicts or with all scores equal are skipped (they carry no ranking).
 #include <cstdio>
+#include <mutex>
 #include <string>
 
 #include "mlcbs/node_observer.hpp"
@@ -21,13 +22,21 @@ class DatasetWriter : public NodeObserver {
   DatasetWriter& operator=(const DatasetWriter&) = delete;
 
   void observe(const NodeObservation& observation) override;
-  // Flushes and closes both files (also done by the destructor); observing afterwards is an error.
+  // Flushes, syncs and closes both files (also done by the destructor, which cannot report errors); throws
+  // OutputError if anything written was lost. Observing afterwards is an error. Thread-safe: solves running
+  // in several threads may share one writer; each node is written whole.
   void close();
-  int next_qid() const { return next_qid_; }
-  int nodes_written() const { return written_; }
-  int nodes_skipped() const { return skipped_; }
+  int next_qid() const { return locked(next_qid_); }
+  int nodes_written() const { return locked(written_); }
+  int nodes_skipped() const { return locked(skipped_); }
 
  private:
+  int locked(const int& value) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return value;
+  }
+  mutable std::mutex mutex_;
+  std::string svmrank_path_, sidecar_path_;
   std::FILE* svmrank_ = nullptr;
   std::FILE* sidecar_ = nullptr;
   std::string instance_;

@@ -5,6 +5,11 @@
 
 namespace mlcbs {
 
+// `text` with control bytes, terminal escapes and invalid UTF-8 written as \xNN, so that a message echoing
+// input can neither drive a terminal nor fail to decode in Python; valid printable UTF-8 is kept.
+std::string printable(const std::string& text);
+
+// what() is printable(): the file name and problem as given are kept in file() and problem().
 class InputError : public std::runtime_error {
  public:
   // line = 0 when the problem concerns the file as a whole (or an argument, with file empty).
@@ -17,6 +22,13 @@ class InputError : public std::runtime_error {
   std::string file_;
   int line_;
   std::string problem_;
+};
+
+// An output that could not be written (full disk, unwritable folder, ...). It is an InputError so that every
+// front end reports it the same way, naming the file; the executable exits with status 4 for it.
+class OutputError : public InputError {
+ public:
+  OutputError(std::string file, std::string problem) : InputError(std::move(file), 0, std::move(problem)) {}
 };
 
 }  // namespace mlcbs

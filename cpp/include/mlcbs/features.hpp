@@ -25,6 +25,7 @@
 #include <Eigen/Dense>
 
 #include "mlcbs/conflict.hpp"
+#include "mlcbs/deadline.hpp"
 #include "mlcbs/ct_node.hpp"
 #include "mlcbs/flat_map.hpp"
 #include "mlcbs/grid.hpp"
@@ -61,6 +62,7 @@ struct FeatureInput {
   std::function<const Mdd&(int agent)> mdd;        // the agent's MDD at its current cost and constraints
   const std::vector<PairWeight>* pair_weights;     // the node's dependency-graph weights (may be empty)
   const ResolutionCounts* counts;
+  const Deadline* deadline = nullptr;              // polled per conflict (nodes can have thousands)
 };
 
 // One row per conflict, in the order of *input.conflicts; raw (unnormalised) values.

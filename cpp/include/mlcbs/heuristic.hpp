@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mlcbs/ct_node.hpp"
+#include "mlcbs/deadline.hpp"
 #include "mlcbs/mdd.hpp"
 
 namespace mlcbs {
@@ -36,8 +37,9 @@ class PairwiseHeuristic {
   explicit PairwiseHeuristic(HeuristicKind kind) : kind_(kind) {}
 
   // h of `node`, whose conflicts are all classified; stores the pair weights in node.pair_weights.
+  // Throws TimeLimitReached once the deadline has passed.
   int evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
-               const SolvePair& solve_pair);
+               const SolvePair& solve_pair, const Deadline& deadline);
   const HeuristicStats& stats() const { return stats_; }
 
  private:

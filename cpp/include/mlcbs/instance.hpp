@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mlcbs/deadline.hpp"
 #include "mlcbs/grid.hpp"
 
 namespace mlcbs {
@@ -13,8 +14,11 @@ class Instance {
  public:
   // The first k rows of a MovingAI .scen file on `grid`. Throws InputError naming the file, line and problem
   // (malformed rows, map size mismatch, blocked or out-of-bounds cells, duplicates, k out of range).
-  static Instance from_scen(std::shared_ptr<const Grid> grid, const std::string& scen_path, int k);
-  static Instance load(const std::string& map_path, const std::string& scen_path, int k);
+  // With a deadline, reading polls it (TimeLimitReached). A null grid is an InputError.
+  static Instance from_scen(std::shared_ptr<const Grid> grid, const std::string& scen_path, int k,
+                            const Deadline* deadline = nullptr);
+  static Instance load(const std::string& map_path, const std::string& scen_path, int k,
+                       const Deadline* deadline = nullptr);
   // The paper's protocol: k starts and k goals drawn at random among the cells of the largest connected
   // component, starts pairwise distinct, goals pairwise distinct (a start may equal another agent's goal).
   static Instance random(std::shared_ptr<const Grid> grid, int k, std::uint64_t seed);

@@ -1,5 +1,6 @@
 #pragma once
 // The stats CSV: one row per run, appended, with a header when the file is new.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,8 +18,11 @@ struct RunLabel {
 
 std::vector<std::string> csv_header();
 std::vector<std::string> csv_row(const RunLabel& label, const SolveResult& result);
-// Appends one row; writes the header first when the file is new or empty. Throws InputError when an existing
-// file has a different header (appending would corrupt it) or cannot be written.
-void append_csv(const std::string& path, const RunLabel& label, const SolveResult& result);
+// Appends one row under a lock (output_file.hpp: append_locked): the header first when the file is new or
+// empty, an existing file with another header refused (InputError), a torn last line cut off (the number of
+// its bytes is returned), write errors thrown (OutputError).
+std::size_t append_csv(const std::string& path, const RunLabel& label, const SolveResult& result);
+// What append_csv would refuse, checked before a run: an unwritable path or another header.
+void check_csv_appendable(const std::string& path);
 
 }  // namespace mlcbs

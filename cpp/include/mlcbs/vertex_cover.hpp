@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "mlcbs/deadline.hpp"
+
 namespace mlcbs {
 
 struct WeightedEdge {
@@ -13,7 +15,9 @@ struct WeightedEdge {
 
 // Solves each connected component exactly by branch and bound. If a component needs more than
 // `node_budget` search nodes, its admissible lower bound (a weighted matching bound) is used instead, so the
-// result is always a lower bound on the optimum and equals it when no budget ran out.
-int min_weighted_vertex_cover(const std::vector<WeightedEdge>& edges, std::uint64_t node_budget = 1 << 20);
+// result is always a lower bound on the optimum and equals it when no budget ran out. With a deadline, the
+// search polls it and throws TimeLimitReached once it has passed (large components can take seconds).
+int min_weighted_vertex_cover(const std::vector<WeightedEdge>& edges, std::uint64_t node_budget = 1 << 20,
+                              const Deadline* deadline = nullptr);
 
 }  // namespace mlcbs

@@ -3,7 +3,6 @@ benchmark loses nothing and, run again with the same CSV, resumes with the jobs 
 
 from __future__ import annotations
 
-import csv
 import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
@@ -11,6 +10,7 @@ from pathlib import Path
 from typing import Iterable, Iterator
 
 import mlcbs
+from mlcbs.files import InputError, append_row, header_of, read_rows
 
 RUN_COLUMNS = ["map", "scen", "k", "solver", "seed", "status", "cost", "lower_bound"]
 
@@ -50,41 +50,16 @@ def run_job(job: Job) -> dict:
     return row
 
 
-def _header(csv_path: Path) -> list[str] | None:
-    if not csv_path.exists() or csv_path.stat().st_size == 0:
-        return None
-    with open(csv_path, newline="") as f:
-        return next(csv.reader(f), None)
-
-
 def done_keys(csv_path: Path) -> set:
-    """The Job.key()s of the runs already in `csv_path`."""
-    header = _header(csv_path)
+    """The Job.key()s of the runs already in `csv_path` (complete rows only: a torn last line is not done)."""
+    header = header_of(csv_path)
     if header is None:
         return set()
     missing = {"map", "scen", "k", "solver", "seed"} - set(header)
     if missing:
-        raise ValueError(f"{csv_path}: its columns are not those this version writes (missing {sorted(missing)}); "
+        raise InputError(f"{csv_path}: its columns are not those this version writes (missing {sorted(missing)}); "
                          "use a new file")
-    with open(csv_path, newline="") as f:
-        return {(r["map"], r["scen"], r["k"], r["solver"], r["seed"]) for r in csv.DictReader(f)}
-
-
-def append_row(csv_path: Path, row: dict) -> None:
-    """Appends one run's row (a new file gets the header first) and syncs it to disk. A file with other
-    columns (an older version's) is refused, never mixed."""
-    header = _header(csv_path)
-    if header is not None and header != list(row):
-        raise ValueError(f"{csv_path}: its columns are not those this version writes "
-                         f"(differing: {sorted(set(header) ^ set(row))}); use a new file")
-    csv_path.parent.mkdir(parents=True, exist_ok=True)
-    with open(csv_path, "a", newline="") as out:
-        writer = csv.DictWriter(out, fieldnames=list(row))
-        if header is None:
-            writer.writeheader()
-        writer.writerow(row)
-        out.flush()
-        os.fsync(out.fileno())
+    return {(r["map"], r["scen"], r["k"], r["solver"], r["seed"]) for r in read_rows(csv_path)}
 
 
 def run_in_pool(work, items: list, csv_path: Path, workers: int = 1) -> Iterator[dict]:
@@ -95,7 +70,8 @@ def run_in_pool(work, items: list, csv_path: Path, workers: int = 1) -> Iterator
         try:
             for future in as_completed(futures):
                 row = future.result()
-                append_row(csv_path, row)
+                if append_row(csv_path, row):
+                    print(f"{csv_path}: cut off a torn last line left by an interrupted write", flush=True)
                 yield row
         except BaseException:
             for f in futures:
