@@ -59,6 +59,13 @@ add_library(mlcbs_core STATIC ${MLCBS_CORE_SOURCES})
 target_include_directories(mlcbs_core PUBLIC ${PROJECT_SOURCE_DIR}/cpp/include PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_link_libraries(mlcbs_core PUBLIC Eigen3::Eigen)
 
+# Shipped models (python/mlcbs/shipped_models) are found by the executable in $MLCBS_MODELS_DIR, else in
+# <exe>/../share/mlcbs/models (installed below), else, in a plain build, in the source tree (model_file.hpp).
+if(NOT SKBUILD)
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/cpp/src/model_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               MLCBS_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/python/mlcbs/shipped_models")
+endif()
+
 add_executable(mlcbs_cli cpp/cli/main.cpp)
 set_target_properties(mlcbs_cli PROPERTIES OUTPUT_NAME mlcbs)
 target_link_libraries(mlcbs_cli PRIVATE mlcbs_core)
@@ -86,8 +93,14 @@ endif()
 if(SKBUILD)
   install(TARGETS _core LIBRARY DESTINATION mlcbs)
   install(TARGETS mlcbs_cli RUNTIME DESTINATION "${SKBUILD_SCRIPTS_DIR}")
+  # A second copy of the package's models for the executable: the wheel's data folder is the prefix whose
+  # bin/ holds the scripts, so they land in <exe>/../share/mlcbs/models.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/mlcbs/shipped_models/ DESTINATION "${SKBUILD_DATA_DIR}/share/mlcbs/models"
+          FILES_MATCHING PATTERN "*.json")
 else()
   install(TARGETS mlcbs_cli RUNTIME DESTINATION bin)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/mlcbs/shipped_models/ DESTINATION share/mlcbs/models
+          FILES_MATCHING PATTERN "*.json")
 endif()
 
 if(MLCBS_BUILD_TESTS)

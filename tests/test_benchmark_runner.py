@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 import mlcbs
-from conftest import REPO
+from conftest import REPO, SAFETY_TIME_LIMIT
 from mlcbs.benchmarks import learned
 from mlcbs.benchmarks.report import commonly_solved_table, cost_disagreements, node_ratio
 from mlcbs.benchmarks.runner import Job, run_jobs
@@ -16,7 +16,9 @@ from mlcbs.ranker import save_model
 
 def jobs(maps, scens, configs):
     m = str(maps / "empty-16-16.map")
-    return [Job(m, str(maps / f"empty-16-16-random-{i}.scen"), 8, c, {**CONFIGS[c], "time_limit": 10})
+    # At most 1 CT node each (ICBS and CBSH2-WDG, scenarios 1-3): a node limit decides, not the machine's speed.
+    options = {"time_limit": SAFETY_TIME_LIMIT, "node_limit": 1_000}
+    return [Job(m, str(maps / f"empty-16-16-random-{i}.scen"), 8, c, {**CONFIGS[c], **options})
             for c in configs for i in scens]
 
 
@@ -59,9 +61,11 @@ def test_learned_benchmark_on_random_instances(tmp_path, capsys):
     weights[mlcbs.feature_names().index("is_cardinal")] = 1.0
     save_model(tmp_path / "cardinal.json", weights, {}, {})
     args = [str(tmp_path / "cardinal.json"), str(REPO / "maps" / "paper" / "random-20-20-25-v1.map"), "--k", "10",
-            "--seeds", "1-3", "--time-limit", "10", "--csv", str(tmp_path / "runs.csv"), "--workers", "1"]
+            "--seeds", "1-3", "--time-limit", str(SAFETY_TIME_LIMIT), "--csv", str(tmp_path / "runs.csv"),
+            "--workers", "1"]  # the command takes a time limit only; these instances need 1 CT node each
     assert learned.main(args) == 0
     out = capsys.readouterr().out
     assert "(3 instances, 3 solved by all)" in out and "PAR10 ML:cardinal" in out
     df = pd.read_csv(tmp_path / "runs.csv")
     assert set(df["scen"]) == {"random:1", "random:2", "random:3"} and len(df) == 6
+    assert df["status"].eq("optimal").all()

@@ -5,10 +5,12 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from conftest import REPO
+from conftest import REPO, SAFETY_TIME_LIMIT
 from mlcbs.collect import CollectJob, collect, main, merge, parse_seeds
 
 MAP = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+# Collection takes a time limit only (no node limit); it gets the safety limit, far above the time these
+# instances need (k = 18, seeds 1, 5, 4: 41, 23 and 6 CT nodes following O1), and every instance must finish.
 
 
 def qids_of(path):
@@ -18,10 +20,10 @@ def qids_of(path):
 def test_collect_resume_and_merge(tmp_path):
     out = tmp_path / "k18"
     jobs = [CollectJob(MAP, 18, s) for s in (1, 5, 4)]
-    rows = list(collect(jobs[:2], out, workers=2, time_limit=20))
+    rows = list(collect(jobs[:2], out, workers=2, time_limit=SAFETY_TIME_LIMIT))
     assert {r["name"] for r in rows} == {"random-20-20-25-v1-k18-seed1", "random-20-20-25-v1-k18-seed5"}
     (out / "random-20-20-25-v1-k18-seed4.svmrank.partial").write_text("left by a crash\n")
-    again = list(collect(jobs, out, workers=2, time_limit=20))  # resumes: only seed 4
+    again = list(collect(jobs, out, workers=2, time_limit=SAFETY_TIME_LIMIT))  # resumes: only seed 4
     assert [r["name"] for r in again] == ["random-20-20-25-v1-k18-seed4"]
     assert not list(out.glob("*.partial"))
     manifest = pd.read_csv(out / "manifest.csv")
@@ -46,6 +48,7 @@ def test_collect_resume_and_merge(tmp_path):
 def test_command_line(tmp_path, capsys):
     assert parse_seeds("1-3,7") == [1, 2, 3, 7]
     assert main([MAP, "--k", "10", "--seeds", "4", "--out", str(tmp_path / "d"), "--workers", "1",
-                 "--time-limit", "20"]) == 0
+                 "--time-limit", str(SAFETY_TIME_LIMIT)]) == 0
+    assert pd.read_csv(tmp_path / "d" / "manifest.csv")["status"].tolist() == ["optimal"]
     assert main(["--merge", str(tmp_path / "d"), "--into", str(tmp_path / "m")]) == 0
     assert "nodes" in capsys.readouterr().out and (tmp_path / "m.svmrank").exists()

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 import mlcbs
-from conftest import REPO, solve_checked
+from conftest import REPO, solve_optimal
 
 PAPER_MAPS = REPO / "maps" / "paper"
 
@@ -32,8 +32,8 @@ def read_svmrank(path):
 def test_recording_an_o1_search(tmp_path):
     svm, side = tmp_path / "train.svmrank", tmp_path / "train.csv"
     with mlcbs.DatasetWriter(str(svm), str(side), "v1-test1", first_qid=11) as writer:
-        r = solve_checked(paper_instance(), time_limit=30, selector="o1", recorder=writer)
-        assert r.solved and writer.nodes_written > 0
+        r = solve_optimal(paper_instance(), 2_000, selector="o1", recorder=writer)  # finishes in 22 CT nodes
+        assert writer.nodes_written > 0
         written, next_qid = writer.nodes_written, writer.next_qid
     labels, qids, x = read_svmrank(svm)
     meta = pd.read_csv(side)
@@ -53,9 +53,9 @@ def test_recording_an_o1_search(tmp_path):
 
 def test_recording_does_not_change_the_optimum_and_follows_any_selector(tmp_path):
     inst = paper_instance(2, 3)
-    plain = solve_checked(inst, time_limit=30)
+    plain = solve_optimal(inst, 2_000)  # finishes in 65 CT nodes
     with mlcbs.DatasetWriter(str(tmp_path / "a.svm"), str(tmp_path / "a.csv"), "v2-test3") as writer:
-        r = solve_checked(inst, time_limit=30, recorder=writer)  # O0 search, O1 scores recorded
+        r = solve_optimal(inst, 2_000, recorder=writer)  # O0 search, O1 scores recorded
     assert r.cost == plain.cost and writer.nodes_written + writer.nodes_skipped >= r.stats["hl_expanded"]
 
 

@@ -5,7 +5,10 @@ from __future__ import annotations
 import pytest
 
 import mlcbs
-from conftest import solve_checked
+from conftest import solve_optimal
+
+# CT nodes a solve may expand here; the most any of these needs is 848 (random-32-32-20 scenario 1, k = 40).
+NODE_LIMIT = 5_000
 
 
 def weights(**by_name) -> list[float]:
@@ -27,10 +30,9 @@ def test_cardinality_weights_reproduce_o0_exactly(scen, k, maps):
     # Cardinal scores 1, semi-cardinal 0.5, non-cardinal 0: the linear order is O0's class order, and the
     # remaining ties go by O0's key and the same generator, so the whole search must be identical.
     inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / f"random-32-32-20-random-{scen}.scen"), k)
-    o0 = solve_checked(inst, time_limit=20)
-    lin = solve_checked(inst, time_limit=20, selector="linear",
-                        linear_weights=weights(is_cardinal=1.0, is_semi_cardinal=0.5))
-    assert o0.solved and lin.solved and lin.solver == "CBSH2-WDG+linear"
+    o0 = solve_optimal(inst, NODE_LIMIT)
+    lin = solve_optimal(inst, NODE_LIMIT, selector="linear", linear_weights=weights(is_cardinal=1.0, is_semi_cardinal=0.5))
+    assert lin.solver == "CBSH2-WDG+linear"
     assert (lin.cost, lin.paths) == (o0.cost, o0.paths)
     for key in ("hl_expanded", "hl_generated", "ll_calls", "bypasses"):
         assert lin.stats[key] == o0.stats[key], key
@@ -38,9 +40,9 @@ def test_cardinality_weights_reproduce_o0_exactly(scen, k, maps):
 
 def test_a_different_ranking_changes_the_search_but_not_the_optimum(maps):
     inst = mlcbs.Instance.load(str(maps / "room-32-32-4.map"), str(maps / "room-32-32-4-random-1.scen"), 20)
-    o0 = solve_checked(inst, time_limit=20)
-    late = solve_checked(inst, time_limit=20, selector="linear", linear_weights=weights(t=1.0))  # latest first
-    assert late.solved and late.cost == o0.cost
+    o0 = solve_optimal(inst, NODE_LIMIT)
+    late = solve_optimal(inst, NODE_LIMIT, selector="linear", linear_weights=weights(t=1.0))  # latest first
+    assert late.cost == o0.cost
     assert late.stats["hl_expanded"] != o0.stats["hl_expanded"]
 
 
@@ -55,8 +57,8 @@ def test_o0_at_nodes_with_cardinal_conflicts_is_an_explicit_option(maps):
     # The authors' solver used O0 whenever a node had two or more cardinal conflicts; here it is opt-in.
     inst = mlcbs.Instance.load(str(maps / "room-32-32-4.map"), str(maps / "room-32-32-4-random-1.scen"), 20)
     latest = weights(t=1.0)
-    plain = solve_checked(inst, time_limit=20, selector="linear", linear_weights=latest)
-    mixed = solve_checked(inst, time_limit=20, selector="linear", linear_weights=latest, o0_when_cardinals=True)
-    assert plain.solved and mixed.solved and mixed.cost == plain.cost
+    plain = solve_optimal(inst, NODE_LIMIT, selector="linear", linear_weights=latest)
+    mixed = solve_optimal(inst, NODE_LIMIT, selector="linear", linear_weights=latest, o0_when_cardinals=True)
+    assert mixed.cost == plain.cost
     assert mixed.solver == "CBSH2-WDG+linear+o0cardinals" and plain.solver == "CBSH2-WDG+linear"
     assert mixed.stats["hl_expanded"] != plain.stats["hl_expanded"]

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import mlcbs
-from conftest import REPO, solve_checked
+from conftest import REPO, SAFETY_TIME_LIMIT, solve_optimal
 from mlcbs.collect import CollectJob, collect, merge
 from mlcbs.ranker import RankData, load_model, load_svmrank, main, metrics, save_model, train
 
@@ -65,13 +65,17 @@ def test_model_files_are_checked(tmp_path):
 
 def test_collect_train_and_solve_with_the_model(tmp_path, capsys):
     m = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
-    list(collect([CollectJob(m, 18, s) for s in (1, 5)], tmp_path / "d", workers=2, time_limit=20))
+    # Collection takes only a time limit (no node limit), so it gets the safety limit: both instances finish
+    # following O1 in 41 and 23 CT nodes, and an unfinished one fails here instead of training on it.
+    rows = list(collect([CollectJob(m, 18, s) for s in (1, 5)], tmp_path / "d", workers=2,
+                        time_limit=SAFETY_TIME_LIMIT))
+    assert sorted(r["status"] for r in rows) == ["optimal", "optimal"]
     merge([tmp_path / "d"], tmp_path / "train")
     assert main([str(tmp_path / "train.svmrank"), "--out", str(tmp_path / "model.json"), "--test",
                  str(tmp_path / "train.svmrank")]) == 0
     assert "top-pick accuracy" in capsys.readouterr().out
     weights = load_model(tmp_path / "model.json")
     inst = mlcbs.Instance.random(mlcbs.Grid.load(m), 18, 29)
-    base = solve_checked(inst, time_limit=20)
-    learned = solve_checked(inst, time_limit=20, selector="linear", linear_weights=weights)
-    assert learned.solved and learned.cost == base.cost
+    base = solve_optimal(inst, 20_000)  # 340 CT nodes; with the model trained here, 154
+    learned = solve_optimal(inst, 20_000, selector="linear", linear_weights=weights)
+    assert learned.cost == base.cost

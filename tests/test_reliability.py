@@ -342,7 +342,7 @@ def _cgroup_v1_dir() -> Path | None:
     return None
 
 
-def test_the_default_memory_limit_respects_the_cgroup_limit():
+def test_the_default_memory_limit_respects_the_cgroup_limit(tmp_path):
     child = _cgroup_v1_dir()
     if child is None:
         pytest.skip("no writable cgroup v1 memory hierarchy here (the fake-tree C++ test covers the parsing)")
@@ -358,6 +358,15 @@ def test_the_default_memory_limit_respects_the_cgroup_limit():
                               capture_output=True, text=True, timeout=180)
         assert done.returncode == 0, (done.returncode, done.stderr)
         assert done.stdout.startswith("memory_limit "), done.stdout
+        # A map whose grid alone would not fit is refused from its header, before it is read.
+        big = tmp_path / "big.map"
+        try:
+            big.write_text("type octile\nheight 4096\nwidth 4096\nmap\n" + ("." * 4096 + "\n") * 4096)
+            done = subprocess.run(["sh", "-c", enter + f"{EXE} -m {big.resolve()} -a {RANDOM_SCEN} -k 1"],
+                                  capture_output=True, text=True, timeout=60)
+            assert done.returncode == 2 and "more than the memory this process may use" in done.stderr, done.stderr
+        finally:
+            big.unlink(missing_ok=True)
     finally:
         for _ in range(50):
             try:

@@ -9,7 +9,7 @@ import pytest
 import mlcbs
 import mlcbs.configs
 from brute_force import optimal_sum_of_costs
-from conftest import solve_checked
+from conftest import solve_checked, solve_optimal, solve_stopped
 
 
 # The configurations of the CBSH2 issue and the lookahead oracles; every one must return the optimum.
@@ -23,6 +23,10 @@ for index, weight in [(67, 0.858), (5, -0.833), (23, 0.776), (3, 0.540), (12, -0
 CONFIGS["CBSH2-WDG+linear"] = dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS)
 
 
+# The hand-made instances below need at most a few dozen CT nodes with every configuration.
+HAND_NODE_LIMIT = 1_000
+
+
 def instance(rows, starts, goals):
     return mlcbs.Instance.from_agents(mlcbs.Grid.from_rows(rows), starts, goals)
 
@@ -32,8 +36,8 @@ def test_corridor_swap_needs_the_pocket(config):
     # Agents swap ends of a 6-cell corridor; one ducks into the pocket above x = 3 while the other
     # passes: 5 + (5 + 2) = 12.
     rows = ["@@@.@@", "......"]
-    r = solve_checked(instance(rows, [(0, 1), (5, 1)], [(5, 1), (0, 1)]), **CONFIGS[config])
-    assert (r.status, r.cost) == ("optimal", 12)
+    r = solve_optimal(instance(rows, [(0, 1), (5, 1)], [(5, 1), (0, 1)]), HAND_NODE_LIMIT, **CONFIGS[config])
+    assert r.cost == 12
 
 
 @pytest.mark.parametrize("config", CONFIGS)
@@ -41,8 +45,8 @@ def test_agent_parked_on_the_only_path_steps_aside(config):
     # Agent 0 sits on its goal (2,1) in the corridor; agent 1 must pass. Agent 0 steps up into the
     # pocket at t = 1, waits while agent 1 passes at t = 2, and is back at t = 3: 3 + 4 = 7.
     rows = ["@@.@@", "....."]
-    r = solve_checked(instance(rows, [(2, 1), (0, 1)], [(2, 1), (4, 1)]), **CONFIGS[config])
-    assert (r.status, r.cost) == ("optimal", 7)
+    r = solve_optimal(instance(rows, [(2, 1), (0, 1)], [(2, 1), (4, 1)]), HAND_NODE_LIMIT, **CONFIGS[config])
+    assert r.cost == 7
     assert r.paths[0][-1] == (2, 1) and len(r.paths[0]) == 4
 
 
@@ -50,8 +54,8 @@ def test_agent_parked_on_the_only_path_steps_aside(config):
 def test_two_by_two_rotation_moves_all_at_once(config):
     # Four agents each move one cell clockwise; a rotation has neither vertex nor swap conflicts: 4 x 1.
     cells = [(0, 0), (1, 0), (1, 1), (0, 1)]
-    r = solve_checked(instance(["..", ".."], cells, cells[1:] + cells[:1]), **CONFIGS[config])
-    assert (r.status, r.cost) == ("optimal", 4)
+    r = solve_optimal(instance(["..", ".."], cells, cells[1:] + cells[:1]), HAND_NODE_LIMIT, **CONFIGS[config])
+    assert r.cost == 4
 
 
 def test_two_agents_swapping_in_a_two_cell_corridor_have_no_solution_and_time_out():
@@ -76,8 +80,61 @@ def random_rows(rng: random.Random, width: int, height: int, density: float) -> 
     return ["".join("@" if rng.random() < density else "." for _ in range(width)) for _ in range(height)]
 
 
-# "spread": up to 6x6 with obstacles; "crowded": 3-4 agents on 3x3 to 4x4, where most of them interact.
-CASES = [("spread", s) for s in range(120)] + [("crowded", s) for s in range(60)]
+def brute_force_case(kind: str, seed: int) -> tuple[list[str], mlcbs.Instance] | None:
+    """The random map and instance of (kind, seed), or None if the seed gives none (too few free cells, or a
+    largest component smaller than k). "spread": up to 6x6 with obstacles; "crowded": 3-4 agents on 3x3 to
+    4x4, where most of them interact."""
+    rng = random.Random(seed)
+    if kind == "spread":
+        width, height, k = rng.randint(3, 6), rng.randint(2, 6), rng.randint(2, 4)
+    else:
+        width, height, k = rng.randint(3, 4), rng.randint(3, 4), rng.randint(3, 4)
+    rows = random_rows(rng, width, height, rng.choice([0.0, 0.15, 0.25]))
+    if sum(row.count(".") for row in rows) < k + 1:
+        return None
+    try:
+        return rows, mlcbs.Instance.random(mlcbs.Grid.from_rows(rows), k, seed)
+    except ValueError:  # largest component smaller than k
+        return None
+
+
+# Valid seeds left out because some configuration needs far more search than a unit test affords (measured:
+# CBSH2-WDG and its variants unfinished after 10,000 to 70,000 CT nodes and 10 s, the others after 200,000+):
+# spread 29 and 125 (optimum 28), crowded 53 (optimum 46). Crowded 47 (optimum 28) is solved by all, but
+# needs up to 216,393 CT nodes (CBS) and about 30 s over the configurations. (Spread 125 lies beyond the
+# seeds used now; it is listed for whoever raises the count.)
+TOO_HARD = {("spread", 29), ("spread", 125), ("crowded", 47), ("crowded", 53)}
+
+
+def valid_seeds(kind: str, count: int) -> list[int]:
+    """The first `count` seeds, from 0 up, that give a valid instance and are not TOO_HARD."""
+    seeds, seed = [], 0
+    while len(seeds) < count:
+        if (kind, seed) not in TOO_HARD and brute_force_case(kind, seed) is not None:
+            seeds.append(seed)
+        seed += 1
+    return seeds
+
+
+# Chosen at collection time, so that no case is ever skipped: every one is a valid instance.
+CASES = [("spread", s) for s in valid_seeds("spread", 120)] + [("crowded", s) for s in valid_seeds("crowded", 60)]
+# CT nodes each configuration may expand on a solvable case; every solvable case must finish within it.
+# Measured over CASES: the most any case needs (in brackets); each limit is 3.3x to 4.6x that.
+NODE_LIMITS = {
+    "CBS": 600_000,               # [180,885] spread 12
+    "ICBS": 25_000,               # [6,949] spread 89
+    "CBSH-CG": 15_000,            # [3,573] spread 89
+    "CBSH-DG": 10_000,            # [2,511] spread 89
+    "CBSH2-WDG": 2_500,           # [583] spread 73
+    "CBSH2-WDG+random": 10_000,   # [2,457] spread 89
+    "CBSH2-WDG+o1": 2_000,        # [437] spread 73
+    "CBSH2-WDG+o2": 5_000,        # [1,309] spread 89
+    "CBSH2-WDG+o1o2": 4_000,      # [879] spread 89
+    "ICBS+o1": 25_000,            # [6,949] spread 89
+    "CBSH2-WDG+linear": 7_000,    # [1,705] spread 89
+}
+# On the 9 cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
+UNSOLVABLE_NODE_LIMIT = 100
 
 
 @pytest.fixture(scope="module")
@@ -85,46 +142,33 @@ def optimum_cache():
     return {}
 
 
+def test_the_brute_force_cases_are_as_many_as_before():
+    assert set(NODE_LIMITS) == set(CONFIGS)
+    assert len(CASES) == len(set(CASES)) == 180 and not TOO_HARD & set(CASES)
+
+
 @pytest.mark.parametrize("config", CONFIGS)
 @pytest.mark.parametrize("kind,seed", CASES)
 def test_cost_equals_brute_force_optimum(kind, seed, config, optimum_cache):
-    rng = random.Random(seed)
-    if kind == "spread":
-        width, height, k = rng.randint(3, 6), rng.randint(2, 6), rng.randint(2, 4)
-    else:
-        width, height, k = rng.randint(3, 4), rng.randint(3, 4), rng.randint(3, 4)
-    rows = random_rows(rng, width, height, rng.choice([0.0, 0.15, 0.25]))
-    grid = mlcbs.Grid.from_rows(rows)
-    free = sum(row.count(".") for row in rows)
-    if free < k + 1:
-        pytest.skip("too few free cells")
-    try:
-        inst = mlcbs.Instance.random(grid, k, seed)
-    except ValueError:
-        pytest.skip("largest component smaller than k")
+    rows, inst = brute_force_case(kind, seed)
     key = (kind, seed)
     if key not in optimum_cache:
         optimum_cache[key] = optimal_sum_of_costs(rows, inst.starts, inst.goals)
     best = optimum_cache[key]
-    r = solve_checked(inst, time_limit=1.0 if best is None else 1.5, **CONFIGS[config])
-    if best is None:
-        assert r.status == "timeout"  # CBS cannot prove unsolvability; it must not claim a solution
-    elif r.status == "timeout":
-        # CBS is exponential in the number of forced detours; its bound must still be sound.
-        assert r.lower_bound <= best
-        pytest.skip(f"{config} timed out at lower bound {r.lower_bound} <= optimum {best}")
-    else:
-        assert (r.status, r.cost) == ("optimal", best), (rows, inst.starts, inst.goals)
-    if best is not None:
-        assert r.stats["root_h"] <= best - r.stats["root_cost"], "inadmissible root heuristic"
+    if best is None:  # CBS cannot prove unsolvability: it must stop at its limit and not claim a solution
+        solve_stopped(inst, UNSOLVABLE_NODE_LIMIT, **CONFIGS[config])
+        return
+    r = solve_optimal(inst, NODE_LIMITS[config], **CONFIGS[config])
+    assert r.cost == best, (rows, inst.starts, inst.goals)
+    assert r.stats["root_h"] <= best - r.stats["root_cost"], "inadmissible root heuristic"
 
 
 @pytest.mark.parametrize("config", CONFIGS)
 def test_same_seed_same_search(config, maps):
     inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / "random-32-32-20-random-3.scen"), 18)
     options = {**CONFIGS[config], "seed": 5}
-    a = solve_checked(inst, **options)
-    b = solve_checked(inst, **options)
+    a = solve_optimal(inst, HAND_NODE_LIMIT, **options)  # at most 6 CT nodes
+    b = solve_optimal(inst, HAND_NODE_LIMIT, **options)
     assert a.cost == b.cost and a.paths == b.paths
     for key in ("hl_expanded", "hl_generated", "ll_expanded", "root_cost"):
         assert a.stats[key] == b.stats[key]

@@ -87,7 +87,7 @@ void bind_solver(py::module_& m) {
         [](const Instance* instance, const py::object& time_limit, const py::object& node_limit, const py::object& seed,
            const py::object& selector, const py::object& heuristic, const py::object& bypass,
            const py::object& pair_node_budget, const py::object& memory_limit_mb, const py::object& linear_weights,
-           const py::object& o0_when_cardinals, DatasetWriter* recorder) {
+           const py::object& o0_when_cardinals, DatasetWriter* recorder, const py::object& reuse_lookahead, const py::object& threads) {
           if (instance == nullptr) throw InputError("", 0, "argument instance must be an Instance, got None");
           SolverOptions options;
           options.time_limit_s = number_arg(time_limit, "time_limit");
@@ -100,43 +100,63 @@ void bind_solver(py::module_& m) {
           options.memory_limit_mb = number_arg(memory_limit_mb, "memory_limit_mb");
           options.linear_weights = numbers_arg(linear_weights, "linear_weights");
           options.o0_when_cardinals = bool_arg(o0_when_cardinals, "o0_when_cardinals");
+          options.reuse_lookahead = bool_arg(reuse_lookahead, "reuse_lookahead");
+          options.threads = static_cast<int>(int_arg(threads, "threads", 0, 1024));
           validate_options(options);
           PyResult r{SolveResult{}, instance->grid_ptr(), solver_name(options)};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL
             r.result = solve(*instance, options, recorder);
           }
+          // A full recorder (max_nodes) stops the search as its deadline would (RecordingFull); a run that
+          // ended before its time limit was stopped by the recorder: a limit on nodes, not on time.
+          if (recorder != nullptr && r.result.status == Status::Timeout && recorder->full() &&
+              r.result.stats.runtime_s < options.time_limit_s)
+            r.result.status = Status::NodeLimit;
           return r;
         },
         py::arg("instance"), py::kw_only(), py::arg("time_limit") = 60.0, py::arg("node_limit") = 0,
         py::arg("seed") = 0, py::arg("selector") = "o0", py::arg("heuristic") = "wdg", py::arg("bypass") = true,
         py::arg("pair_node_budget") = 16, py::arg("memory_limit_mb") = 0.0,
         py::arg("linear_weights") = py::tuple(), py::arg("o0_when_cardinals") = false,
-        py::arg("recorder") = nullptr,
+        py::arg("recorder") = nullptr, py::arg("reuse_lookahead") = true, py::arg("threads") = 0,
         "Solve optimally (sum of costs) within the limits; node_limit 0 means none, memory_limit_mb 0 means\n"
         "80% of the smaller of physical memory and the cgroup limit. Defaults are CBSH2-WDG with O0 selection\n"
         "and bypass; plain CBS is heuristic='none', selector='earliest', bypass=False. selector='linear' ranks\n"
         "conflicts by features . linear_weights (one finite weight per name in feature_names(), features\n"
         "normalised per node); o0_when_cardinals=True decides nodes with two or more cardinal conflicts by O0.\n"
-        "With a recorder (DatasetWriter), every conflict selection is written as training data. Arguments are\n"
+        "With a recorder (DatasetWriter), every conflict selection is written as training data; a recorder with\n"
+        "max_nodes stops the solve once full (status 'node_limit').\n"
+        "threads: threads scoring a node's children while recording (0: all cores); the data are the same.\n"
+        "reuse_lookahead=False turns off the exact reuse of low-level searches across nodes in lookaheads\n"
+        "(the same results, slower: for measuring what it saves). Arguments are\n"
         "checked strictly: a wrong type or value (bypass=2, seed=-1, NaN limits or weights) raises InputError.");
 
   py::class_<DatasetWriter>(m, "DatasetWriter",
                             "Writes SVMrank training data (labels from the O1 ranking) and a CSV sidecar of the\n"
-                            "nodes a solve(..., recorder=...) observes. Never overwrites a file.")
+                            "nodes a solve(..., recorder=...) observes. Never overwrites a file.\n"
+                            "label_rule='paper' (default): label 1 for the top label_fraction, ties together, the best\n"
+                            "group always in; 'authors': the top 10% with ties, capped at label_fraction (labels.hpp).\n"
+                            "max_nodes > 0: write at most that many nodes, then stop the solve (status 'node_limit').")
       .def(py::init([](const py::object& svmrank, const py::object& sidecar, const py::object& name,
-                       const py::object& first_qid, const py::object& label_fraction) {
+                       const py::object& first_qid, const py::object& label_fraction, const py::object& label_rule,
+                       const py::object& max_nodes) {
              return std::make_unique<DatasetWriter>(path_arg(svmrank, "svmrank_path"), path_arg(sidecar, "sidecar_path"),
                                                     str_arg(name, "instance_name"),
                                                     static_cast<int>(int_arg(first_qid, "first_qid", 1, INT32_MAX)),
-                                                    number_arg(label_fraction, "label_fraction"));
+                                                    number_arg(label_fraction, "label_fraction"),
+                                                    parse_label_rule(str_arg(label_rule, "label_rule")),
+                                                    static_cast<int>(int_arg(max_nodes, "max_nodes", 0, INT32_MAX)));
            }),
            py::arg("svmrank_path"),
            py::arg("sidecar_path"), py::arg("instance_name"), py::arg("first_qid") = 1,
-           py::arg("label_fraction") = 0.2)
+           py::arg("label_fraction") = 0.2, py::kw_only(), py::arg("label_rule") = "paper", py::arg("max_nodes") = 0)
       .def_property_readonly("next_qid", &DatasetWriter::next_qid)
       .def_property_readonly("nodes_written", &DatasetWriter::nodes_written)
       .def_property_readonly("nodes_skipped", &DatasetWriter::nodes_skipped)
+      .def_property_readonly("full", &DatasetWriter::full, "Whether max_nodes nodes have been written.")
+      .def_property_readonly("label_rule", [](const DatasetWriter& w) { return std::string(label_rule_name(w.label_rule())); })
+      .def_property_readonly("max_nodes", &DatasetWriter::max_nodes)
       .def("close", &DatasetWriter::close)
       .def("__enter__", [](DatasetWriter& w) -> DatasetWriter& { return w; }, py::return_value_policy::reference)
       .def("__exit__", [](DatasetWriter& w, py::args) { w.close(); });

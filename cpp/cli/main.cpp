@@ -1,5 +1,7 @@
 // mlcbs: the standalone solver. Exit status: 0 solved or stopped at a limit, 2 bad input, 3 internal error,
 // 4 a result could not be written (full disk, ...).
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -10,10 +12,12 @@
 
 #include "mlcbs/cbs.hpp"
 #include "mlcbs/conflict_selector.hpp"
+#include "mlcbs/dataset.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/heuristic.hpp"
 #include "mlcbs/deadline.hpp"
 #include "mlcbs/instance.hpp"
+#include "mlcbs/model_file.hpp"
 #include "mlcbs/output_file.hpp"
 #include "mlcbs/solution.hpp"
 #include "mlcbs/stats_csv.hpp"
@@ -23,6 +27,7 @@ namespace {
 const char* kUsage =
     "usage: mlcbs -m MAP -a SCEN -k N [-t SECONDS] [-o stats.csv] [--outputPaths paths.txt] [--seed S]\n"
     "             [--heuristic none|cg|dg|wdg] [--selector o0|earliest|random|o1|o2|o1o2] [--bypass 0|1] [--nodeLimit N]\n"
+    "             [--model NAME|FILE.json] [--collect PREFIX [--labelFraction F]]\n"
     "  -m, --map          MovingAI .map file\n"
     "  -a, --agents       MovingAI .scen file; the first N rows are the agents\n"
     "  -k, --agentNum     number of agents N (>= 1)\n"
@@ -34,6 +39,17 @@ const char* kUsage =
     "  --heuristic        CT-node heuristic (default wdg)\n"
     "  --selector         conflict selection: o0 = cardinal first (default), earliest, random, or a lookahead\n"
     "                     oracle: o1 = tightest child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2\n"
+    "  --model            select conflicts by a learned linear ranker: a shipped model's NAME (<map>-ml-s,\n"
+    "                     <map>-ml-o) or a model FILE (a path with a '/' or ending in .json); replaces\n"
+    "                     --selector. Shipped models are looked up in $MLCBS_MODELS_DIR if set, else in\n"
+    "                     <executable's folder>/../share/mlcbs/models (where pip install puts them)\n"
+    "  --collect          record every CT node of the run as training data: PREFIX.svmrank (SVMrank, the\n"
+    "                     O1 labels) and PREFIX.csv (sidecar); the search follows --selector or --model.\n"
+    "                     Existing files are refused\n"
+    "  --threads          threads scoring a node's children with --collect (default 0: all cores; the\n"
+    "                     recorded data are the same for every number)\n"
+    "  --labelFraction    with --collect: conflicts in this top fraction of the O1 ranking get label 1\n"
+    "                     (default 0.2)\n"
     "  --bypass           adopt equally cheap child paths with fewer conflicts (default 1)\n"
     "  --pairBudget       CT expansions per 2-agent WDG sub-search (default 16)\n"
     "  --memoryLimit      stop at this resident memory in MB (default: 80% of the smaller of physical memory\n"
@@ -44,6 +60,19 @@ struct Arguments {
   std::string map, scen, stats_csv, paths_out;
   int k = 0;
   mlcbs::SolverOptions options;
+  std::string model_name;      // with --model: the shipped name or the file's stem
+  std::string collect_prefix;  // with --collect
+  double label_fraction = 0.2;
+  std::string svmrank_out() const { return collect_prefix + ".svmrank"; }
+  std::string sidecar_out() const { return collect_prefix + ".csv"; }
+  // solver_name() of the options, with the model named: CBSH2-WDG+ML:<model> instead of CBSH2-WDG+linear.
+  std::string solver() const {
+    std::string name = mlcbs::solver_name(options);
+    if (model_name.empty()) return name;
+    const std::size_t at = name.find("+linear");
+    const std::string ml = "+ML:" + model_name;
+    return at == std::string::npos ? name + ml : name.replace(at, 7, ml);
+  }
 };
 
 // Parses a whole argument as a number; anything else is an InputError naming the flag.
@@ -68,20 +97,34 @@ bool parse_flag(const std::string& flag, const std::string& text) {
 
 // Outputs are checked before the solve, so that a long run is never thrown away for an unwritable file.
 void check_outputs(const Arguments& args) {
-  for (const std::string* out : {&args.stats_csv, &args.paths_out}) {
+  const std::string svmrank = args.collect_prefix.empty() ? "" : args.svmrank_out();
+  const std::string sidecar = args.collect_prefix.empty() ? "" : args.sidecar_out();
+  const std::vector<const std::string*> outputs{&args.stats_csv, &args.paths_out, &svmrank, &sidecar};
+  for (const std::string* out : outputs) {
     if (out->empty()) continue;
     for (const std::string* in : {&args.map, &args.scen})
       if (mlcbs::same_file(*out, *in)) throw mlcbs::InputError(*out, 0, "output file is an input file; refusing to overwrite it");
   }
   if (!args.stats_csv.empty() && !args.paths_out.empty() && mlcbs::same_file(args.stats_csv, args.paths_out))
     throw mlcbs::InputError(args.paths_out, 0, "-o and --outputPaths name the same file");
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j)
+      if (!outputs[i]->empty() && !outputs[j]->empty() && mlcbs::same_file(*outputs[i], *outputs[j]))
+        throw mlcbs::InputError(*outputs[j], 0, "two outputs (-o, --outputPaths, --collect) name the same file");
+  for (const std::string* out : {&svmrank, &sidecar}) {  // the dataset writer refuses them too, but only after loading
+    if (out->empty()) continue;
+    struct stat info {};
+    if (::lstat(out->c_str(), &info) == 0) throw mlcbs::InputError(*out, 0, "already exists; refusing to overwrite it");
+    mlcbs::check_writable(*out);
+  }
   if (!args.stats_csv.empty()) mlcbs::check_csv_appendable(args.stats_csv);
   if (!args.paths_out.empty()) mlcbs::check_writable(args.paths_out);
 }
 
 Arguments parse(int argc, char** argv) {
   Arguments args;
-  bool have_k = false;
+  bool have_k = false, have_selector = false, have_label_fraction = false;
+  std::string model_ref;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "-h" || flag == "--help") {
@@ -101,11 +144,16 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--outputPaths") args.paths_out = value();
     else if (flag == "--seed") args.options.seed = parse_number<std::uint64_t>(flag, value());
     else if (flag == "--nodeLimit") args.options.node_limit = parse_number<std::uint64_t>(flag, value());
-    else if (flag == "--selector") args.options.selector = value();
+    else if (flag == "--selector") args.options.selector = value(), have_selector = true;
+    else if (flag == "--model") model_ref = value();
+    else if (flag == "--collect") args.collect_prefix = value();
+    else if (flag == "--labelFraction")
+      args.label_fraction = parse_number<double>(flag, value()), have_label_fraction = true;
     else if (flag == "--heuristic") args.options.heuristic = value();
     else if (flag == "--bypass") args.options.bypass = parse_flag(flag, value());
     else if (flag == "--pairBudget") args.options.pair_node_budget = parse_number<int>(flag, value());
     else if (flag == "--memoryLimit") args.options.memory_limit_mb = parse_number<double>(flag, value());
+    else if (flag == "--threads") args.options.threads = parse_number<int>(flag, value());
     else throw mlcbs::InputError("", 0, "unknown option " + flag);
   }
   if (args.map.empty()) throw mlcbs::InputError("", 0, "missing -m MAP");
@@ -115,6 +163,23 @@ Arguments parse(int argc, char** argv) {
   const double memory = args.options.memory_limit_mb;
   if (!(memory >= 0) || std::isinf(memory))
     throw mlcbs::InputError("", 0, "option --memoryLimit: must be a finite number of MB >= 0 (0: the default)");
+  if (!model_ref.empty()) {
+    if (have_selector && args.options.selector != "linear")
+      throw mlcbs::InputError("", 0, "--model selects by the model: it cannot be combined with --selector " +
+                                         args.options.selector);
+    mlcbs::ModelFile model = mlcbs::read_model_file(model_ref);
+    args.options.selector = "linear";
+    args.options.linear_weights = std::move(model.weights);
+    args.model_name = model.name;
+  } else if (args.options.selector == "linear") {
+    throw mlcbs::InputError("", 0, "--selector linear needs weights: use --model NAME|FILE.json");
+  }
+  if (have_label_fraction && args.collect_prefix.empty())
+    throw mlcbs::InputError("", 0, "option --labelFraction needs --collect PREFIX");
+  if (!(args.label_fraction > 0 && args.label_fraction <= 1))
+    throw mlcbs::InputError("", 0, "option --labelFraction: must be in (0, 1]");
+  if (args.collect_prefix.find('\0') != std::string::npos || (!args.collect_prefix.empty() && args.collect_prefix.back() == '/'))
+    throw mlcbs::InputError(args.collect_prefix, 0, "--collect needs a file prefix, not a folder");
   mlcbs::validate_options(args.options);  // before any work: bad names or weights
   check_outputs(args);
   return args;
@@ -140,7 +205,19 @@ int main(int argc, char** argv) {
       result.status = mlcbs::Status::Timeout;
       result.stats.runtime_s = deadline.elapsed();
     }
-    if (instance) result = mlcbs::solve(*instance, args.options, nullptr, deadline);
+    if (instance) {
+      std::optional<mlcbs::DatasetWriter> recorder;
+      if (!args.collect_prefix.empty()) {  // created only now: a bad input leaves no empty dataset behind
+        std::string scen_stem = args.scen.substr(args.scen.rfind('/') + 1);
+        if (const std::size_t dot = scen_stem.rfind('.'); dot != std::string::npos && dot > 0) scen_stem.resize(dot);
+        std::string name = scen_stem + "-k" + std::to_string(args.k);
+        for (char& c : name)
+          if (c == ',' || c == '"' || c == '\n' || c == '\r') c = '_';
+        recorder.emplace(args.svmrank_out(), args.sidecar_out(), name, 1, args.label_fraction);
+      }
+      result = mlcbs::solve(*instance, args.options, recorder ? &*recorder : nullptr, deadline);
+      if (recorder) recorder->close();  // OutputError (exit 4) if anything written was lost
+    }
     if (result.status == mlcbs::Status::Optimal) {
       const std::string problem = mlcbs::check_solution(*instance, result.paths);
       if (!problem.empty() || mlcbs::sum_of_costs(result.paths) != result.cost) {
@@ -154,7 +231,7 @@ int main(int argc, char** argv) {
               << " lower_bound=" << result.lower_bound << " root_cost=" << s.root_cost
               << " hl_expanded=" << s.hl_expanded << " hl_generated=" << s.hl_generated
               << " ll_expanded=" << s.ll_expanded << " root_h=" << s.root_h << " runtime_s=" << s.runtime_s
-              << " solver=" << mlcbs::solver_name(args.options) << std::endl;
+              << " solver=" << args.solver() << std::endl;
     if (!args.paths_out.empty()) {
       if (result.status == mlcbs::Status::Optimal) {
         mlcbs::write_file_atomically(args.paths_out, paths_text(instance->grid(), result.paths));
@@ -163,7 +240,7 @@ int main(int argc, char** argv) {
       }
     }
     if (!args.stats_csv.empty()) {
-      const mlcbs::RunLabel label{args.map, args.scen, args.k, mlcbs::solver_name(args.options), args.options.seed};
+      const mlcbs::RunLabel label{args.map, args.scen, args.k, args.solver(), args.options.seed};
       if (const std::size_t torn = mlcbs::append_csv(args.stats_csv, label, result))
         std::cerr << "mlcbs: warning: " << mlcbs::printable(args.stats_csv) << ": cut off a torn last line (" << torn
                   << " bytes, from an interrupted write)\n";

@@ -70,6 +70,7 @@ void validate_options(const SolverOptions& o) {
   if (!(o.memory_limit_mb >= 0) || std::isinf(o.memory_limit_mb))
     throw InputError("", 0, "the memory limit must be a finite number of MB >= 0 (0: the default)");
   if (o.pair_node_budget < 1) throw InputError("", 0, "the pair node budget must be at least 1");
+  if (o.threads < 0) throw InputError("", 0, "the number of threads must be >= 0 (0: all cores)");
   parse_heuristic(o.heuristic);
   for (std::size_t i = 0; i < o.linear_weights.size(); ++i)
     if (!std::isfinite(o.linear_weights[i]))
@@ -100,19 +101,24 @@ SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObse
   if (options.memory_limit_mb == 0) options.memory_limit_mb = default_memory_limit_mb();  // resolved once
   const int k = instance.num_agents();
   const Grid& grid = instance.grid();
-  // Every agent's distance table is built up front: refuse at once what cannot fit, rather than fail late.
-  const double tables_mb = 4.0 * k * static_cast<double>(grid.num_cells()) / (1024.0 * 1024.0);
+  // A lookahead (oracle or recorder) reuses low-level searches, which needs distances from the starts too.
+  const bool lookahead = observer != nullptr || make_selector(options.selector, options.linear_weights)->needs_lookahead();
+  const int tables = lookahead ? 2 : 1;
+  // Every agent's distance tables are built up front: refuse at once what cannot fit, rather than fail late.
+  const double tables_mb = 4.0 * tables * k * static_cast<double>(grid.num_cells()) / (1024.0 * 1024.0);
   if (resident_mb() + tables_mb > options.memory_limit_mb) return stopped(Status::MemoryLimit, deadline);
-  std::vector<std::vector<int>> distances;
-  SearchProblem problem{&grid, {}, instance.starts(), instance.goals(), {}, {}, {}};
+  std::vector<std::vector<int>> to_goal, from_start;
+  SearchProblem problem{&grid, {}, instance.starts(), instance.goals(), {}, {}, {}, {}};
   SolveResult result;
   try {
     for (int a = 0; a < k; ++a) {
       deadline.check();
       problem.agent_ids.push_back(a);
-      distances.push_back(grid.distances_from(instance.goal(a)));
+      to_goal.push_back(grid.distances_from(instance.goal(a)));
+      if (lookahead) from_start.push_back(grid.distances_from(instance.start(a)));
     }
-    for (const auto& d : distances) problem.distance_to_goal.push_back(&d);
+    for (const auto& d : to_goal) problem.distance_to_goal.push_back(&d);
+    for (const auto& d : from_start) problem.distance_from_start.push_back(&d);
     result = Search(problem, options, deadline, nullptr, observer).run();
   } catch (const TimeLimitReached&) {
     result = stopped(Status::Timeout, deadline);

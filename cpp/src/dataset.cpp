@@ -51,14 +51,27 @@ const char* cardinality_name(Cardinality c) {
 
 }  // namespace
 
+LabelRule parse_label_rule(const std::string& name) {
+  if (name == "paper") return LabelRule::Paper;
+  if (name == "authors") return LabelRule::Authors;
+  throw InputError("", 0, "label rule must be 'paper' or 'authors', got '" + name + "'");
+}
+
+const char* label_rule_name(LabelRule rule) { return rule == LabelRule::Paper ? "paper" : "authors"; }
+
 DatasetWriter::DatasetWriter(const std::string& svmrank_path, const std::string& sidecar_path, std::string instance_name,
-                             int first_qid, double label_fraction)
+                             int first_qid, double label_fraction, LabelRule label_rule, int max_nodes)
     : svmrank_path_(svmrank_path),
       sidecar_path_(sidecar_path),
       instance_(std::move(instance_name)),
       next_qid_(first_qid),
-      label_fraction_(label_fraction) {
+      label_fraction_(label_fraction),
+      label_rule_(label_rule),
+      max_nodes_(max_nodes) {
   if (!(label_fraction > 0 && label_fraction <= 1)) throw InputError("", 0, "label fraction must be in (0, 1]");
+  if (label_rule == LabelRule::Authors && !(label_fraction >= kAuthorsTopFraction))
+    throw InputError("", 0, "with the authors' label rule the label fraction (its cap) must be at least 0.1");
+  if (max_nodes < 0) throw InputError("", 0, "max_nodes must be at least 0 (0: no limit)");
   if (first_qid < 1) throw InputError("", 0, "the first qid must be at least 1");
   if (instance_.find_first_of(",\"\n") != std::string::npos)
     throw InputError("", 0, "instance name '" + instance_ + "' must not contain commas, quotes or newlines");
@@ -91,12 +104,16 @@ void DatasetWriter::close() {
 void DatasetWriter::observe(const NodeObservation& o) {
   const std::lock_guard<std::mutex> lock(mutex_);  // one node at a time, whole, when solves share a writer
   if (svmrank_ == nullptr) throw InputError("", 0, "the dataset writer of '" + instance_ + "' is closed");
+  if (max_nodes_ > 0 && written_ >= max_nodes_) throw RecordingFull{};  // a solve sharing a full writer
   const std::vector<double>& scores = *o.o1_scores;
   if (!informative(scores)) {
     ++skipped_;
     return;
   }
-  const std::vector<int> labels = top_fraction_labels(scores, label_fraction_, /*higher_is_better=*/true);
+  const std::vector<int> labels =
+      label_rule_ == LabelRule::Paper
+          ? top_fraction_labels(scores, label_fraction_, /*higher_is_better=*/true)
+          : authors_labels(scores, kAuthorsTopFraction, label_fraction_, /*higher_is_better=*/true);
   const int qid = next_qid_++;
   for (std::size_t i = 0; i < scores.size(); ++i) {
     std::fprintf(svmrank_, "%d qid:%d", labels[i], qid);
@@ -113,6 +130,7 @@ void DatasetWriter::observe(const NodeObservation& o) {
   if (std::ferror(svmrank_) || std::ferror(sidecar_))  // fail the run now rather than lose the rest of it
     throw OutputError(std::ferror(svmrank_) ? svmrank_path_ : sidecar_path_, "write error while recording");
   ++written_;
+  if (max_nodes_ > 0 && written_ >= max_nodes_) throw RecordingFull{};  // stop the solve: the cap is reached
 }
 
 }  // namespace mlcbs

@@ -54,6 +54,7 @@ int PairwiseHeuristic::pair_weight(int a, int b, bool cardinal, const CTNode& no
     const auto& pw = node.parent->pair_weights;
     auto it = std::find_if(pw.begin(), pw.end(), [&](const PairWeight& p) { return p.a == a && p.b == b; });
     if (it != pw.end()) {
+      const std::lock_guard<std::mutex> lock(mutex_);
       ++stats_.parent_reuses;
       return it->weight;
     }
@@ -62,22 +63,23 @@ int PairwiseHeuristic::pair_weight(int a, int b, bool cardinal, const CTNode& no
   const ConstraintSetPtr& cb = view[b]->constraints;
   const std::uint64_t key = ca->hash() * 31 + cb->hash() + (static_cast<std::uint64_t>(a) << 40) + b;
   const std::uint64_t kind_salt = kind_ == HeuristicKind::DG ? 1 : 2;
-  auto& bucket = memo_[key ^ kind_salt];
-  for (const MemoEntry& e : bucket)
-    if (e.a == a && e.b == b && e.ca->same_as(*ca) && e.cb->same_as(*cb)) {
-      ++stats_.memo_hits;
-      return e.weight;
-    }
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto bucket = memo_.find(key ^ kind_salt);
+    if (bucket != memo_.end())
+      for (const MemoEntry& e : bucket->second)
+        if (e.a == a && e.b == b && e.ca->same_as(*ca) && e.cb->same_as(*cb)) {
+          ++stats_.memo_hits;
+          return e.weight;
+        }
+  }
   bool dependent = cardinal;
-  if (!dependent) {
-    ++stats_.merges;
-    dependent = mdds_dependent(*mdd_of(a), *mdd_of(b));
-  }
+  if (!dependent) dependent = mdds_dependent(*mdd_of(a), *mdd_of(b));
   int weight = dependent ? 1 : 0;
-  if (dependent && kind_ == HeuristicKind::WDG) {
-    ++stats_.pair_searches;
-    weight = std::max(1, solve_pair(a, b) - view[a]->cost() - view[b]->cost());
-  }
+  if (dependent && kind_ == HeuristicKind::WDG) weight = std::max(1, solve_pair(a, b) - view[a]->cost() - view[b]->cost());
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (!cardinal) ++stats_.merges;
+  if (dependent && kind_ == HeuristicKind::WDG) ++stats_.pair_searches;
   memo_[key ^ kind_salt].push_back({a, b, ca, cb, weight});
   return weight;
 }

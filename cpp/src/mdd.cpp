@@ -115,18 +115,43 @@ bool mdds_dependent(const Mdd& a, const Mdd& b) {
   return true;
 }
 
+std::shared_ptr<const Mdd> MddCache::find(std::uint64_t key, int agent, int cost, const ConstraintSet& constraints) const {
+  const auto bucket = entries_.find(key);
+  if (bucket != entries_.end())
+    for (const Entry& e : bucket->second)
+      if (e.agent == agent && e.cost == cost && e.constraints->same_as(constraints)) return e.mdd;
+  return nullptr;
+}
+
 std::shared_ptr<const Mdd> MddCache::get(int agent, int start, int goal, int cost, const std::vector<int>& h,
                                          const ConstraintSetPtr& constraints, const Deadline& deadline) {
   const std::uint64_t key = constraints->hash() ^ (static_cast<std::uint64_t>(agent) * 0x9E3779B97F4A7C15ULL) ^
                             (static_cast<std::uint64_t>(cost) << 48);
-  auto& bucket = entries_[key];
-  for (const Entry& e : bucket)
-    if (e.agent == agent && e.cost == cost && e.constraints->same_as(*constraints)) {
+  std::unique_ptr<MddBuilder> builder;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (auto mdd = find(key, agent, cost, *constraints)) {
       ++hits_;
-      return e.mdd;
+      return mdd;
     }
-  ++builds_;
-  auto mdd = std::make_shared<const Mdd>(builder_.build(start, goal, cost, h, constraints->table(grid_.width(), goal), deadline));
+    ++builds_;
+    if (!idle_builders_.empty()) {
+      builder = std::move(idle_builders_.back());
+      idle_builders_.pop_back();
+    }
+  }
+  if (builder == nullptr) builder = std::make_unique<MddBuilder>(grid_);
+  std::shared_ptr<const Mdd> mdd;
+  try {
+    mdd = std::make_shared<const Mdd>(builder->build(start, goal, cost, h, constraints->table(grid_.width(), goal), deadline));
+  } catch (...) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    idle_builders_.push_back(std::move(builder));
+    throw;
+  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  idle_builders_.push_back(std::move(builder));
+  if (auto stored = find(key, agent, cost, *constraints)) return stored;  // another thread was faster
   if (stored_nodes_ + mdd->num_nodes() > max_nodes_) {  // bounded memory: start afresh
     entries_.clear();
     stored_nodes_ = 0;
@@ -134,6 +159,16 @@ std::shared_ptr<const Mdd> MddCache::get(int agent, int start, int goal, int cos
   stored_nodes_ += mdd->num_nodes();
   entries_[key].push_back({agent, cost, constraints, mdd});
   return mdd;
+}
+
+std::uint64_t MddCache::hits() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return hits_;
+}
+
+std::uint64_t MddCache::builds() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return builds_;
 }
 
 }  // namespace mlcbs

@@ -6,6 +6,9 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <exception>
+#include <thread>
+#include <optional>
 
 #include "mlcbs/error.hpp"
 #include "mlcbs/memory.hpp"
@@ -16,6 +19,7 @@ namespace mlcbs {
 namespace {
 
 constexpr std::size_t kMddCacheNodes = std::size_t(1) << 24;  // about 200 MB of cached MDDs at most
+constexpr std::size_t kMemoCells = std::size_t(1) << 23;      // about 32 MB of reusable low-level paths
 
 }  // namespace
 
@@ -27,24 +31,36 @@ bool Search::WorseNode::operator()(const CTNode* a, const CTNode* b) const {
 }
 
 Search::Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
-               NodeObserver* observer)
+               NodeObserver* observer, SearchScratch* scratch)
     : problem_(problem),
       options_(options),
       heuristic_kind_(parse_heuristic(options.heuristic)),
       deadline_(deadline),
       rng_(options.seed),
       selector_(make_selector(options.selector, options.linear_weights, options.o0_when_cardinals)),
-      astar_(*problem.grid),
+      own_scratch_(scratch == nullptr ? std::make_unique<SearchScratch>(*problem.grid, static_cast<int>(problem.starts.size()))
+                                      : nullptr),
+      scratch_(scratch == nullptr ? *own_scratch_ : *scratch),
+      astar_(scratch_.astar),
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
       heuristic_(heuristic_kind_),
-      avoid_(*problem.grid, static_cast<int>(problem.starts.size())),
+      avoid_(scratch_.avoid),
       observer_(observer),
       classify_all_(heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer != nullptr),
       resolved_(static_cast<int>(problem.starts.size())),
+      threads_(options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
       memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
+  if (!problem.distance_from_start.empty() && options.reuse_lookahead)
+    memo_ = std::make_unique<LowLevelMemo>(problem.distance_to_goal, problem.distance_from_start, problem.goals,
+                                           kMemoCells);
   for (std::size_t a = 0; a < problem.starts.size(); ++a)
     individual_costs_.push_back((*problem.distance_to_goal[a])[problem.starts[a]]);
+}
+
+Search::~Search() {
+  if (own_scratch_ == nullptr)  // a borrowed table must not keep pointers into this search's nodes
+    for (std::size_t a = 0; a < problem_.starts.size(); ++a) avoid_.clear_path(static_cast<int>(a));
 }
 
 SolveResult Search::run(bool propagate_timeout) {
@@ -90,9 +106,9 @@ Status Search::search(SolveResult& result) {
     deadline_.check();
     if ((stats_.hl_expanded & 7) == 0 && resident_mb() > memory_limit_mb_) return Status::MemoryLimit;
     std::vector<const AgentState*> view = collect_view(*node, k);
-    if (classify_all_) classify(*node, view);
+    if (classify_all_) classify(main_worker_, *node, view);
     if (heuristic_kind_ != HeuristicKind::None && !node->h_computed) {
-      const int h = evaluate_heuristic(*node, view);
+      const int h = evaluate_heuristic(main_worker_, *node, view);
       node->h_computed = true;
       if (node == root) stats_.root_h = h;
       if (h > node->h) {
@@ -114,10 +130,10 @@ CTNode* Search::make_root() {
   const int k = static_cast<int>(problem_.starts.size());
   for (int a = 0; a < k; ++a) {
     ConstraintSetPtr constraints = problem_.constraints.empty() ? ConstraintSet::empty() : problem_.constraints[a];
-    Path path = problem_.paths.empty() ? plan(a, *constraints, nullptr, nullptr) : *problem_.paths[a];
+    Path path = problem_.paths.empty() ? plan(main_worker_, a, *constraints, nullptr, nullptr) : *problem_.paths[a];
     if (path.empty()) return nullptr;
     root->g += path_cost(path);
-    root->changed.push_back({a, std::move(path), std::move(constraints)});
+    root->changed.push_back({a, std::move(path), std::move(constraints), next_version_++});
   }
   {
     ScopedTimer timer(stats_.conflicts_s);
@@ -141,22 +157,56 @@ class Search::NodeLookahead : public Lookahead {
   ChildOutcome child(std::size_t conflict, int side, bool with_heuristic) override {
     Slot& slot = slots_.at(conflict).at(side);
     if (!slot.built) {
-      slot.node = search_.make_child(node_, view_, node_.conflicts[conflict], side);
+      slot.node = search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
       slot.built = true;
     }
     if (slot.node == nullptr) return {};
-    if (with_heuristic && !slot.node->h_computed) search_.evaluate_child(*slot.node);
+    if (with_heuristic && !slot.node->h_computed) search_.evaluate_child(search_.main_worker_, *slot.node);
     return {true, slot.node->g, slot.node->h, slot.node->num_conflicts};
   }
 
   // The child of (conflict, side): the one the oracle built, else a new one; null when infeasible.
   std::unique_ptr<CTNode> take(std::size_t conflict, int side) {
     Slot& slot = slots_.at(conflict).at(side);
-    if (!slot.built) return search_.make_child(node_, view_, node_.conflicts[conflict], side);
+    if (!slot.built) return search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
     return std::move(slot.node);
   }
 
+  // Builds and evaluates every child on `threads` threads (thread i takes every threads-th child, with worker
+  // i), as child() would one by one: the results do not depend on the number of threads.
+  void build_all(int threads) {
+    const std::size_t n = 2 * slots_.size();
+    versions();  // made once, before the threads read it
+    threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), n));
+    std::vector<std::exception_ptr> failed(static_cast<std::size_t>(threads));
+    auto work = [&](int i) {
+      try {
+        Worker& w = search_.worker(i);
+        for (std::size_t j = static_cast<std::size_t>(i); j < n; j += static_cast<std::size_t>(threads)) {
+          Slot& slot = slots_[j / 2][j % 2];
+          slot.node = search_.make_child(w, node_, view_, node_.conflicts[j / 2], static_cast<int>(j % 2), &versions_);
+          slot.built = true;
+          if (slot.node != nullptr) search_.evaluate_child(w, *slot.node);
+        }
+      } catch (...) {
+        failed[static_cast<std::size_t>(i)] = std::current_exception();
+      }
+    };
+    for (int i = 1; i < threads; ++i) search_.worker(i);  // made here, not concurrently
+    std::vector<std::thread> pool;
+    for (int i = 1; i < threads; ++i) pool.emplace_back(work, i);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& e : failed)
+      if (e) std::rethrow_exception(e);
+  }
+
  private:
+  const LowLevelMemo::Versions& versions() {
+    if (versions_ == nullptr) versions_ = LowLevelMemo::versions_of(view_);
+    return versions_;
+  }
+
   struct Slot {
     bool built = false;
     std::unique_ptr<CTNode> node;  // null when built and infeasible
@@ -165,6 +215,7 @@ class Search::NodeLookahead : public Lookahead {
   const CTNode& node_;
   const std::vector<const AgentState*>& view_;
   std::vector<std::array<Slot, 2>> slots_;
+  LowLevelMemo::Versions versions_;  // of view_, made when first needed
 };
 
 namespace {
@@ -230,7 +281,7 @@ Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const Agen
             return w.a == std::min(c.a1, c.a2) && w.b == std::max(c.a1, c.a2);
           })) {
         const double before = stats_.heuristic_s;
-        evaluate_heuristic(node, view);
+        evaluate_heuristic(main_worker_, node, view);
         stats_.conflicts_s -= stats_.heuristic_s - before;  // runs inside selection's timer: count it once
         break;
       }
@@ -270,12 +321,12 @@ std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead
 
 // What the search itself does when it first pops a node, done early for a lookahead: classify the child's
 // conflicts and compute its heuristic.
-void Search::evaluate_child(CTNode& child) {
+void Search::evaluate_child(Worker& w, CTNode& child) {
   child.h_computed = true;
   if (heuristic_kind_ == HeuristicKind::None) return;  // its h stays the pathmax bound
   const std::vector<const AgentState*> view = collect_view(child, static_cast<int>(problem_.starts.size()));
-  classify(child, view);
-  child.h = std::max(child.h, evaluate_heuristic(child, view));
+  classify(w, child, view);
+  child.h = std::max(child.h, evaluate_heuristic(w, child, view));
 }
 
 void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
@@ -285,13 +336,19 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
   while (true) {
     std::unique_ptr<NodeLookahead> lookahead;
     if (selector_->needs_lookahead() || observer_ != nullptr) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
+    // Recording scores every child: build them all at once, on several threads when there are enough.
+    if (observer_ != nullptr && threads_ > 1 && node.conflicts.size() >= 4) {
+      OracleTimer timer(stats_);
+      lookahead->build_all(threads_);
+    }
     std::unique_ptr<NodeFeatures> features;
     if (selector_->needs_features() || observer_ != nullptr) features = std::make_unique<NodeFeatures>(*this, node, view);
     const std::size_t chosen =
         choose_conflict(node, selector_->needs_lookahead() ? lookahead.get() : nullptr, features.get());
     if (observer_ != nullptr) report_selection(node, *lookahead, *features, chosen);
     for (int side = 0; side < 2; ++side)
-      children[side] = lookahead != nullptr ? lookahead->take(chosen, side) : make_child(node, view, node.conflicts[chosen], side);
+      children[side] =
+          lookahead != nullptr ? lookahead->take(chosen, side) : make_child(main_worker_, node, view, node.conflicts[chosen], side);
     const CTNode* bypass = nullptr;
     if (options_.bypass)
       for (const auto& child : children)
@@ -308,8 +365,8 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
     for (const AgentState& s : node.changed) avoid_.clear_path(s.agent);  // their memory is about to change
     auto mine = std::find_if(node.changed.begin(), node.changed.end(),
                              [&](const AgentState& s) { return s.agent == adopted.agent; });
-    if (mine != node.changed.end()) mine->path = adopted.path;
-    else node.changed.push_back({adopted.agent, adopted.path, std::move(own_constraints)});
+    if (mine != node.changed.end()) mine->path = adopted.path, mine->version = next_version_++;
+    else node.changed.push_back({adopted.agent, adopted.path, std::move(own_constraints), next_version_++});
     node.conflicts = bypass->conflicts;
     // A lookahead may have classified the adopted agent's conflicts with its MDD under the child's extra
     // constraint; under this node's constraints its MDD can be wider, so they are classified afresh.
@@ -322,7 +379,7 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
       return;
     }
     for (const AgentState& s : node.changed) avoid_.set_path(s.agent, &s.path);
-    if (classify_all_) classify(node, view);
+    if (classify_all_) classify(main_worker_, node, view);
   }
   for (auto& child : children) {
     if (child == nullptr) continue;
@@ -333,28 +390,33 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
   std::vector<Conflict>().swap(node.conflicts);  // no longer needed: free it
 }
 
-std::unique_ptr<CTNode> Search::make_child(const CTNode& parent, const std::vector<const AgentState*>& view,
-                                           const Conflict& conflict, int side) {
+std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,
+                                           const Conflict& conflict, int side, const LowLevelMemo::Versions* versions) {
   if ((++children_built_ & 31) == 0 && resident_mb() > memory_limit_mb_) throw MemoryLimitReached{};
   const Constraint constraint = resolving_constraint(conflict, side);
   const int agent = constraint.agent;
   ConstraintSetPtr constraints = view[agent]->constraints->with(constraint);
-  Path path = plan(agent, *constraints, &avoid_, &view[agent]->path);
+  const bool reusable = memo_ != nullptr && versions != nullptr;
+  // The low level's closed-list cap (low_level.cpp), part of what makes a stored search repeat itself.
+  const int cap = std::max(constraints->constraints().back().t, avoid_.horizon()) + 1;  // sorted by t
+  std::optional<Path> reused = reusable ? memo_->find(*view[agent], constraint, view, *versions, cap) : std::nullopt;
+  Path path = reused ? std::move(*reused) : plan(w, agent, *constraints, &avoid_, &view[agent]->path);
   if (path.empty()) return nullptr;
+  if (reusable && !reused) memo_->store(*view[agent], constraint, view, *versions, cap, path);
   auto child = std::make_unique<CTNode>();
   child->parent = &parent;
   child->depth = parent.depth + 1;
   child->g = parent.g - view[agent]->cost() + path_cost(path);
   child->h = std::max(0, parent.f() - child->g);  // pathmax until its own heuristic is computed
   {
-    ScopedTimer timer(stats_.conflicts_s);
+    ScopedTimer timer(w.stats.conflicts_s);
     // Conflicts between other agents are unchanged, classification included (their MDDs are the same).
     for (const Conflict& c : parent.conflicts)
       if (c.a1 != agent && c.a2 != agent) child->conflicts.push_back(c);
     find_agent_conflicts(agent, path, view, child->conflicts);
   }
   child->num_conflicts = static_cast<int>(child->conflicts.size());
-  child->changed.push_back({agent, std::move(path), std::move(constraints)});
+  child->changed.push_back({agent, std::move(path), std::move(constraints), next_version_++});
   return child;
 }
 
@@ -367,34 +429,37 @@ void Search::find_agent_conflicts(int agent, const Path& path, const std::vector
   }
 }
 
-void Search::classify(CTNode& node, const std::vector<const AgentState*>& view) {
-  ScopedTimer timer(stats_.conflicts_s);
+void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
+  ScopedTimer timer(w.stats.conflicts_s);
   for (Conflict& c : node.conflicts)
     if (c.cardinality == Cardinality::Unknown)
       c.cardinality = mlcbs::classify(c, *mdd_of(*view[c.a1]), *mdd_of(*view[c.a2]));
 }
 
-int Search::evaluate_heuristic(CTNode& node, const std::vector<const AgentState*>& view) {
-  ScopedTimer timer(stats_.heuristic_s);
+int Search::evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
+  ScopedTimer timer(w.stats.heuristic_s);
   return heuristic_.evaluate(
-      node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(view, a, b); },
+      node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(w, view, a, b); },
       deadline_);
 }
 
-int Search::solve_pair(const std::vector<const AgentState*>& view, int a, int b) {
+int Search::solve_pair(Worker& w, const std::vector<const AgentState*>& view, int a, int b) {
   const SearchProblem pair{problem_.grid,
                            {problem_.agent_ids[a], problem_.agent_ids[b]},
                            {problem_.starts[a], problem_.starts[b]},
                            {problem_.goals[a], problem_.goals[b]},
                            {problem_.distance_to_goal[a], problem_.distance_to_goal[b]},
                            {view[a]->constraints, view[b]->constraints},
-                           {&view[a]->path, &view[b]->path}};
+                           {&view[a]->path, &view[b]->path},
+                           {}};  // sub-searches have no lookahead: no reuse
   SolverOptions options = options_;
   options.heuristic = "cg";
   options.selector = "o0";
   options.bypass = true;
   options.node_limit = static_cast<std::uint64_t>(options_.pair_node_budget);
-  const SolveResult r = Search(pair, options, deadline_, mdds_).run(/*propagate_timeout=*/true);
+  options.threads = 1;
+  if (w.pair_scratch == nullptr) w.pair_scratch = std::make_unique<SearchScratch>(*problem_.grid, 2);
+  const SolveResult r = Search(pair, options, deadline_, mdds_, nullptr, w.pair_scratch.get()).run(/*propagate_timeout=*/true);
   return r.status == Status::Optimal ? r.cost : r.lower_bound;
 }
 
@@ -404,19 +469,30 @@ std::shared_ptr<const Mdd> Search::mdd_of(const AgentState& state) {
                     *problem_.distance_to_goal[a], state.constraints, deadline_);
 }
 
-Path Search::plan(int agent, const ConstraintSet& constraints, const ConflictAvoidanceTable* avoid,
+Path Search::plan(Worker& w, int agent, const ConstraintSet& constraints, const ConflictAvoidanceTable* avoid,
                   const Path* old_path) {
-  ScopedTimer timer(stats_.low_level_s);
+  ScopedTimer timer(w.stats.low_level_s);
   const ConstraintTable table = constraints.table(problem_.grid->width(), problem_.goals[agent]);
-  ++stats_.ll_calls;
+  ++w.stats.ll_calls;
   const PathRequest request{problem_.starts[agent], problem_.goals[agent], problem_.distance_to_goal[agent], &table,
                             avoid, old_path};
-  return astar_.find_path(request, deadline_);
+  return w.astar.find_path(request, deadline_);
+}
+
+Worker& Search::worker(int i) {
+  if (i == 0) return main_worker_;
+  while (static_cast<int>(extra_workers_.size()) < i) extra_workers_.push_back(std::make_unique<ExtraWorker>(*problem_.grid));
+  return extra_workers_[static_cast<std::size_t>(i) - 1]->worker;
 }
 
 void Search::finish(SolveResult& result) {
   stats_.ll_expanded = astar_.expanded();
   stats_.ll_generated = astar_.generated();
+  for (const auto& extra : extra_workers_) {  // their timers fall inside the oracle's time
+    stats_.ll_expanded += extra->astar.expanded();
+    stats_.ll_generated += extra->astar.generated();
+    stats_.ll_calls += extra->stats.ll_calls;
+  }
   stats_.pair_searches = heuristic_.stats().pair_searches;
   stats_.pair_memo_hits = heuristic_.stats().memo_hits;
   stats_.pair_parent_reuses = heuristic_.stats().parent_reuses;

@@ -1,5 +1,6 @@
 #pragma once
 // The CT search engine behind solve(); also runs the 2-agent sub-problems of the WDG heuristic.
+#include <atomic>
 #include <memory>
 #include <queue>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "mlcbs/mdd.hpp"
 #include "mlcbs/node_observer.hpp"
 #include "mlcbs/rng.hpp"
+#include "low_level_memo.hpp"
 
 namespace mlcbs {
 
@@ -26,18 +28,43 @@ struct SearchProblem {
   std::vector<const std::vector<int>*> distance_to_goal;
   std::vector<ConstraintSetPtr> constraints;  // empty: none
   std::vector<const Path*> paths;             // empty: plan at the root
+  // Distances from every agent's start: with them, a lookahead reuses low-level searches across nodes
+  // (low_level_memo.hpp). Empty: no reuse.
+  std::vector<const std::vector<int>*> distance_from_start;
 };
 
 // Thrown when resident memory passes the limit inside a node's expansion (a lookahead can build hundreds
 // of children); caught by the top-level run() as status memory_limit.
 struct MemoryLimitReached {};
 
+// The low level's buffers and a conflict-avoidance table, sized for the grid: a search owns one, and lends
+// another to its 2-agent WDG sub-searches, which are many and short (building these for each costs more than
+// the sub-search on a large map).
+struct SearchScratch {
+  SearchScratch(const Grid& grid, int num_agents) : astar(grid), avoid(grid, num_agents) {}
+  SpaceTimeAStar astar;
+  ConflictAvoidanceTable avoid;  // empty between uses by sub-searches
+};
+
+// What a thread needs of its own to build lookahead children: low-level buffers, a scratch for the WDG
+// sub-searches, and counters and timers. The search's own is its worker 0; build_all's threads use the others.
+// (The MDD cache, the pair-weight memo and the low-level memo are shared and thread-safe.)
+struct Worker {
+  SpaceTimeAStar& astar;
+  SolverStats& stats;
+  std::unique_ptr<SearchScratch> pair_scratch;  // made on first use
+};
+
 class Search {
  public:
   // `mdds` may be shared with an enclosing search (same grid and agent ids); null: a private cache.
   // `observer` (optional) is told of every conflict selection.
+  // `scratch` (optional) is borrowed instead of made, and handed back empty.
   Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
-         NodeObserver* observer = nullptr);
+         NodeObserver* observer = nullptr, SearchScratch* scratch = nullptr);
+  ~Search();
+  Search(const Search&) = delete;
+  Search& operator=(const Search&) = delete;
   // Runs to a status. With propagate_timeout, TimeLimitReached and MemoryLimitReached escape (sub-searches),
   // else they are a status.
   SolveResult run(bool propagate_timeout = false);
@@ -51,16 +78,23 @@ class Search {
   void expand(CTNode& node, std::vector<const AgentState*>& view);
   std::size_t choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features);
   void report_selection(const CTNode& node, NodeLookahead& lookahead, NodeFeatures& features, std::size_t chosen);
-  void evaluate_child(CTNode& child);
-  std::unique_ptr<CTNode> make_child(const CTNode& parent, const std::vector<const AgentState*>& view,
-                                     const Conflict& conflict, int side);
+  // The functions below may run on any worker's thread during a lookahead: they touch only `w`, the node
+  // they build, and the shared thread-safe caches.
+  void evaluate_child(Worker& w, CTNode& child);
+  // With `versions` (of the view), the low-level search may be reused from an earlier node (memo_).
+  std::unique_ptr<CTNode> make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,
+                                     const Conflict& conflict, int side,
+                                     const LowLevelMemo::Versions* versions = nullptr);
   void find_agent_conflicts(int agent, const Path& path, const std::vector<const AgentState*>& view,
                             std::vector<Conflict>& out) const;
-  void classify(CTNode& node, const std::vector<const AgentState*>& view);
-  int evaluate_heuristic(CTNode& node, const std::vector<const AgentState*>& view);
-  int solve_pair(const std::vector<const AgentState*>& view, int a, int b);
+  void classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
+  int evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
+  int solve_pair(Worker& w, const std::vector<const AgentState*>& view, int a, int b);
   std::shared_ptr<const Mdd> mdd_of(const AgentState& state);
-  Path plan(int agent, const ConstraintSet& constraints, const ConflictAvoidanceTable* avoid, const Path* old_path);
+  Path plan(Worker& w, int agent, const ConstraintSet& constraints, const ConflictAvoidanceTable* avoid,
+            const Path* old_path);
+  // Worker i (0: the search's own); the others are made on first use.
+  Worker& worker(int i);
   void finish(SolveResult& result);
 
   struct WorseNode {
@@ -73,11 +107,13 @@ class Search {
   const Deadline& deadline_;
   Rng rng_;
   std::unique_ptr<ConflictSelector> selector_;
-  SpaceTimeAStar astar_;
+  std::unique_ptr<SearchScratch> own_scratch_;
+  SearchScratch& scratch_;
+  SpaceTimeAStar& astar_;
   std::unique_ptr<MddCache> own_mdds_;
   MddCache* mdds_;
   PairwiseHeuristic heuristic_;
-  ConflictAvoidanceTable avoid_;  // follows the paths of the node being expanded
+  ConflictAvoidanceTable& avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
   bool classify_all_;             // every conflict needs its cardinality (heuristic, selector or recorder)
   ResolutionCounts resolved_;     // conflicts split on so far (features 6-11)
@@ -85,8 +121,19 @@ class Search {
   std::vector<std::unique_ptr<CTNode>> nodes_;
   std::priority_queue<CTNode*, std::vector<CTNode*>, WorseNode> open_;
   SolverStats stats_;
+  Worker main_worker_{astar_, stats_, nullptr};
+  struct ExtraWorker {  // a worker that owns what it refers to
+    explicit ExtraWorker(const Grid& grid) : astar(grid) {}
+    SpaceTimeAStar astar;
+    SolverStats stats;
+    Worker worker{astar, stats, nullptr};
+  };
+  std::vector<std::unique_ptr<ExtraWorker>> extra_workers_;
+  int threads_;                        // for lookaheads that build every child (recording)
   double memory_limit_mb_;
-  std::uint64_t children_built_ = 0;  // the memory limit is checked every few children
+  std::atomic<std::uint64_t> children_built_{0};  // the memory limit is checked every few children
+  std::atomic<std::uint64_t> next_version_{1};    // AgentState::version of the next state created or changed
+  std::unique_ptr<LowLevelMemo> memo_;
 };
 
 }  // namespace mlcbs

@@ -14,7 +14,14 @@ from ._core import (FEATURE_SCHEMA_VERSION, DatasetWriter, Grid, InputError, Ins
                     check_solution, default_memory_limit_mb, feature_names, solve, sum_of_costs)
 
 __all__ = ["FEATURE_SCHEMA_VERSION", "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "cgroup_memory_limit_mb",
-           "check_solution", "default_memory_limit_mb", "feature_names", "solve", "sum_of_costs", "validate"]
+           "check_solution", "default_memory_limit_mb", "feature_names", "solve", "sum_of_costs", "validate",
+           "DataSet", "Model", "Provenance", "load_model", "models", "read_model", "save_model", "__version__"]
+
+# Model files of the linear ranker and the models shipped in the package (mlcbs.model_files).
+from .model_files import DataSet, Model, Provenance, load_model, models, read_model, save_model  # noqa: E402
+from .model_files import package_version as _package_version  # noqa: E402
+
+__version__ = _package_version()
 
 
 def validate(instance: Instance, paths) -> int:

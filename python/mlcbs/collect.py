@@ -3,12 +3,35 @@ default) and record every informative CT node, one pair of files per instance, t
 dataset with qids unique across it.
 
     python -m mlcbs.collect MAP --k 18 --seeds 1-30 --out data/random-k18 [--time-limit 60] [--workers 2]
+                            [--max-nodes-per-instance N] [--label-rule paper|authors]
     python -m mlcbs.collect --merge data/random-k18 --into data/random-k18-train [--max-nodes 5000]
+                            [--max-per-instance N] [--quota N] [--sample-seed S]
+
+The paper's protocol (mlcbs.protocol: maps, k, seeds, caps and quotas in one place):
+
+    python -m mlcbs.collect --protocol random --set train [--out data/random-train]
+    python -m mlcbs.collect --protocol random --set test
+    python -m mlcbs.collect --protocol random --training-set ml-s [--data data]   # data/<stem>-ml-s
+    python -m mlcbs.collect --protocol random --training-set ml-o                 # the five other maps
+    python -m mlcbs.collect --protocol random --training-set test                 # data/<stem>-test
 
 Instances are the paper's: k start/goal pairs drawn at random in the map's largest connected component,
 one per seed. Each instance writes `<name>.svmrank` and `<name>.csv` in the output folder; they appear
 only when the instance is finished (written under a `.partial` name first), and `manifest.csv` gets one
-row per finished instance, so an interrupted collection resumes with the instances not yet done.
+row per finished instance, so an interrupted collection resumes with the instances not yet done. The row
+records the caps and the label rule used; resuming a folder with other settings is refused.
+
+Caps per instance: `time_limit` (wall clock, the whole solve) and `max_nodes_per_instance`, counted in
+written nodes (informative CT nodes, the queries of the .svmrank file): the writer writes exactly that many
+at most and then stops the solve at once, whose status is then `node_limit`. Written nodes are not CT
+expansions: every expansion is observed once, plus once more per bypass, and observations whose node has
+fewer than two conflicts or equal scores are skipped, so expansions = written + skipped - bypasses (up to
+one), and the solver's node_limit would not bound the written count.
+
+Merging with caps and quotas: every source folder (one map's collection) gives at most `quota` nodes and no
+instance more than `max_per_instance`. Within a folder the nodes are taken in a seeded random order, each
+one unless its instance has given its cap already, until the quota is met: a uniform sample subject to the
+caps. An optional `max_nodes` then samples the whole set. The merge reports each instance's share.
 """
 
 from __future__ import annotations
@@ -22,12 +45,13 @@ import sys
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
-from typing import Iterable, Iterator
+from typing import Iterable, Iterator, TextIO
 
 import mlcbs
 
 from .benchmarks.runner import run_in_pool
 from .errors import reports_input_errors
+from . import protocol
 from .files import InputError, publish, read_rows, read_text
 
 
@@ -42,16 +66,23 @@ class CollectJob:
         return f"{Path(self.map_path).stem}-k{self.k}-seed{self.seed}"
 
 
+# The settings a manifest row records; a folder is resumed only with the same ones.
+SETTINGS = ("selector", "label_rule", "label_fraction", "time_limit", "max_nodes_per_instance")
+
+
 def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, selector: str = "o1",
-                     label_fraction: float = 0.2) -> dict:
-    """Solves one instance following `selector`, recording it; returns its manifest row."""
+                     label_fraction: float = 0.2, label_rule: str = "paper", max_nodes_per_instance: int = 0) -> dict:
+    """Solves one instance following `selector`, recording it, and returns its manifest row. With
+    max_nodes_per_instance > 0, at most that many nodes are written and the solve stops once they are
+    (status node_limit)."""
     instance = mlcbs.Instance.random(mlcbs.Grid.load(job.map_path), job.k, job.seed)
     final = {ext: out_dir / f"{job.name}.{ext}" for ext in ("svmrank", "csv")}
     unfinished = {ext: out_dir / f"{job.name}.{ext}.partial" for ext in final}
     for p in unfinished.values():  # left by an interrupted run of this same job
         p.unlink(missing_ok=True)
     with mlcbs.DatasetWriter(str(unfinished["svmrank"]), str(unfinished["csv"]), job.name,
-                             label_fraction=label_fraction) as writer:
+                             label_fraction=label_fraction, label_rule=label_rule,
+                             max_nodes=max_nodes_per_instance) as writer:
         result = mlcbs.solve(instance, time_limit=time_limit, selector=selector, recorder=writer, seed=job.seed)
         written, skipped = writer.nodes_written, writer.nodes_skipped
     if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
@@ -60,7 +91,10 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
         os.replace(unfinished[ext], final[ext])
     return {"name": job.name, "map": Path(job.map_path).name, "k": job.k, "seed": job.seed, "status": result.status,
             "cost": "" if result.cost is None else result.cost, "nodes_written": written, "nodes_skipped": skipped,
-            "runtime_s": result.stats["runtime_s"], "time_oracle_s": result.stats["time_oracle_s"]}
+            "hl_expanded": result.stats["hl_expanded"], "runtime_s": result.stats["runtime_s"],
+            "time_oracle_s": result.stats["time_oracle_s"], "selector": selector, "label_rule": label_rule,
+            "label_fraction": label_fraction, "time_limit": time_limit,
+            "max_nodes_per_instance": max_nodes_per_instance}
 
 
 def done_names(out_dir: Path) -> set[str]:
@@ -70,47 +104,162 @@ def done_names(out_dir: Path) -> set[str]:
     return {row["name"] for row in read_rows(manifest)}
 
 
+def check_settings(out_dir: Path, options: dict) -> None:
+    """Refuses (InputError) to add instances to a folder collected with other settings (caps, label rule,
+    selector): its instances would not form one data set."""
+    manifest = out_dir / "manifest.csv"
+    if not manifest.exists():
+        return
+    defaults = {"selector": "o1", "label_rule": "paper", "label_fraction": 0.2, "time_limit": 60.0,
+                "max_nodes_per_instance": 0}
+    wanted = {key: str(options.get(key, defaults[key])) for key in SETTINGS}
+    for row in read_rows(manifest):
+        for key, value in wanted.items():
+            if key in row and not _same_setting(row[key], value):
+                raise InputError(f"{manifest}: {row['name']} was collected with {key}={row[key]}, not {value}; "
+                                 "collect into a new folder")
+
+
+def _same_setting(a: str, b: str) -> bool:
+    try:
+        return float(a) == float(b)
+    except ValueError:
+        return a == b
+
+
 def collect(jobs: Iterable[CollectJob], out_dir: Path, workers: int = 1, **options) -> Iterator[dict]:
-    """Collects the jobs not yet in out_dir/manifest.csv, appending a row as each finishes; yields the rows."""
+    """Collects the jobs not yet in out_dir/manifest.csv, appending a row as each finishes; yields the rows.
+    `options` go to collect_instance; a folder collected with other settings is refused (check_settings)."""
     out_dir.mkdir(parents=True, exist_ok=True)
+    check_settings(out_dir, options)
     todo = [j for j in jobs if j.name not in done_names(out_dir)]
     yield from run_in_pool(partial(collect_instance, out_dir=out_dir, **options), todo, out_dir / "manifest.csv",
                            workers)
 
 
-def merge(sources: list[Path], into: Path, max_nodes: int | None = None, seed: int = 0) -> int:
+@dataclass
+class Share:
+    """What one instance gives to a merged set."""
+    folder: str
+    instance: str
+    available: int   # nodes in its dataset
+    taken: int       # nodes in the merged set
+
+
+def _read_folder(folder: Path) -> tuple[list[tuple[str, list]], list[str] | None, list[dict]]:
+    """The finished instances of a collection folder, by name, each with its nodes ((svmrank lines, sidecar
+    rows) in qid order), the sidecar header, and the manifest rows."""
+    manifest = folder / "manifest.csv"
+    rows = list(read_rows(manifest)) if manifest.exists() else []
+    names = sorted({row["name"] for row in rows})
+    if not names:
+        raise InputError(f"{folder}: no finished instances (no manifest.csv rows)")
+    instances, header = [], None
+    for name in names:
+        by_qid: dict[str, tuple[list[str], list[list[str]]]] = {}
+        svmrank = folder / f"{name}.svmrank"
+        for number, line in enumerate(read_text(svmrank).splitlines(keepends=True), 1):
+            fields = line.split()
+            if len(fields) < 2 or not fields[1].startswith("qid:"):
+                raise InputError(f"{svmrank}:{number}: not an SVMrank line ('label qid:Q ...')")
+            by_qid.setdefault(fields[1], ([], []))[0].append(line)
+        sidecar_path = folder / f"{name}.csv"
+        reader = csv.reader(io.StringIO(read_text(sidecar_path)))
+        header = next(reader, None)
+        if header is None:
+            raise InputError(f"{sidecar_path}: empty (no header)")
+        for row in reader:
+            if not row or f"qid:{row[0]}" not in by_qid:
+                raise InputError(f"{sidecar_path}: qid {row[0] if row else '(empty row)'} is not in {svmrank.name}")
+            by_qid[f"qid:{row[0]}"][1].append(row)
+        instances.append((name, list(by_qid.values())))
+    return instances, header, rows
+
+
+def _check_one_label_rule(rows_by_folder: list[tuple[Path, list[dict]]]) -> None:
+    """A merged set must have one labelling: refuses folders whose manifests name different label rules or
+    fractions (rows of older versions, without these columns, used the paper's rule)."""
+    seen: dict[tuple[str, str], str] = {}
+    for folder, rows in rows_by_folder:
+        for row in rows:
+            fraction = row.get("label_fraction", "")
+            key = (row.get("label_rule") or "paper", str(float(fraction)) if fraction else "?")
+            seen.setdefault(key, f"{folder}/{row['name']}")
+    if len({rule for rule, _ in seen}) > 1 or len({f for _, f in seen if f != "?"}) > 1:
+        raise InputError("the sources mix label rules or fractions: " +
+                         "; ".join(f"{where}: rule {rule}, fraction {f}" for (rule, f), where in sorted(seen.items())))
+
+
+def select(instances: list[tuple[str, int]], quota: int | None, max_per_instance: int | None,
+           rng: random.Random) -> list[list[int]]:
+    """For one folder's instances (name, number of nodes): the indices of the nodes taken from each, sorted.
+    Nodes are visited in a random order and each is taken unless its instance has given max_per_instance,
+    until `quota` are taken (everything the caps allow when they allow less)."""
+    if quota is None and max_per_instance is None:
+        return [list(range(n)) for _, n in instances]
+    order = [(i, j) for i, (_, n) in enumerate(instances) for j in range(n)]
+    rng.shuffle(order)
+    taken: list[list[int]] = [[] for _ in instances]
+    total = 0
+    for i, j in order:
+        if quota is not None and total >= quota:
+            break
+        if max_per_instance is not None and len(taken[i]) >= max_per_instance:
+            continue
+        taken[i].append(j)
+        total += 1
+    return [sorted(t) for t in taken]
+
+
+def merge(sources: list[Path], into: Path, max_nodes: int | None = None, seed: int = 0,
+          max_per_instance: int | None = None, quota: int | None = None, log: TextIO | None = None,
+          shares: list[Share] | None = None) -> int:
     """Concatenates the instance datasets of the `sources` folders into `into`.svmrank / .csv with qids
-    1..N in order, optionally keeping a uniform random sample of `max_nodes` nodes. Returns N. The files are
-    written under temporary names and appear under their final names only when both are complete."""
+    1..N in order (folder, instance name, qid) and returns N. Sampling, all seeded by `seed` and
+    deterministic: each folder gives at most `quota` nodes, no instance more than `max_per_instance`
+    (select()); then, optionally, a uniform random sample of `max_nodes` of the whole. Each instance's share
+    (nodes available, taken, % of the merged set) is printed to `log` and appended to `shares` if given.
+    The files are written under temporary names and appear under their final names only when both are
+    complete; an existing file is never overwritten (InputError), nor are folders that mix label rules merged."""
+    for name, value in (("max_nodes", max_nodes), ("max_per_instance", max_per_instance), ("quota", quota)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+            raise InputError(f"{name} must be a positive integer, got {value!r}")
+    if not sources:
+        raise InputError("nothing to merge: no source folders")
+    if len({Path(f).resolve() for f in sources}) < len(sources):
+        raise InputError("a source folder is given twice: its nodes would be counted twice")
     targets = [Path(f"{into}.svmrank"), Path(f"{into}.csv")]
     for t in targets:
         if t.exists():
             raise InputError(f"{t}: already exists; refusing to overwrite it")
-    nodes = []  # (svmrank lines, sidecar rows) per node, in instance then qid order
+    nodes = []       # (svmrank lines, sidecar rows) per node, in folder, instance, then qid order
+    owners = []      # the index in `found` of each node's instance
+    found: list[Share] = []
     header = None
-    for folder in sources:
-        names = sorted(done_names(folder))
-        if not names:
-            raise InputError(f"{folder}: no finished instances (no manifest.csv rows)")
-        for name in names:
-            by_qid: dict[str, tuple[list[str], list[list[str]]]] = {}
-            svmrank = folder / f"{name}.svmrank"
-            for number, line in enumerate(read_text(svmrank).splitlines(keepends=True), 1):
-                fields = line.split()
-                if len(fields) < 2 or not fields[1].startswith("qid:"):
-                    raise InputError(f"{svmrank}:{number}: not an SVMrank line ('label qid:Q ...')")
-                by_qid.setdefault(fields[1], ([], []))[0].append(line)
-            sidecar_path = folder / f"{name}.csv"
-            reader = csv.reader(io.StringIO(read_text(sidecar_path)))
-            header = next(reader)
-            for row in reader:
-                if f"qid:{row[0]}" not in by_qid:
-                    raise InputError(f"{sidecar_path}: qid {row[0]} is not in {svmrank.name}")
-                by_qid[f"qid:{row[0]}"][1].append(row)
-            nodes.extend(by_qid.values())
+    manifests = []
+    for index, folder in enumerate(sources):
+        instances, folder_header, rows = _read_folder(Path(folder))
+        manifests.append((Path(folder), rows))
+        if header is not None and folder_header != header:
+            raise InputError(f"{folder}: its sidecar columns differ from those of {sources[0]}")
+        header = folder_header
+        picks = select([(name, len(n)) for name, n in instances], quota, max_per_instance,
+                       random.Random(seed * 1_000_003 + index))
+        for (name, instance_nodes), pick in zip(instances, picks):
+            found.append(Share(str(folder), name, len(instance_nodes), 0))
+            nodes.extend(instance_nodes[j] for j in pick)
+            owners.extend([len(found) - 1] * len(pick))
+    _check_one_label_rule(manifests)
     if max_nodes is not None and len(nodes) > max_nodes:
         keep = sorted(random.Random(seed).sample(range(len(nodes)), max_nodes))
         nodes = [nodes[i] for i in keep]
+        owners = [owners[i] for i in keep]
+    for o in owners:
+        found[o].taken += 1
+    if shares is not None:
+        shares.extend(found)
+    if log is not None:
+        print_shares(found, log, quota)
     into.parent.mkdir(parents=True, exist_ok=True)
     partial = [Path(f"{t}.partial-{os.getpid()}") for t in targets]
     try:
@@ -134,6 +283,66 @@ def merge(sources: list[Path], into: Path, max_nodes: int | None = None, seed: i
     return len(nodes)
 
 
+def print_shares(shares: list[Share], out: TextIO, quota: int | None = None) -> None:
+    """One line per instance (nodes available, taken, % of the merged set), a total per folder, and a warning
+    for a folder whose caps left it short of its quota."""
+    total = sum(s.taken for s in shares) or 1
+    width = max([len(s.instance) for s in shares] + [8])
+    print(f"{'instance':<{width}} {'available':>9} {'taken':>6} {'share':>7}", file=out)
+    for folder in dict.fromkeys(s.folder for s in shares):
+        mine = [s for s in shares if s.folder == folder]
+        for s in mine:
+            print(f"{s.instance:<{width}} {s.available:>9} {s.taken:>6} {100 * s.taken / total:>6.2f}%", file=out)
+        taken = sum(s.taken for s in mine)
+        print(f"{'= ' + folder:<{width}} {sum(s.available for s in mine):>9} {taken:>6} {100 * taken / total:>6.2f}%",
+              file=out)
+        if quota is not None and taken < quota:
+            print(f"warning: {folder}: {taken} nodes, short of the quota of {quota} (too few nodes under the "
+                  "per-instance cap)", file=out)
+
+
+def protocol_jobs(name: str, which: str, root: os.PathLike | str | None = None) -> list[CollectJob]:
+    """The collection jobs of a protocol map's training or test set (mlcbs.protocol)."""
+    if which not in protocol.COLLECTED_SETS:
+        raise InputError(f"set '{which}' is not collected: one of {', '.join(protocol.COLLECTED_SETS)} "
+                         "(validation and evaluation instances are for solving runs)")
+    m = protocol.get(name)
+    map_file = str(m.map_file(root))
+    return [CollectJob(map_file, m.k, s) for s in m.seeds(which)]
+
+
+def protocol_options() -> dict:
+    """The collection caps of the protocol, as collect() options."""
+    return {"time_limit": protocol.COLLECT_TIME_LIMIT,
+            "max_nodes_per_instance": protocol.COLLECT_MAX_NODES_PER_INSTANCE}
+
+
+def build_training_set(name: str, kind: str, data: os.PathLike | str = "data", into: Path | None = None,
+                       seed: int = protocol.MERGE_SEED, max_per_instance: int | None = None,
+                       log: TextIO | None = None, shares: list[Share] | None = None) -> tuple[Path, int]:
+    """Merges a protocol data set from the collected folders under `data` (`<data>/<short>-train`, ...):
+    kind 'ml-s': ML_S_NODES nodes from the map's own training set; 'ml-o': ML_O_NODES_PER_MAP from each of the
+    five other maps' training sets; 'test': the map's whole test set. Each with the protocol's per-instance
+    cap unless `max_per_instance` is given. Written to `into` (default `<data>/<model name>` or
+    `<data>/<stem>-test`); returns (into, nodes)."""
+    m = protocol.get(name)
+    if kind == "ml-s":
+        sources, quota = [m.folder("train", data)], protocol.ML_S_NODES
+        cap = max_per_instance or protocol.ML_S_MAX_PER_INSTANCE
+        default = m.ml_s
+    elif kind == "ml-o":
+        sources, quota = [o.folder("train", data) for o in protocol.others(name)], protocol.ML_O_NODES_PER_MAP
+        cap = max_per_instance or protocol.ML_O_MAX_PER_INSTANCE
+        default = m.ml_o
+    elif kind == "test":
+        sources, quota, cap, default = [m.folder("test", data)], None, max_per_instance, f"{m.stem}-test"
+    else:
+        raise InputError(f"unknown training set '{kind}': ml-s, ml-o or test")
+    into = Path(into) if into is not None else Path(data) / default
+    n = merge(sources, into, seed=seed, max_per_instance=cap, quota=quota, log=log, shares=shares)
+    return into, n
+
+
 def parse_seeds(text: str) -> list[int]:
     """'1-30' or '1,4,9' or a mix: '1-5,9'."""
     seeds = []
@@ -143,33 +352,81 @@ def parse_seeds(text: str) -> list[int]:
     return seeds
 
 
+def _positive(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text}")
+    return value
+
+
+def _count(text: str) -> int:
+    value = int(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be 0 (no cap) or more, got {text}")
+    return value
+
+
 @reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("map", nargs="?", type=Path)
     p.add_argument("--k", type=int)
-    p.add_argument("--seeds", type=parse_seeds, default=parse_seeds("1-30"))
+    p.add_argument("--seeds", type=parse_seeds)
     p.add_argument("--out", type=Path)
-    p.add_argument("--time-limit", type=float, default=60.0)
+    p.add_argument("--time-limit", type=float, help="seconds per instance (default 60, the protocol's with --protocol)")
+    p.add_argument("--max-nodes-per-instance", type=_count,
+                   help="stop recording and solving an instance once it has written this many nodes (0: no cap; "
+                        f"default 0, {protocol.COLLECT_MAX_NODES_PER_INSTANCE} with --protocol)")
     p.add_argument("--selector", default="o1")
     p.add_argument("--label-fraction", type=float, default=0.2)
+    p.add_argument("--label-rule", choices=["paper", "authors"], default="paper",
+                   help="paper: top label-fraction with ties (default); authors: top 10%% with ties, capped at "
+                        "label-fraction")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--protocol", metavar="MAP", help=f"a protocol map: {', '.join(protocol.SHORT_NAMES)}")
+    p.add_argument("--set", choices=list(protocol.COLLECTED_SETS), help="with --protocol: the instances to collect")
+    p.add_argument("--training-set", choices=["ml-s", "ml-o", "test"],
+                   help="with --protocol: merge that set from the collected folders under --data")
+    p.add_argument("--data", type=Path, default=Path("data"), help="with --protocol: the folder of collections")
     p.add_argument("--merge", type=Path, nargs="+", help="folders to merge instead of collecting")
-    p.add_argument("--into", type=Path, help="with --merge: the dataset path, without extension")
-    p.add_argument("--max-nodes", type=int)
+    p.add_argument("--into", type=Path, help="the merged dataset's path, without extension")
+    p.add_argument("--max-nodes", type=_positive, help="merge: a uniform sample of this many nodes of the whole")
+    p.add_argument("--max-per-instance", type=_positive, help="merge: at most this many nodes from any one instance")
+    p.add_argument("--quota", type=_positive, help="merge: at most this many nodes from each source folder")
+    p.add_argument("--sample-seed", type=int, default=protocol.MERGE_SEED, help="merge: the sampling seed")
     a = p.parse_args(argv)
+    if a.protocol is not None and a.training_set is not None:
+        into, n = build_training_set(a.protocol, a.training_set, a.data, a.into, a.sample_seed, a.max_per_instance,
+                                     log=sys.stdout)
+        print(f"{into}.svmrank, {into}.csv: {n} nodes")
+        return 0
     if a.merge:
         if a.into is None:
             p.error("--merge needs --into")
-        n = merge(a.merge, a.into, a.max_nodes)
+        n = merge(a.merge, a.into, a.max_nodes, a.sample_seed, a.max_per_instance, a.quota, log=sys.stdout)
         print(f"{a.into}.svmrank, {a.into}.csv: {n} nodes")
         return 0
-    if a.map is None or a.k is None or a.out is None:
-        p.error("collecting needs MAP, --k and --out")
-    jobs = [CollectJob(str(a.map), a.k, s) for s in a.seeds]
-    for row in collect(jobs, a.out, a.workers, time_limit=a.time_limit, selector=a.selector,
-                       label_fraction=a.label_fraction):
-        print(f"{row['name']:<40} {row['status']:<8} nodes={row['nodes_written']} {float(row['runtime_s']):.2f}s",
+    options = {"selector": a.selector, "label_fraction": a.label_fraction, "label_rule": a.label_rule}
+    if a.protocol is not None:
+        if a.set is None:
+            p.error("--protocol needs --set (to collect) or --training-set (to merge)")
+        if a.map is not None or a.k is not None or a.seeds is not None:
+            p.error("--protocol sets the map, --k and --seeds itself")
+        jobs = protocol_jobs(a.protocol, a.set)
+        out = a.out or protocol.get(a.protocol).folder(a.set, a.data)
+        options.update(protocol_options())
+    else:
+        if a.map is None or a.k is None or a.out is None:
+            p.error("collecting needs MAP, --k and --out (or --protocol and --set)")
+        jobs = [CollectJob(str(a.map), a.k, s) for s in (a.seeds or parse_seeds("1-30"))]
+        out = a.out
+        options.update(time_limit=60.0, max_nodes_per_instance=0)
+    if a.time_limit is not None:
+        options["time_limit"] = a.time_limit
+    if a.max_nodes_per_instance is not None:
+        options["max_nodes_per_instance"] = a.max_nodes_per_instance
+    for row in collect(jobs, out, a.workers, **options):
+        print(f"{row['name']:<40} {row['status']:<10} nodes={row['nodes_written']} {float(row['runtime_s']):.2f}s",
               flush=True)
     return 0
 

@@ -3,7 +3,8 @@
     python -m mlcbs.experiment k=30 scen=2                            # one run with the defaults
     python -m mlcbs.experiment --multirun map=room-32-32-4 solver=cbsh2,icbs k=20,25 scen=1,2,3
 
-Groups: `map` (path and scenario pattern), `solver` (heuristic, selector, bypass, model). Every finished
+Groups: `map` (path and scenario pattern), `solver` (heuristic, selector, bypass, model: a shipped model
+name or a file; `ml-s` / `ml-o` take the shipped `<map>-ml-s` / `<map>-ml-o` of the map). Every finished
 run appends a row to `results` (the stats CSV columns); runs already there are skipped, so re-running a
 sweep resumes it. Run from the repository root (relative paths are taken from there), or pass
 `--config-dir` yourself.
@@ -18,7 +19,19 @@ import hydra
 from omegaconf import DictConfig
 
 from .benchmarks.runner import Job, append_row, done_keys, run_job
-from .ranker import load_model
+from .files import InputError
+from .model_files import is_model_name, load_model, models
+
+
+def model_of(cfg: DictConfig) -> str:
+    """solver.model with `{map}` replaced by the map file's stem: a shipped model name (checked here, so that
+    a map without its model is a clear error) or a model file path."""
+    map_name = Path(cfg.map.path).stem
+    model = str(cfg.solver.model).replace("{map}", map_name)
+    if is_model_name(model) and model not in models():
+        raise InputError(f"solver {cfg.solver.name}: no shipped model {model} for map {map_name} "
+                         f"(shipped: {', '.join(models()) or 'none'})")
+    return model
 
 
 def job_from(cfg: DictConfig) -> Job:
@@ -31,7 +44,7 @@ def job_from(cfg: DictConfig) -> Job:
     options = {"heuristic": cfg.solver.heuristic, "selector": cfg.solver.selector, "bypass": cfg.solver.bypass,
                "seed": cfg.seed, "time_limit": cfg.time_limit}
     if cfg.solver.model is not None:
-        options["linear_weights"] = load_model(Path(cfg.solver.model))
+        options["linear_weights"] = load_model(model_of(cfg))
     return Job(cfg.map.path, scen, cfg.k, cfg.solver.name, options)
 
 

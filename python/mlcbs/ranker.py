@@ -8,15 +8,24 @@ intercept is fitted on the differences (and their mirror images), each query's p
 1 / (its pair count) and C scaled by 1 / (number of queries), which is SVMrank's objective. Queries with
 many pairs are subsampled to `pairs_per_query` (seeded).
 
-The model file (JSON) records the feature schema version and names, the weights, the training settings
-and metrics; `load_model` refuses a file made for another feature schema.
+The model file (JSON, mlcbs.model_files) records the feature schema version and names, the weights, the
+training settings and metrics, and the provenance: the train and test sets (path, nodes, instances) and
+what the collection used. Maps, k and seeds are read from the instance names of the sidecar CSV beside
+each .svmrank (`<map>-k<k>-seed<s>`, as mlcbs.collect names them) unless given; the collection settings
+that the data does not record are given as options:
+
+    python -m mlcbs.ranker TRAIN.svmrank --out m.json --test TEST.svmrank --oracle o1 --collect-time-limit 60
+                           --label-fraction 0.2 --max-nodes 5000 [--maps M ...] [--k 18] [--seeds 1-30]
+
+`load_model` (mlcbs.load_model) refuses a file made for another feature schema.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
-import math
+import csv
+import io
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,7 +36,9 @@ from sklearn.svm import LinearSVC
 
 import mlcbs
 from mlcbs.errors import reports_input_errors
+from mlcbs.collect import parse_seeds
 from mlcbs.files import InputError, read_text
+from mlcbs.model_files import DataSet, Provenance, load_model, read_model, save_model  # noqa: F401 (re-exported)
 
 
 @dataclass
@@ -98,35 +109,37 @@ def metrics(data: RankData, weights: np.ndarray) -> dict:
             "top_pick_accuracy": float(np.mean(top)) if n else float("nan")}
 
 
-def save_model(path: Path, weights: np.ndarray, settings: dict, metrics_by_set: dict) -> None:
-    if path.exists():
-        raise ValueError(f"{path}: already exists; refusing to overwrite it")
-    model = {"schema_version": mlcbs.FEATURE_SCHEMA_VERSION, "feature_names": mlcbs.feature_names(),
-             "weights": [float(v) for v in weights], "training": settings, "metrics": metrics_by_set}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "x") as f:
-        json.dump(model, f, indent=1)
+def instances_of(svmrank: Path) -> list[str] | None:
+    """The distinct instance names of a data set, from the sidecar CSV beside it (same stem), if there is one."""
+    sidecar = svmrank.with_suffix(".csv")
+    if not sidecar.is_file():
+        return None
+    rows = csv.DictReader(io.StringIO(read_text(sidecar)))
+    return sorted({row["instance"] for row in rows if row.get("instance")})
 
 
-def load_model(path: Path) -> list[float]:
-    """The weights of a model file, for solve(..., selector='linear', linear_weights=...). A file that is not
-    a model of this feature schema, or has weights of the wrong number or not finite, is an InputError."""
-    try:
-        model = json.loads(read_text(path))
-        version, names, weights = model["schema_version"], model["feature_names"], model["weights"]
-    except (json.JSONDecodeError, KeyError, TypeError) as e:
-        raise InputError(f"{path}: not a model file ({e})") from None
-    if version != mlcbs.FEATURE_SCHEMA_VERSION or names != mlcbs.feature_names():
-        raise InputError(f"{path}: made for feature schema {version}, this build uses "
-                         f"{mlcbs.FEATURE_SCHEMA_VERSION} (features differ)")
-    if not isinstance(weights, list) or len(weights) != len(names):
-        raise InputError(f"{path}: {len(weights) if isinstance(weights, list) else 'no list of'} weights for "
-                         f"{len(names)} features")
-    bad = [i + 1 for i, v in enumerate(weights)
-           if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)]
-    if bad:
-        raise InputError(f"{path}: weights {bad[:5]} are not finite numbers")
-    return [float(v) for v in weights]
+def data_set(path: Path, data: RankData, found: dict) -> DataSet:
+    names = instances_of(path)
+    return DataSet(str(path), nodes=int(len(np.unique(data.qid))), instances=None if names is None else len(names),
+                   metrics=found)
+
+
+def collection_of(names: list[str] | None) -> tuple[list | None, object, object]:
+    """maps, k and seeds from instance names `<map>-k<k>-seed<s>` (one k, seeds as a list, when one map)."""
+    parsed = [re.fullmatch(r"(.+)-k(\d+)-seed(\d+)", n) for n in names or []]
+    if not parsed or not all(parsed):
+        return None, None, None
+    by_map: dict[str, tuple[set, list]] = {}
+    for m in parsed:
+        ks, seeds = by_map.setdefault(m[1], (set(), []))
+        ks.add(int(m[2]))
+        seeds.append(int(m[3]))
+    maps = sorted(by_map)
+    k = {m: sorted(v[0])[0] if len(v[0]) == 1 else sorted(v[0]) for m, v in by_map.items()}
+    seeds = {m: sorted(set(v[1])) for m, v in by_map.items()}
+    if len(maps) == 1:
+        return maps, k[maps[0]], seeds[maps[0]]
+    return maps, k, seeds
 
 
 @reports_input_errors
@@ -138,6 +151,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--C", type=float, default=0.01)
     p.add_argument("--pairs-per-query", type=int, default=50)
     p.add_argument("--seed", type=int, default=0)
+    prov = p.add_argument_group("provenance (what the data does not record; maps, k, seeds default to the sidecar's)")
+    prov.add_argument("--maps", nargs="+")
+    prov.add_argument("--k", type=int)
+    prov.add_argument("--seeds", type=parse_seeds)
+    prov.add_argument("--oracle", help="the selector followed while collecting (mlcbs.collect's default: o1)")
+    prov.add_argument("--collect-time-limit", type=float, help="collection time limit per instance, seconds")
+    prov.add_argument("--node-limit", type=int, help="collection CT-node cap per instance")
+    prov.add_argument("--label-fraction", type=float)
+    prov.add_argument("--max-nodes", type=int, help="nodes sampled into the training set (merge --max-nodes)")
+    prov.add_argument("--per-map", type=int, help="nodes sampled from each map (ML-O)")
     a = p.parse_args(argv)
     if a.out.exists():
         p.error(f"{a.out}: already exists; refusing to overwrite it")
@@ -145,9 +168,19 @@ def main(argv: list[str] | None = None) -> int:
     weights, settings = train(data, a.C, a.pairs_per_query, a.seed)
     settings["train"] = str(a.train)
     found = {"train": metrics(data, weights)}
+    train_set, test_set = data_set(a.train, data, found["train"]), None
     if a.test:
-        found["test"] = metrics(load_svmrank(a.test), weights)
-    save_model(a.out, weights, settings, found)
+        test_data = load_svmrank(a.test)
+        found["test"] = metrics(test_data, weights)
+        test_set = data_set(a.test, test_data, found["test"])
+    maps, k, seeds = collection_of(instances_of(a.train))
+    provenance = Provenance(
+        maps=a.maps or maps, k=a.k if a.k is not None else k, seeds=a.seeds or seeds, oracle=a.oracle,
+        time_limit_s=a.collect_time_limit, node_limit=a.node_limit, label_fraction=a.label_fraction, C=a.C,
+        sampling={"max_nodes": a.max_nodes, "per_map": a.per_map, "pairs_per_query": a.pairs_per_query,
+                  "seed": a.seed},
+        train=train_set, test=test_set)
+    save_model(a.out, weights, settings, found, provenance=provenance)
     for name, m in found.items():
         print(f"{name}: {m['queries']} nodes, swapped pairs {m['swapped_pairs']:.3f}, "
               f"top-pick accuracy {m['top_pick_accuracy']:.3f}")

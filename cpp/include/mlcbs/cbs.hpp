@@ -26,6 +26,10 @@ struct SolverOptions {
   std::string heuristic = "wdg";  // none | cg | dg | wdg
   bool bypass = true;
   int pair_node_budget = 16;      // CT expansions of each 2-agent WDG sub-search before its bound is used
+  int threads = 0;                // threads scoring a node's children when recording (0: all cores); the
+                                  // recorded data are the same for every number
+  bool reuse_lookahead = true;    // lookaheads reuse low-level searches across nodes (same results, faster);
+                                  // off only to measure what it saves
   double memory_limit_mb = 0;     // resident memory at which the search stops; 0 = default_memory_limit_mb()
                                   // (80% of the smaller of physical memory and the cgroup limit)
 };

@@ -15,6 +15,7 @@ struct AgentState {
   int agent;
   Path path;
   ConstraintSetPtr constraints;
+  std::uint64_t version = 0;  // unique per (path, constraints) content within a search: equal versions, equal states
   int cost() const { return path_cost(path); }
 };
 

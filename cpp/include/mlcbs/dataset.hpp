@@ -8,15 +8,31 @@
 #include <mutex>
 #include <string>
 
+#include "mlcbs/deadline.hpp"
 #include "mlcbs/node_observer.hpp"
 
 namespace mlcbs {
 
+// How labels come from the O1 scores (labels.hpp): the paper's rule, top_fraction_labels(scores, label_fraction),
+// the default; or the authors' code's, authors_labels(scores, kAuthorsTopFraction, label_fraction): the top 10%
+// with ties, capped at label_fraction (which must then be at least 0.1).
+enum class LabelRule { Paper, Authors };
+// "paper" or "authors"; anything else is an InputError.
+LabelRule parse_label_rule(const std::string& name);
+const char* label_rule_name(LabelRule rule);
+
+// Thrown by a full writer (max_nodes) to stop the solve it observes. It derives from TimeLimitReached, so the
+// search stops as at its deadline, with its statistics, and reports Status::Timeout; callers that set max_nodes
+// tell the two apart with full() (the Python binding reports status "node_limit" then).
+struct RecordingFull : TimeLimitReached {};
+
 class DatasetWriter : public NodeObserver {
  public:
   // Creates both files; an existing file is never overwritten (InputError). Queries are numbered from first_qid.
+  // With max_nodes > 0, the writer writes at most max_nodes nodes: right after the last one it throws
+  // RecordingFull, which ends the solve (and so does any later observation).
   DatasetWriter(const std::string& svmrank_path, const std::string& sidecar_path, std::string instance_name,
-                int first_qid, double label_fraction);
+                int first_qid, double label_fraction, LabelRule label_rule = LabelRule::Paper, int max_nodes = 0);
   ~DatasetWriter() override;
   DatasetWriter(const DatasetWriter&) = delete;
   DatasetWriter& operator=(const DatasetWriter&) = delete;
@@ -29,6 +45,13 @@ class DatasetWriter : public NodeObserver {
   int next_qid() const { return locked(next_qid_); }
   int nodes_written() const { return locked(written_); }
   int nodes_skipped() const { return locked(skipped_); }
+  // Whether max_nodes nodes have been written (never with max_nodes 0).
+  bool full() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return max_nodes_ > 0 && written_ >= max_nodes_;
+  }
+  LabelRule label_rule() const { return label_rule_; }
+  int max_nodes() const { return max_nodes_; }
 
  private:
   int locked(const int& value) const {
@@ -42,6 +65,8 @@ class DatasetWriter : public NodeObserver {
   std::string instance_;
   int next_qid_, written_ = 0, skipped_ = 0;
   double label_fraction_;
+  LabelRule label_rule_;
+  int max_nodes_;
 };
 
 }  // namespace mlcbs

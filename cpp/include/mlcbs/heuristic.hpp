@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -36,11 +37,17 @@ class PairwiseHeuristic {
 
   explicit PairwiseHeuristic(HeuristicKind kind) : kind_(kind) {}
 
+  // Thread-safe: lookahead children are evaluated on several threads, sharing the memo (its weights are
+  // the same whichever thread computes them first).
+
   // h of `node`, whose conflicts are all classified; stores the pair weights in node.pair_weights.
   // Throws TimeLimitReached once the deadline has passed.
   int evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
                const SolvePair& solve_pair, const Deadline& deadline);
-  const HeuristicStats& stats() const { return stats_; }
+  HeuristicStats stats() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return stats_;
+  }
 
  private:
   struct MemoEntry {
@@ -52,6 +59,7 @@ class PairwiseHeuristic {
                   const MddOf& mdd_of, const SolvePair& solve_pair);
 
   HeuristicKind kind_;
+  mutable std::mutex mutex_;  // guards memo_ and stats_
   HeuristicStats stats_;
   std::unordered_map<std::uint64_t, std::vector<MemoEntry>> memo_;
 };

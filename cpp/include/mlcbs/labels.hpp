@@ -10,6 +10,22 @@ namespace mlcbs {
 // `higher_is_better`: true for O1 scores, false for O2's.
 std::vector<int> top_fraction_labels(const std::vector<double>& scores, double fraction, bool higher_is_better);
 
+// The authors' variant (their released code labels "the top 10% with ties, capped near 20%"; this is our exact
+// reading of it, the paper's rule above stays the default). With n conflicts ranked best first:
+//   1. m = max(1, ceil(fraction * n)) (computed with a 1e-9 tolerance, so 0.1 * 30 gives 3, not 4);
+//   2. the threshold is the m-th best score; every conflict scoring at least as well is a candidate (ties with
+//      the threshold come along, so the candidates can exceed fraction * n);
+//   3. cap: if there are more than cap * n candidates, the threshold's tie group is dropped and only the
+//      conflicts strictly better than the threshold get 1; if none is (the threshold group is the best group),
+//      the best group gets 1.
+// So the best group is always labelled, equal scores get equal labels, and more than cap * n conflicts are
+// labelled only when the best group alone is that large. With fraction <= cap the labelled set is a subset of
+// top_fraction_labels(scores, cap, ...). Requires 0 < fraction <= cap <= 1 (std::invalid_argument otherwise).
+std::vector<int> authors_labels(const std::vector<double>& scores, double fraction, double cap, bool higher_is_better);
+
+// The authors' rule as collection uses it: the top 10% with ties, capped at the label fraction (default 20%).
+inline constexpr double kAuthorsTopFraction = 0.1;
+
 // Whether a node's scores carry ranking information: at least two conflicts and not all scores equal.
 bool informative(const std::vector<double>& scores);
 

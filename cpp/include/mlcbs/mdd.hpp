@@ -3,6 +3,7 @@
 // by level (time step). Built on demand and cached by (agent, cost, constraint set).
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <unordered_map>
 #include <vector>
 
@@ -52,13 +53,15 @@ class MddBuilder {
 };
 
 // MDDs keyed by (agent, cost, constraint set). Equal constraint sets reached on different branches hit.
+// Thread-safe: lookahead children are evaluated on several threads; an MDD is built outside the lock, with a
+// builder of its own, and the first one stored wins (they are equal).
 class MddCache {
  public:
-  MddCache(const Grid& grid, std::size_t max_nodes) : grid_(grid), builder_(grid), max_nodes_(max_nodes) {}
+  MddCache(const Grid& grid, std::size_t max_nodes) : grid_(grid), max_nodes_(max_nodes) {}
   std::shared_ptr<const Mdd> get(int agent, int start, int goal, int cost, const std::vector<int>& distance_to_goal,
                                  const ConstraintSetPtr& constraints, const Deadline& deadline);
-  std::uint64_t hits() const { return hits_; }
-  std::uint64_t builds() const { return builds_; }
+  std::uint64_t hits() const;
+  std::uint64_t builds() const;
 
  private:
   struct Entry {
@@ -66,8 +69,11 @@ class MddCache {
     ConstraintSetPtr constraints;
     std::shared_ptr<const Mdd> mdd;
   };
+  std::shared_ptr<const Mdd> find(std::uint64_t key, int agent, int cost, const ConstraintSet& constraints) const;
+
   const Grid& grid_;
-  MddBuilder builder_;
+  mutable std::mutex mutex_;
+  std::vector<std::unique_ptr<MddBuilder>> idle_builders_;  // one per thread building at once
   std::size_t max_nodes_, stored_nodes_ = 0;  // the cache is emptied when it would exceed max_nodes_
   std::unordered_map<std::uint64_t, std::vector<Entry>> entries_;
   std::uint64_t hits_ = 0, builds_ = 0;

@@ -1,6 +1,6 @@
 """A learned ranker against CBSH2-WDG (O0) on random instances of one map, in one command:
 
-    python -m mlcbs.benchmarks.learned MODEL.json MAP --k 18 --seeds 101-150 [--time-limit 60]
+    python -m mlcbs.benchmarks.learned MODEL MAP --k 18 --seeds 101-150 [--time-limit 60]
                                        [--csv results/learned.csv] [--workers 2] [--o0-when-cardinals]
 
 Instances are k start/goal pairs drawn with each seed in the map's largest component. Prints the solved
@@ -17,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..collect import parse_seeds
-from ..ranker import load_model
+from ..model_files import read_model
 from .report import commonly_solved_table, cost_disagreements, node_ratio
 from .runner import Job, default_workers, run_with_progress
 
@@ -29,7 +29,7 @@ def par10(df: pd.DataFrame, config: str, time_limit: float) -> float:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("model", type=Path)
+    p.add_argument("model", help="a shipped model name (mlcbs.models()) or a model file")
     p.add_argument("map", type=Path)
     p.add_argument("--k", type=int, required=True)
     p.add_argument("--seeds", type=parse_seeds, default=parse_seeds("101-150"))
@@ -38,8 +38,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=default_workers())
     p.add_argument("--o0-when-cardinals", action="store_true")
     a = p.parse_args(argv)
-    learned = f"ML:{a.model.stem}"
-    model = {"selector": "linear", "linear_weights": load_model(a.model)}
+    read = read_model(a.model)
+    learned = f"ML:{read.name}"
+    model = {"selector": "linear", "linear_weights": read.weights}
     configs = {"CBSH2-WDG": {}, learned: model}
     if a.o0_when_cardinals:
         configs[f"{learned}+o0cardinals"] = {**model, "o0_when_cardinals": True}

@@ -1,0 +1,37 @@
+#pragma once
+// Model files of the linear conflict ranker (written by Python's mlcbs.save_model), read by the executable:
+// a small strict JSON reader (RFC 8259, plus the NaN / Infinity literals Python's json writes, so that such a
+// file is reported as having non-finite weights rather than as bad JSON) and the checks of the feature schema.
+//
+// A model is given by file path or by the name of a shipped model (`<map>-ml-s`, `<map>-ml-o`): a reference
+// without '/' that does not end in ".json" is a name. Shipped models are looked up, in order, in
+//   1. $MLCBS_MODELS_DIR, when set (and then only there);
+//   2. <folder of the executable>/../share/mlcbs/models: pip install puts the package's models there a second
+//      time (the wheel's data scheme has the scripts folder at <data>/bin), as does `cmake --install`;
+//   3. in a plain CMake build (not under pip), the source tree's python/mlcbs/shipped_models.
+#include <string>
+#include <vector>
+
+namespace mlcbs {
+
+struct ModelFile {
+  std::string name;             // the shipped name, or the file's stem
+  std::string path;             // the file read
+  std::vector<double> weights;  // one per feature (features.hpp), finite
+};
+
+// Whether `ref` names a shipped model (no '/', not ending in ".json") rather than a file.
+bool is_model_name(const std::string& ref);
+
+// The folders searched for shipped models, in order (existing or not).
+std::vector<std::string> shipped_model_dirs();
+
+// Reads and checks a model given by name or path. InputError naming the file (or the unknown name and the
+// folders searched): not a regular readable file, not UTF-8, bad JSON, no object, a schema_version other than
+// kFeatureSchemaVersion, feature_names other than feature_names(), weights of the wrong number or not finite.
+ModelFile read_model_file(const std::string& ref);
+
+// The checks of read_model_file on text already read; `path` names the file in messages.
+std::vector<double> parse_model_weights(const std::string& text, const std::string& path);
+
+}  // namespace mlcbs

@@ -1,0 +1,208 @@
+"""Model files of the linear conflict ranker: writing them with their provenance, reading and checking them,
+and the models shipped inside the package.
+
+A model file is JSON:
+
+    {"schema_version": 1, "feature_names": [... 67 names ...], "weights": [... 67 numbers ...],
+     "training": {...}, "metrics": {"train": {...}, "test": {...}}, "provenance": {...}}
+
+`provenance` (optional: older files have none) says where the model came from: the maps, agents and seeds
+of the training instances, the oracle followed and the collection limits, the label fraction, C, how nodes
+were sampled, the package version, and the train and test sets (path, nodes, instances, metrics).
+
+Shipped models live in the package (`mlcbs/shipped_models/<name>.json`), named `<map>-ml-s` (trained on the
+map's own data, the paper's ML-S) and `<map>-ml-o` (trained on the five other maps, ML-O), where <map> is
+the stem of the map file (`random-20-20-25-v1`, `31x79-w5`, ...). The executable finds the same files
+(installed a second time under `<prefix>/share/mlcbs/models`, see `mlcbs --help`).
+
+    mlcbs.models()                                # ['random-20-20-25-v1-ml-s', ...]
+    w = mlcbs.load_model("random-20-20-25-v1-ml-s")  # or a path: "my/model.json", pathlib.Path(...)
+    m = mlcbs.read_model("random-20-20-25-v1-ml-s")  # the whole file: m.weights, m.provenance, m.metrics
+
+Names and paths: an os.PathLike is always a path; a str is a path when it contains a '/' or ends in
+'.json', else the name of a shipped model (a file called like a model name is reached as './name').
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from importlib import metadata, resources
+from pathlib import Path
+from typing import Any, Optional, Union
+
+from ._core import FEATURE_SCHEMA_VERSION, feature_names
+from .files import InputError, read_text
+
+__all__ = ["DataSet", "Model", "Provenance", "is_model_name", "load_model", "model_path", "models", "package_version",
+           "read_model", "save_model", "shipped_models_dir"]
+
+ModelRef = Union[str, "os.PathLike[str]"]
+
+
+def package_version() -> str:
+    try:
+        return metadata.version("mlcbs")
+    except metadata.PackageNotFoundError:  # running from a source tree without an installed distribution
+        return "unknown"
+
+
+@dataclass
+class DataSet:
+    """An SVMrank data set a model was trained or tested on, and the model's metrics on it."""
+    path: str
+    nodes: Optional[int] = None        # queries (CT nodes) in the file
+    instances: Optional[int] = None    # distinct instances they come from (from the sidecar CSV), if known
+    metrics: Optional[dict] = None     # queries, swapped_pairs, top_pick_accuracy (ranker.metrics)
+
+
+@dataclass
+class Provenance:
+    """Where a model came from. Fields that are not known are None; `extra` keeps keys of newer files."""
+    maps: Optional[list] = None            # map names of the training instances
+    k: Any = None                          # agents per instance: an int, or {map: k} for several maps
+    seeds: Any = None                      # instance seeds: a list, or {map: [seeds]}
+    oracle: Optional[str] = None           # the selector followed while collecting (o1, o1o2, ...)
+    time_limit_s: Optional[float] = None   # collection time limit per instance
+    node_limit: Optional[int] = None       # collection CT-node cap per instance (None: none)
+    label_fraction: Optional[float] = None
+    C: Optional[float] = None              # SVMrank's C
+    sampling: Optional[dict] = None        # how training nodes were drawn: max_nodes, per_map, seed, pairs_per_query
+    train: Optional[DataSet] = None
+    test: Optional[DataSet] = None
+    package_version: Optional[str] = field(default_factory=package_version)
+    extra: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        extra = d.pop("extra")
+        return {**extra, **d}
+
+    @classmethod
+    def from_dict(cls, d: dict, path: str = "") -> "Provenance":
+        if not isinstance(d, dict):
+            raise InputError(f"{path}: provenance is not an object")
+        known = {f.name for f in dataclasses.fields(cls)} - {"extra"}
+        values = {k: v for k, v in d.items() if k in known}
+        for key in ("train", "test"):
+            if isinstance(values.get(key), dict):
+                ds = values[key]
+                names = {f.name for f in dataclasses.fields(DataSet)}
+                if "path" not in ds:
+                    raise InputError(f"{path}: provenance.{key} has no path")
+                values[key] = DataSet(**{k: v for k, v in ds.items() if k in names})
+            elif values.get(key) is not None:
+                raise InputError(f"{path}: provenance.{key} is not an object")
+        values.setdefault("package_version", None)  # unknown, not this build's
+        return cls(**values, extra={k: v for k, v in d.items() if k not in known})
+
+
+@dataclass
+class Model:
+    """A model file as read: its weights (checked against this build's feature schema) and what it records."""
+    name: str                  # the shipped name, or the file's stem
+    path: str
+    weights: list
+    training: dict
+    metrics: dict
+    provenance: Optional[Provenance]
+    schema_version: int = FEATURE_SCHEMA_VERSION
+
+
+def shipped_models_dir() -> Path:
+    """The package folder of the shipped models (MLCBS_MODELS_DIR, when set, replaces it, as for the executable)."""
+    override = os.environ.get("MLCBS_MODELS_DIR")
+    if override:
+        return Path(override)
+    return Path(str(resources.files("mlcbs"))) / "shipped_models"
+
+
+def models() -> list:
+    """The names of the shipped models, sorted."""
+    folder = shipped_models_dir()
+    if not folder.is_dir():
+        return []
+    return sorted(p.stem for p in folder.glob("*.json") if p.is_file())
+
+
+def is_model_name(ref: ModelRef) -> bool:
+    """A str without '/' that does not end in '.json' names a shipped model; anything else is a path."""
+    return isinstance(ref, str) and "/" not in ref and not ref.endswith(".json")
+
+
+def model_path(ref: ModelRef) -> Path:
+    """The file of a model given by shipped name or path; InputError for an unknown name."""
+    if isinstance(ref, bytes):
+        ref = os.fsdecode(ref)
+    if not is_model_name(ref):
+        return Path(os.fspath(ref))
+    path = shipped_models_dir() / f"{ref}.json"
+    if not path.is_file():
+        shipped = ", ".join(models()) or "none"
+        raise InputError(f"{ref}: no shipped model of that name in {shipped_models_dir()} (shipped: {shipped}; "
+                         f"a model file is given by a path with a '/' or ending in .json)")
+    return path
+
+
+def read_model(ref: ModelRef) -> Model:
+    """The whole model file, checked: InputError naming the file for bad JSON or text that is not UTF-8, another
+    feature schema or feature names, a wrong number of weights, weights that are not finite numbers."""
+    path = model_path(ref)
+    shown = os.fsdecode(path)
+    try:
+        model = json.loads(read_text(path))
+    except json.JSONDecodeError as e:
+        raise InputError(f"{shown}: not a model file (bad JSON: {e})") from None
+    if not isinstance(model, dict):
+        raise InputError(f"{shown}: not a model file (not a JSON object)")
+    missing = [k for k in ("schema_version", "feature_names", "weights") if k not in model]
+    if missing:
+        raise InputError(f"{shown}: not a model file (no {', '.join(missing)})")
+    version, names, weights = model["schema_version"], model["feature_names"], model["weights"]
+    if isinstance(version, bool) or version != FEATURE_SCHEMA_VERSION or names != feature_names():
+        raise InputError(f"{shown}: made for feature schema {version!r}, this build uses "
+                         f"{FEATURE_SCHEMA_VERSION} (features differ)")
+    if not isinstance(weights, list) or len(weights) != len(names):
+        raise InputError(f"{shown}: {len(weights) if isinstance(weights, list) else 'no list of'} weights for "
+                         f"{len(names)} features")
+    bad = [i + 1 for i, v in enumerate(weights)
+           if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)]
+    if bad:
+        raise InputError(f"{shown}: weights {bad[:5]} are not finite numbers")
+    provenance = model.get("provenance")
+    for key in ("training", "metrics"):
+        if not isinstance(model.get(key, {}), dict):
+            raise InputError(f"{shown}: {key} is not an object")
+    return Model(name=ref if is_model_name(ref) else path.stem, path=shown, weights=[float(v) for v in weights],
+                 training=model.get("training", {}), metrics=model.get("metrics", {}),
+                 provenance=None if provenance is None else Provenance.from_dict(provenance, shown))
+
+
+def load_model(ref: ModelRef) -> list:
+    """The weights of a model (shipped name or file path), for solve(..., selector='linear', linear_weights=...)."""
+    return read_model(ref).weights
+
+
+def save_model(path: os.PathLike, weights, settings: Optional[dict] = None, metrics_by_set: Optional[dict] = None,
+               *, provenance: Union[Provenance, dict, None] = None) -> None:
+    """Writes a new model file (never over an existing one). `provenance` (a Provenance, or a dict of its fields)
+    says where the model came from; it is checked by reading it back as a Provenance."""
+    path = Path(path)
+    if path.exists():
+        raise ValueError(f"{path}: already exists; refusing to overwrite it")
+    weights = [float(v) for v in weights]
+    if len(weights) != len(feature_names()) or not all(math.isfinite(v) for v in weights):
+        raise ValueError(f"{path}: need {len(feature_names())} finite weights, got {len(weights)}")
+    model = {"schema_version": FEATURE_SCHEMA_VERSION, "feature_names": feature_names(), "weights": weights,
+             "training": settings or {}, "metrics": metrics_by_set or {}}
+    if provenance is not None:
+        if isinstance(provenance, dict):
+            provenance = Provenance.from_dict(provenance, str(path))
+        model["provenance"] = provenance.to_dict()
+    text = json.dumps(model, indent=1)  # a NaN metric (no query with pairs) is written as NaN, as json does
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "x", encoding="utf-8") as f:
+        f.write(text + "\n")

@@ -1,0 +1,134 @@
+"""The paper's training and evaluation protocol (Section 6) in one place: the six maps, the number of agents
+each collection uses, the instance seeds of every set, and the caps and quotas of collection and merging.
+
+    from mlcbs import protocol
+    m = protocol.get("random")          # or the map stem: protocol.get("random-20-20-25-v1")
+    m.k, m.map_file(), m.seeds("train"), m.ml_s, m.ml_o   # 18, .../random-20-20-25-v1.map, [1..30], ...
+
+Instances are the paper's: k start/goal pairs drawn at random among the cells of the map's largest connected
+component, `mlcbs.Instance.random(grid, k, seed)`, one per seed. The seed sets are disjoint, so no training
+instance is ever a test, validation or evaluation instance (checked below at import):
+
+    set          seeds        use
+    train        1-30         collection for ML-S / ML-O (the paper's 30 training instances per map)
+    test         1001-1020    collection of the test data set (the paper's 20; Table 2 metrics)
+    validation   2001-2010    choosing settings (C, caps) without touching the evaluation instances
+    evaluation   3001-3025    solving runs that compare solvers, at any k (the same seeds for every k)
+
+Collection caps per training or test instance: a time limit of COLLECT_TIME_LIMIT s and at most
+COLLECT_MAX_NODES_PER_INSTANCE written CT nodes (the recording and the solve stop there; see mlcbs.collect).
+Merging: ML-S takes ML_S_NODES nodes from the map's own training set, at most ML_S_MAX_PER_INSTANCE from
+any one instance; ML-O takes ML_O_NODES_PER_MAP nodes from each of the five other maps' training sets, at
+most ML_O_MAX_PER_INSTANCE from any one instance; both sampled with MERGE_SEED. Collected folders live at
+`<data>/<short>-<set>` (e.g. data/random-train) and merged sets at `<data>/<map stem>-ml-s` / `-ml-o`
+(the model names, mlcbs.model_files) and `<data>/<map stem>-test`.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from .files import InputError
+
+SEEDS: dict[str, range] = {
+    "train": range(1, 31),
+    "test": range(1001, 1021),
+    "validation": range(2001, 2011),
+    "evaluation": range(3001, 3026),
+}
+COLLECTED_SETS = ("train", "test")  # the sets that are recorded as training data
+
+COLLECT_TIME_LIMIT = 60.0
+COLLECT_MAX_NODES_PER_INSTANCE = 2000
+ML_S_NODES = 5000
+ML_S_MAX_PER_INSTANCE = 500      # 10% of the set: no instance can dominate ML-S
+ML_O_NODES_PER_MAP = 1000
+ML_O_MAX_PER_INSTANCE = 100      # 10% of a map's share, 2% of the ML-O set
+MERGE_SEED = 0
+
+_SOURCE_ROOT = Path(__file__).resolve().parents[2]  # the repository when running from a source tree
+
+
+@dataclass(frozen=True)
+class ProtocolMap:
+    short: str   # the paper's name for the map: game, random, maze, room, warehouse, city
+    path: str    # the map file, relative to the repository root
+    k: int       # agents in the collected (training and test) instances, the paper's Table 2
+
+    @property
+    def stem(self) -> str:
+        """The map file's stem, which names the models (`<stem>-ml-s`, `<stem>-ml-o`)."""
+        return Path(self.path).stem
+
+    @property
+    def ml_s(self) -> str:
+        return f"{self.stem}-ml-s"
+
+    @property
+    def ml_o(self) -> str:
+        return f"{self.stem}-ml-o"
+
+    def seeds(self, which: str) -> list[int]:
+        return seeds(which)
+
+    def map_file(self, root: os.PathLike | str | None = None) -> Path:
+        """The map file under `root`; by default under the current directory if it holds it, else under the
+        source tree this package runs from. InputError when it is not there."""
+        roots = [Path(root)] if root is not None else [Path.cwd(), _SOURCE_ROOT]
+        for r in roots:
+            if (r / self.path).is_file():
+                return r / self.path
+        raise InputError(f"{self.path}: the {self.short} map is not under {' or '.join(str(r) for r in roots)} "
+                         "(run from the repository root or pass its path)")
+
+    def folder(self, which: str, data: os.PathLike | str = "data") -> Path:
+        """Where the collection of set `which` lives: `<data>/<short>-<which>`."""
+        seeds(which)
+        return Path(data) / f"{self.short}-{which}"
+
+
+# In the paper's order (Section 6): warehouse, room, maze, random, city, game.
+MAPS: tuple[ProtocolMap, ...] = (
+    ProtocolMap("warehouse", "maps/paper/31x79-w5.map", 30),
+    ProtocolMap("room", "maps/movingai/room-32-32-4.map", 22),
+    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 30),
+    ProtocolMap("random", "maps/paper/random-20-20-25-v1.map", 18),
+    ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180),
+    ProtocolMap("game", "maps/paper/lak503d.map", 100),
+)
+SHORT_NAMES = tuple(m.short for m in MAPS)
+
+
+def seeds(which: str) -> list[int]:
+    if which not in SEEDS:
+        raise InputError(f"unknown instance set '{which}': one of {', '.join(SEEDS)}")
+    return list(SEEDS[which])
+
+
+def get(name: str) -> ProtocolMap:
+    """A protocol map by its short name (`random`) or its map stem (`random-20-20-25-v1`)."""
+    for m in MAPS:
+        if name in (m.short, m.stem):
+            return m
+    raise InputError(f"unknown protocol map '{name}': one of {', '.join(SHORT_NAMES)} "
+                     f"(or {', '.join(m.stem for m in MAPS)})")
+
+
+def others(name: str) -> list[ProtocolMap]:
+    """The five maps ML-O of `name` is trained on."""
+    me = get(name)
+    return [m for m in MAPS if m != me]
+
+
+def _check_disjoint() -> None:
+    names = list(SEEDS)
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            common = set(SEEDS[a]) & set(SEEDS[b])
+            if common:
+                raise AssertionError(f"protocol seed sets {a} and {b} share seeds {sorted(common)[:5]}")
+
+
+_check_disjoint()
