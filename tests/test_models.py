@@ -96,7 +96,9 @@ def test_the_ranker_command_records_provenance(tmp_path):
 def test_shipped_models_by_name_and_by_path():
     assert SHIPPED in mlcbs.models() and all(re.fullmatch(r".+-ml-[so]", n) for n in mlcbs.models())
     m = mlcbs.read_model(SHIPPED)
-    assert m.provenance is None and m.name == SHIPPED  # a file written before provenance existed still loads
+    assert m.provenance.maps == ["random-20-20-25-v1"] and m.name == SHIPPED
+    old = mlcbs.read_model(REPO / "tests" / "fixtures" / "model_without_provenance.json")
+    assert old.provenance is None and len(old.weights) == NF  # a file written before provenance existed loads
     assert len(m.weights) == NF and m.metrics["test"]["queries"] > 0
     assert mlcbs.load_model(m.path) == mlcbs.load_model(Path(m.path)) == mlcbs.load_model(SHIPPED) == m.weights
     from mlcbs.ranker import load_model  # the old import keeps working

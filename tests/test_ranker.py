@@ -28,6 +28,19 @@ def test_metrics_by_hand():
     assert m["swapped_pairs"] == 1.0 and m["top_pick_accuracy"] == 0.0
 
 
+def test_ties_count_as_swapped_and_instances_are_averaged_once():
+    x = np.zeros((7, NF))
+    x[:, 0] = [2, 2, 0, 3, 1, 4, 1]
+    # query 1 (instance a): 2 vs 2 (tie) and 2 vs 0 -> 1/2 swapped; queries 2, 3 (instance b): none swapped.
+    data = RankData(x, np.array([1, 0, 0, 1, 0, 1, 0]), np.array([1, 1, 1, 2, 2, 3, 3]))
+    w = np.zeros(NF)
+    w[0] = 1.0
+    m = metrics(data, w, instance_of_qid={1: "a", 2: "b", 3: "b"})
+    assert m["swapped_pairs"] == pytest.approx(1 / 6)          # mean over the three nodes
+    assert m["swapped_pairs_per_instance"] == pytest.approx(1 / 4)  # a: 1/2, b: 0
+    assert m["instances"] == 2 and m["top_pick_accuracy"] == 1.0  # the tie's first conflict is labelled 1
+
+
 def test_training_recovers_a_planted_rule():
     rng = np.random.default_rng(0)
     x = rng.random((600, NF))

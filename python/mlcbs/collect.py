@@ -71,10 +71,11 @@ SETTINGS = ("selector", "label_rule", "label_fraction", "time_limit", "max_nodes
 
 
 def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, selector: str = "o1",
-                     label_fraction: float = 0.2, label_rule: str = "paper", max_nodes_per_instance: int = 0) -> dict:
+                     label_fraction: float = 0.2, label_rule: str = "paper", max_nodes_per_instance: int = 0,
+                     threads: int = 0) -> dict:
     """Solves one instance following `selector`, recording it, and returns its manifest row. With
     max_nodes_per_instance > 0, at most that many nodes are written and the solve stops once they are
-    (status node_limit)."""
+    (status node_limit). `threads` score each node's children (0: all cores); the data do not depend on it."""
     instance = mlcbs.Instance.random(mlcbs.Grid.load(job.map_path), job.k, job.seed)
     final = {ext: out_dir / f"{job.name}.{ext}" for ext in ("svmrank", "csv")}
     unfinished = {ext: out_dir / f"{job.name}.{ext}.partial" for ext in final}
@@ -83,7 +84,8 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
     with mlcbs.DatasetWriter(str(unfinished["svmrank"]), str(unfinished["csv"]), job.name,
                              label_fraction=label_fraction, label_rule=label_rule,
                              max_nodes=max_nodes_per_instance) as writer:
-        result = mlcbs.solve(instance, time_limit=time_limit, selector=selector, recorder=writer, seed=job.seed)
+        result = mlcbs.solve(instance, time_limit=time_limit, selector=selector, recorder=writer, seed=job.seed,
+                             threads=threads)
         written, skipped = writer.nodes_written, writer.nodes_skipped
     if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
         raise AssertionError(f"{job.name}: validated cost differs from the reported one")
@@ -382,7 +384,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--label-rule", choices=["paper", "authors"], default="paper",
                    help="paper: top label-fraction with ties (default); authors: top 10%% with ties, capped at "
                         "label-fraction")
-    p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="instances collected at once")
+    p.add_argument("--threads", type=_count, help="threads per instance scoring each node's children (default: the "
+                                                  "cores left per worker); the data do not depend on it")
     p.add_argument("--protocol", metavar="MAP", help=f"a protocol map: {', '.join(protocol.SHORT_NAMES)}")
     p.add_argument("--set", choices=list(protocol.COLLECTED_SETS), help="with --protocol: the instances to collect")
     p.add_argument("--training-set", choices=["ml-s", "ml-o", "test"],
@@ -425,7 +429,8 @@ def main(argv: list[str] | None = None) -> int:
         options["time_limit"] = a.time_limit
     if a.max_nodes_per_instance is not None:
         options["max_nodes_per_instance"] = a.max_nodes_per_instance
-    for row in collect(jobs, out, a.workers, **options):
+    threads = a.threads if a.threads is not None else max(1, (os.cpu_count() or 1) // max(1, a.workers))
+    for row in collect(jobs, out, a.workers, threads=threads, **options):
         print(f"{row['name']:<40} {row['status']:<10} nodes={row['nodes_written']} {float(row['runtime_s']):.2f}s",
               flush=True)
     return 0

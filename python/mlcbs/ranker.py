@@ -91,22 +91,49 @@ def train(data: RankData, c: float = 0.01, pairs_per_query: int = 50, seed: int 
     return svm.coef_.ravel(), settings
 
 
-def metrics(data: RankData, weights: np.ndarray) -> dict:
-    """The paper's Table 2: mean fraction of swapped (better, worse) pairs per node, and top-pick accuracy
-    (the highest-scored conflict, first on ties, is labelled 1)."""
+def node_metrics(data: RankData, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per query (CT node) with both labels: its qid, the fraction of (better, worse) pairs the model does not
+    rank strictly right (a tie counts as swapped, as in the paper and SVMrank), and whether the model's top pick
+    (its highest score, the first on ties) is labelled 1."""
     scores = data.x @ weights
-    swapped, top, n = [], [], 0
+    qids, swapped, top = [], [], []
     for lo, hi in data.queries():
         s, y = scores[lo:hi], data.y[lo:hi]
         good, bad = s[y == 1], s[y == 0]
         if len(good) == 0 or len(bad) == 0:
             continue
         diff = good[:, None] - bad[None, :]
-        swapped.append(((diff < 0).sum() + 0.5 * (diff == 0).sum()) / diff.size)
+        qids.append(data.qid[lo])
+        swapped.append((diff <= 0).sum() / diff.size)
         top.append(y[np.argmax(s)] == 1)
-        n += 1
-    return {"queries": n, "swapped_pairs": float(np.mean(swapped)) if n else float("nan"),
-            "top_pick_accuracy": float(np.mean(top)) if n else float("nan")}
+    return np.array(qids, dtype=int), np.array(swapped, dtype=float), np.array(top, dtype=bool)
+
+
+def metrics(data: RankData, weights: np.ndarray, instance_of_qid: dict | None = None) -> dict:
+    """The paper's Table 2: swapped pairs and top-pick accuracy, means over test nodes (the paper's); with
+    `instance_of_qid`, also the means over instances of each instance's node mean, so that an instance with
+    thousands of nodes counts once."""
+    qids, swapped, top = node_metrics(data, weights)
+    n = len(qids)
+    out = {"queries": n, "swapped_pairs": float(np.mean(swapped)) if n else float("nan"),
+           "top_pick_accuracy": float(np.mean(top)) if n else float("nan")}
+    if instance_of_qid is not None and n:
+        by_instance: dict = {}
+        for q, sw, tp in zip(qids, swapped, top):
+            by_instance.setdefault(instance_of_qid[int(q)], []).append((sw, tp))
+        out["instances"] = len(by_instance)
+        out["swapped_pairs_per_instance"] = float(np.mean([np.mean([v[0] for v in vs]) for vs in by_instance.values()]))
+        out["top_pick_accuracy_per_instance"] = float(np.mean([np.mean([v[1] for v in vs])
+                                                               for vs in by_instance.values()]))
+    return out
+
+
+def instance_of_qid(svmrank: Path) -> dict | None:
+    """qid -> instance name, from the sidecar CSV beside a data set (same stem), if there is one."""
+    sidecar = svmrank.with_suffix(".csv")
+    if not sidecar.is_file():
+        return None
+    return {int(row["qid"]): row["instance"] for row in csv.DictReader(io.StringIO(read_text(sidecar)))}
 
 
 def instances_of(svmrank: Path) -> list[str] | None:

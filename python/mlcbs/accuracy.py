@@ -1,0 +1,86 @@
+"""The paper's Table 2: how well ML-S and ML-O rank the conflicts of each map's test set, beside the paper.
+
+    python -m mlcbs.accuracy [--data data] [--maps random room ...] [--models DIR] [--out results/table2.md]
+
+For every protocol map (mlcbs.protocol) whose test set has been collected and merged
+(`python -m mlcbs.collect --protocol MAP --set test`, then `--training-set test`: the CT nodes that O1
+visits on the map's 20 test instances, as in the paper) and for each of its models (`<map>-ml-s`,
+`<map>-ml-o`, shipped or in --models), prints the fraction of swapped pairs (a tie counts as swapped, as in
+the paper and SVMrank) and the top-pick accuracy, each as the mean over test nodes (the paper's) and the mean
+over instances (each instance's node mean counted once), with the paper's values beside them. A map without
+a test set or a model is listed as such.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from . import protocol
+from .errors import reports_input_errors
+from .model_files import load_model, model_path
+from .ranker import instance_of_qid, load_svmrank, metrics
+
+# Table 2 of the paper (percent), per map short name.
+PAPER_SWAPPED = {"game": 4.40, "random": 10.89, "maze": 4.50, "room": 12.58, "warehouse": 5.78, "city": 2.89}
+PAPER_TOP_PICK = {"game": 60.16, "random": 69.03, "maze": 87.69, "room": 67.56, "warehouse": 84.93, "city": 83.05}
+
+
+def table(data: Path, maps: list[str], models_dir: Path | None) -> list[dict]:
+    rows = []
+    for short in maps:
+        m = protocol.get(short)
+        test = data / f"{m.stem}-test.svmrank"
+        for kind, name in (("ML-S", m.ml_s), ("ML-O", m.ml_o)):
+            row = {"map": short, "model": kind, "paper_swapped": PAPER_SWAPPED[short],
+                   "paper_top_pick": PAPER_TOP_PICK[short]}
+            ref = models_dir / f"{name}.json" if models_dir is not None else name
+            try:
+                model_path(ref)
+            except ValueError:
+                rows.append({**row, "missing": f"no model {name}"})
+                continue
+            if not test.is_file():
+                rows.append({**row, "missing": f"no test set {test}"})
+                continue
+            found = metrics(load_svmrank(test), load_model(ref), instance_of_qid(test))
+            rows.append({**row, **found})
+    return rows
+
+
+def markdown(rows: list[dict]) -> str:
+    lines = ["| map | model | test nodes | instances | swapped % (nodes) | swapped % (instances) | paper swapped % "
+             "| top pick % (nodes) | top pick % (instances) | paper top pick % |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if "missing" in r:
+            lines.append(f"| {r['map']} | {r['model']} | {r['missing']} | | | | {r['paper_swapped']:.2f} | | | "
+                         f"{r['paper_top_pick']:.2f} |")
+            continue
+        lines.append(f"| {r['map']} | {r['model']} | {r['queries']} | {r.get('instances', '')} | "
+                     f"{100 * r['swapped_pairs']:.2f} | {100 * r.get('swapped_pairs_per_instance', float('nan')):.2f} | "
+                     f"{r['paper_swapped']:.2f} | {100 * r['top_pick_accuracy']:.2f} | "
+                     f"{100 * r.get('top_pick_accuracy_per_instance', float('nan')):.2f} | {r['paper_top_pick']:.2f} |")
+    return "\n".join(lines)
+
+
+@reports_input_errors
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--data", type=Path, default=Path("data"), help="the folder of merged test sets")
+    p.add_argument("--maps", nargs="+", default=list(protocol.SHORT_NAMES), choices=list(protocol.SHORT_NAMES))
+    p.add_argument("--models", type=Path, help="a folder of <map>-ml-s.json / -ml-o.json (default: the shipped)")
+    p.add_argument("--out", type=Path, help="also write the table (Markdown) here; refuses an existing file")
+    a = p.parse_args(argv)
+    text = markdown(table(a.data, a.maps, a.models))
+    print(text)
+    if a.out is not None:
+        a.out.parent.mkdir(parents=True, exist_ok=True)
+        with open(a.out, "x") as f:
+            f.write(text + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

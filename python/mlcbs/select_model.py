@@ -1,0 +1,88 @@
+"""Model selection by search, not by imitation: train one ranker per C on a map's training set, then pick the
+C whose model searches best (fewest CT nodes) on the map's validation instances, and report both criteria.
+
+    python -m mlcbs.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--time-limit 20] [--out DIR]
+
+The training set is `<data>/<map>-ml-s` (`python -m mlcbs.collect --protocol MAP --training-set ml-s`) and the
+imitation metrics come from `<data>/<map>-test`. The validation instances are the protocol's validation seeds
+(disjoint from training, test and evaluation) at the map's collection k. For each C it prints the test set's
+swapped pairs and top-pick accuracy (imitation), and the solved count and mean CT nodes expanded on the
+validation instances solved by every model and by CBSH2-WDG (search); the chosen C is the one with the fewest
+mean CT nodes among the models that solve the most. Models are written to --out as `<map>-ml-s-C<C>.json`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import mlcbs
+
+from . import protocol
+from .errors import reports_input_errors
+from .model_files import Provenance, save_model
+from .ranker import instance_of_qid, load_svmrank, metrics, train
+
+
+def search_figures(instances: list, weights: list | None, time_limit: float) -> list[dict]:
+    runs = []
+    for inst in instances:
+        options = {"selector": "linear", "linear_weights": weights} if weights is not None else {}
+        r = mlcbs.solve(inst, time_limit=time_limit, **options)
+        if r.solved and mlcbs.validate(inst, r.paths) != r.cost:
+            raise AssertionError("validated cost differs from the reported one")
+        runs.append({"solved": r.solved, "nodes": r.stats["hl_expanded"], "runtime_s": r.stats["runtime_s"]})
+    return runs
+
+
+@reports_input_errors
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--protocol", required=True, choices=list(protocol.SHORT_NAMES))
+    p.add_argument("--C", type=float, nargs="+", default=[0.001, 0.01, 0.1, 1.0, 10.0])
+    p.add_argument("--data", type=Path, default=Path("data"))
+    p.add_argument("--time-limit", type=float, default=20.0)
+    p.add_argument("--out", type=Path, default=Path("data/models"))
+    a = p.parse_args(argv)
+    m = protocol.get(a.protocol)
+    train_path, test_path = a.data / f"{m.ml_s}.svmrank", a.data / f"{m.stem}-test.svmrank"
+    train_data, test_data = load_svmrank(train_path), load_svmrank(test_path)
+    grid = mlcbs.Grid.load(m.map_file())
+    instances = [mlcbs.Instance.random(grid, m.k, s) for s in protocol.seeds("validation")]
+    results = {"CBSH2-WDG": search_figures(instances, None, a.time_limit)}
+    imitation = {}
+    for c in a.C:
+        weights, settings = train(train_data, c=c)
+        imitation[c] = metrics(test_data, weights, instance_of_qid(test_path))
+        results[c] = search_figures(instances, [float(w) for w in weights], a.time_limit)
+        out = a.out / f"{m.ml_s}-C{c:g}.json"
+        if not out.exists():
+            save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[c]},
+                       provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c))
+    common = [i for i in range(len(instances)) if all(runs[i]["solved"] for runs in results.values())]
+    print(f"{m.short} k={m.k}: {len(instances)} validation instances, {len(common)} solved by every model")
+    print(f"{'model':<12} {'test swapped %':>14} {'test top pick %':>15} {'solved':>7} {'mean CT nodes':>14} "
+          f"{'mean runtime s':>14}")
+    best = None
+    for name, runs in results.items():
+        solved = sum(r["solved"] for r in runs)
+        nodes = float(np.mean([runs[i]["nodes"] for i in common])) if common else float("nan")
+        secs = float(np.mean([runs[i]["runtime_s"] for i in common])) if common else float("nan")
+        im = imitation.get(name)
+        sw = f"{100 * im['swapped_pairs']:.2f}" if im else "-"
+        tp = f"{100 * im['top_pick_accuracy']:.2f}" if im else "-"
+        label = name if isinstance(name, str) else f"C={name:g}"
+        print(f"{label:<12} {sw:>14} {tp:>15} {solved:>3}/{len(runs):<3} {nodes:>14.1f} {secs:>14.3f}")
+        if not isinstance(name, str) and (best is None or (solved, -nodes) > best[0]):
+            best = ((solved, -nodes), name)
+    if best is not None:
+        print(f"chosen by search: C={best[1]:g}; by imitation (fewest swapped pairs): "
+              f"C={min(imitation, key=lambda c: imitation[c]['swapped_pairs']):g}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

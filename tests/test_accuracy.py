@@ -1,0 +1,22 @@
+"""The Table 2 command on a real (small) test set: both averages, the paper beside them, missing parts named."""
+
+from __future__ import annotations
+
+from conftest import REPO
+from mlcbs import accuracy
+from mlcbs.collect import CollectJob, collect, merge
+
+
+def test_table2_reports_node_and_instance_means_and_names_what_is_missing(tmp_path):
+    m = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+    jobs = [CollectJob(m, 18, s) for s in (1, 5)]  # 2 instances with informative nodes
+    list(collect(jobs, tmp_path / "random-test", time_limit=120, max_nodes_per_instance=30))
+    merge([tmp_path / "random-test"], tmp_path / "random-20-20-25-v1-test")
+    rows = accuracy.table(tmp_path, ["random", "room"], None)
+    ml_s = next(r for r in rows if r["map"] == "random" and r["model"] == "ML-S")
+    assert ml_s["queries"] > 0 and ml_s["instances"] == 2
+    assert 0 <= ml_s["swapped_pairs"] <= 1 and 0 <= ml_s["top_pick_accuracy_per_instance"] <= 1
+    assert ml_s["paper_swapped"] == 10.89 and ml_s["paper_top_pick"] == 69.03
+    assert next(r for r in rows if r["map"] == "room" and r["model"] == "ML-S")["missing"].startswith("no ")
+    text = accuracy.markdown(rows)
+    assert "| random | ML-S |" in text and "10.89" in text
