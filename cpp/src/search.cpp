@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <system_error>
 #include <thread>
 #include <optional>
 
@@ -194,7 +195,13 @@ class Search::NodeLookahead : public Lookahead {
     };
     for (int i = 1; i < threads; ++i) search_.worker(i);  // made here, not concurrently
     std::vector<std::thread> pool;
-    for (int i = 1; i < threads; ++i) pool.emplace_back(work, i);
+    for (int i = 1; i < threads; ++i) {
+      try {
+        pool.emplace_back(work, i);
+      } catch (const std::system_error&) {  // no thread to be had: this one does that share too
+        work(i);
+      }
+    }
     work(0);
     for (std::thread& t : pool) t.join();
     for (const std::exception_ptr& e : failed)

@@ -17,6 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..collect import parse_seeds
+from ..errors import reports_input_errors
 from ..model_files import read_model
 from .report import commonly_solved_table, cost_disagreements, node_ratio
 from .runner import Job, default_workers, run_with_progress
@@ -27,6 +28,7 @@ def par10(df: pd.DataFrame, config: str, time_limit: float) -> float:
     return float(runs["runtime_s"].where(runs["status"] == "optimal", 10 * time_limit).mean())
 
 
+@reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("model", help="a shipped model name (mlcbs.models()) or a model file")
