@@ -12,7 +12,7 @@ class Grid {
   // Reads a MovingAI .map file; throws InputError naming the file, line and problem, also for a map too
   // large for the memory this process may use (memory.hpp). With a deadline, polls it (TimeLimitReached).
   static Grid load(const std::string& path, const Deadline* deadline = nullptr);
-  // Bytes a grid of `cells` cells takes (its cells and neighbour lists), for memory checks up front.
+  // Bytes a grid takes per cell (passability, neighbour lists, degrees), for memory checks up front.
   static double bytes_per_cell() { return 18.0; }
   // Builds a grid from rows of map characters (tests, generated maps). `name` is used in errors.
   static Grid from_rows(const std::vector<std::string>& rows, const std::string& name = "<rows>");
