@@ -353,7 +353,7 @@ def test_the_default_memory_limit_respects_the_cgroup_limit(tmp_path):
                                capture_output=True, text=True, timeout=60)
         assert probe.returncode == 0, probe.stderr
         assert float(probe.stdout) == pytest.approx(0.8 * 150, rel=0.01)
-        # A hard instance with O1 grows fast: it must stop with memory_limit, not be killed by the kernel (137).
+        # A hard instance grows past 120 MB: it must stop with memory_limit, not be killed by the kernel (137).
         done = subprocess.run(["sh", "-c", enter + f"{EXE} -m {ROOM_MAP} -a {ROOM_SCEN} -k 30 -t 120"],
                               capture_output=True, text=True, timeout=180)
         assert done.returncode == 0, (done.returncode, done.stderr)
