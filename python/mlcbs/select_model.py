@@ -19,23 +19,20 @@ from pathlib import Path
 
 import numpy as np
 
-import mlcbs
-
 from . import protocol
+from .benchmarks.runner import Job, run_job
 from .errors import reports_input_errors
 from .model_files import Provenance, save_model
 from .ranker import instance_of_qid, load_svmrank, metrics, train
 
 
-def search_figures(instances: list, weights: list | None, time_limit: float) -> list[dict]:
-    runs = []
-    for inst in instances:
-        options = {"selector": "linear", "linear_weights": weights} if weights is not None else {}
-        r = mlcbs.solve(inst, time_limit=time_limit, **options)
-        if r.solved and mlcbs.validate(inst, r.paths) != r.cost:
-            raise AssertionError("validated cost differs from the reported one")
-        runs.append({"solved": r.solved, "nodes": r.stats["hl_expanded"], "runtime_s": r.stats["runtime_s"]})
-    return runs
+def search_figures(map_path: Path, k: int, weights: list | None, time_limit: float) -> list[dict]:
+    """One validated solve per validation instance (the runner's run_job), CBSH2-WDG or the linear model."""
+    options = {"time_limit": time_limit}
+    if weights is not None:
+        options.update(selector="linear", linear_weights=weights)
+    rows = [run_job(Job(str(map_path), f"random:{s}", k, "validation", options)) for s in protocol.seeds("validation")]
+    return [{"solved": r["status"] == "optimal", "nodes": r["hl_expanded"], "runtime_s": r["runtime_s"]} for r in rows]
 
 
 @reports_input_errors
@@ -50,20 +47,19 @@ def main(argv: list[str] | None = None) -> int:
     m = protocol.get(a.protocol)
     train_path, test_path = a.data / f"{m.ml_s}.svmrank", a.data / f"{m.stem}-test.svmrank"
     train_data, test_data = load_svmrank(train_path), load_svmrank(test_path)
-    grid = mlcbs.Grid.load(m.map_file())
-    instances = [mlcbs.Instance.random(grid, m.k, s) for s in protocol.seeds("validation")]
-    results = {"CBSH2-WDG": search_figures(instances, None, a.time_limit)}
+    results = {"CBSH2-WDG": search_figures(m.map_file(), m.k, None, a.time_limit)}
     imitation = {}
     for c in a.C:
         weights, settings = train(train_data, c=c)
         imitation[c] = metrics(test_data, weights, instance_of_qid(test_path))
-        results[c] = search_figures(instances, [float(w) for w in weights], a.time_limit)
+        results[c] = search_figures(m.map_file(), m.k, [float(w) for w in weights], a.time_limit)
         out = a.out / f"{m.ml_s}-C{c:g}.json"
         if not out.exists():
             save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[c]},
                        provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c))
-    common = [i for i in range(len(instances)) if all(runs[i]["solved"] for runs in results.values())]
-    print(f"{m.short} k={m.k}: {len(instances)} validation instances, {len(common)} solved by every model")
+    n = len(protocol.seeds("validation"))
+    common = [i for i in range(n) if all(runs[i]["solved"] for runs in results.values())]
+    print(f"{m.short} k={m.k}: {n} validation instances, {len(common)} solved by every model")
     print(f"{'model':<12} {'test swapped %':>14} {'test top pick %':>15} {'solved':>7} {'mean CT nodes':>14} "
           f"{'mean runtime s':>14}")
     best = None

@@ -22,16 +22,7 @@ from pathlib import Path
 
 import mlcbs
 
-# The paper's six maps and collection k (Section 6), with the shorthand the paper's tables use.
-MAPS = {
-    "game": ("maps/paper/lak503d.map", 100),
-    "random": ("maps/paper/random-20-20-25-v1.map", 18),
-    "maze": ("maps/movingai/maze-128-128-2.map", 30),
-    "room": ("maps/movingai/room-32-32-4.map", 22),
-    "warehouse": ("maps/paper/31x79-w5.map", 30),
-    "city": ("maps/movingai/Paris_1_256.map", 180),
-}
-
+from .. import protocol
 
 def record(instance: mlcbs.Instance, files: Path, name: str, nodes: int, time_limit: float, **options) -> dict:
     with mlcbs.DatasetWriter(f"{files}.svmrank", f"{files}.csv", name) as writer:
@@ -45,7 +36,7 @@ def record(instance: mlcbs.Instance, files: Path, name: str, nodes: int, time_li
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--maps", nargs="+", default=list(MAPS), choices=list(MAPS))
+    p.add_argument("--maps", nargs="+", default=list(protocol.SHORT_NAMES), choices=list(protocol.SHORT_NAMES))
     p.add_argument("--nodes", type=int, default=40, help="CT nodes expanded per run")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--time-limit", type=float, default=600)
@@ -55,8 +46,8 @@ def main(argv: list[str] | None = None) -> int:
           f"{'written/min':>11} {'speedup':>7}  identical")
     with tempfile.TemporaryDirectory() as tmp:
         for short in a.maps:
-            path, k = MAPS[short]
-            instance = mlcbs.Instance.random(mlcbs.Grid.load(path), k, a.seed)
+            k = protocol.get(short).k
+            instance = mlcbs.Instance.random(mlcbs.Grid.load(protocol.get(short).map_file()), k, a.seed)
             runs = {}
             for config, options in (("baseline", {"reuse_lookahead": False}), ("fast", {})):
                 runs[config] = record(instance, Path(tmp) / f"{short}-{config}", short, a.nodes, a.time_limit,
