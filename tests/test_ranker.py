@@ -10,7 +10,7 @@ import pytest
 import mlcbs
 from conftest import REPO, SAFETY_TIME_LIMIT, solve_optimal
 from mlcbs.collect import CollectJob, collect, merge
-from mlcbs.ranker import RankData, load_model, load_svmrank, main, metrics, save_model, train
+from mlcbs.ranker import RankData, load_model, load_svmrank, main, metrics, relabel, save_model, train
 
 NF = len(mlcbs.feature_names())
 
@@ -92,3 +92,48 @@ def test_collect_train_and_solve_with_the_model(tmp_path, capsys):
     base = solve_optimal(inst, 20_000)  # 340 CT nodes; with the model trained here, 154
     learned = solve_optimal(inst, 20_000, selector="linear", linear_weights=weights)
     assert learned.cost == base.cost
+
+
+# O1 scores mostly take two values per node (the best group, which is always labelled, and the rest), so most
+# fractions give the collected labels again; 1.0 labels everything and must differ.
+@pytest.mark.parametrize("fraction, rule, differs", [(1.0, "paper", True), (0.3, "authors", False)])
+def test_relabelling_gives_the_labels_collection_gives(tmp_path, fraction, rule, differs):
+    """relabel() recomputes labels from the sidecar's O1 scores; it must agree exactly with a collection made
+    with that label fraction and rule (and reproduce the collected labels at the collected fraction)."""
+    m = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+    job = CollectJob(m, 18, 5)  # 23 CT nodes following O1
+    for name, f, r in (("a", 0.2, "paper"), ("b", fraction, rule)):
+        rows = list(collect([job], tmp_path / name, time_limit=SAFETY_TIME_LIMIT, label_fraction=f, label_rule=r))
+        assert rows[0]["status"] == "optimal"
+    a = next((tmp_path / "a").glob("*.svmrank"))
+    b = next((tmp_path / "b").glob("*.svmrank"))
+    collected_a, collected_b = load_svmrank(a), load_svmrank(b)
+    assert np.array_equal(relabel(collected_a, a, 0.2).y, collected_a.y)
+    relabelled = relabel(collected_a, a, fraction, rule)
+    assert np.array_equal(relabelled.y, collected_b.y)
+    assert np.array_equal(relabelled.x, collected_b.x)
+    assert (not np.array_equal(relabelled.y, collected_a.y)) == differs
+
+
+def test_relabelling_refuses_a_sidecar_of_other_data(tmp_path):
+    data = RankData(np.zeros((3, NF)), np.array([1, 0, 0]), np.array([1, 1, 1]))
+    path = tmp_path / "d.svmrank"
+    path.write_text("")
+    path.with_suffix(".csv").write_text("qid,o1_score\n1,5\n1,4\n")
+    with pytest.raises(mlcbs.InputError, match="rows are not those"):
+        relabel(data, path, 0.2)
+    path.with_suffix(".csv").unlink()
+    with pytest.raises(mlcbs.InputError, match="cannot read"):
+        relabel(data, path, 0.2)
+
+
+def test_o1_labels_checks_its_arguments():
+    assert mlcbs.o1_labels([3, 1, 2, float("inf")], 0.25) == [0, 0, 0, 1]
+    assert mlcbs.o1_labels([5, 5, 1, 1], 0.25) == [1, 1, 0, 0]   # the best group is always in, whole
+    for bad in (0, 1.5, float("nan")):
+        with pytest.raises(mlcbs.InputError):
+            mlcbs.o1_labels([1, 2], bad)
+    with pytest.raises(mlcbs.InputError, match="at least 0.1"):
+        mlcbs.o1_labels([1, 2], 0.05, label_rule="authors")
+    with pytest.raises(mlcbs.InputError, match="label rule"):
+        mlcbs.o1_labels([1, 2], 0.2, label_rule="mine")

@@ -161,6 +161,16 @@ void bind_solver(py::module_& m) {
       .def("__enter__", [](DatasetWriter& w) -> DatasetWriter& { return w; }, py::return_value_policy::reference)
       .def("__exit__", [](DatasetWriter& w, py::args) { w.close(); });
 
+  m.def("o1_labels",
+        [](const std::vector<double>& scores, const py::object& fraction, const py::object& rule) {
+          const LabelRule r = parse_label_rule(str_arg(rule, "label_rule"));
+          const double f = number_arg(fraction, "label_fraction");
+          check_label_fraction(f, r);
+          return o1_labels(scores, f, r);
+        },
+        py::arg("scores"), py::arg("label_fraction") = 0.2, py::kw_only(), py::arg("label_rule") = "paper",
+        "The labels a DatasetWriter gives a node's O1 scores (higher is better, inf for an infeasible child):\n"
+        "the same C++ function, for relabelling a collected data set with another fraction or rule.");
   m.def("default_memory_limit_mb", &default_memory_limit_mb,
         "The memory limit of a solve with memory_limit_mb=0: 80% of the smaller of physical memory and the\n"
         "process's cgroup limit (v1 or v2).");

@@ -59,6 +59,12 @@ LabelRule parse_label_rule(const std::string& name) {
 
 const char* label_rule_name(LabelRule rule) { return rule == LabelRule::Paper ? "paper" : "authors"; }
 
+void check_label_fraction(double fraction, LabelRule rule) {
+  if (!(fraction > 0 && fraction <= 1)) throw InputError("", 0, "label fraction must be in (0, 1]");
+  if (rule == LabelRule::Authors && !(fraction >= kAuthorsTopFraction))
+    throw InputError("", 0, "with the authors' label rule the label fraction (its cap) must be at least 0.1");
+}
+
 DatasetWriter::DatasetWriter(const std::string& svmrank_path, const std::string& sidecar_path, std::string instance_name,
                              int first_qid, double label_fraction, LabelRule label_rule, int max_nodes)
     : svmrank_path_(svmrank_path),
@@ -68,9 +74,7 @@ DatasetWriter::DatasetWriter(const std::string& svmrank_path, const std::string&
       label_fraction_(label_fraction),
       label_rule_(label_rule),
       max_nodes_(max_nodes) {
-  if (!(label_fraction > 0 && label_fraction <= 1)) throw InputError("", 0, "label fraction must be in (0, 1]");
-  if (label_rule == LabelRule::Authors && !(label_fraction >= kAuthorsTopFraction))
-    throw InputError("", 0, "with the authors' label rule the label fraction (its cap) must be at least 0.1");
+  check_label_fraction(label_fraction, label_rule);
   if (max_nodes < 0) throw InputError("", 0, "max_nodes must be at least 0 (0: no limit)");
   if (first_qid < 1) throw InputError("", 0, "the first qid must be at least 1");
   if (instance_.find_first_of(",\"\n") != std::string::npos)
@@ -110,10 +114,7 @@ void DatasetWriter::observe(const NodeObservation& o) {
     ++skipped_;
     return;
   }
-  const std::vector<int> labels =
-      label_rule_ == LabelRule::Paper
-          ? top_fraction_labels(scores, label_fraction_, /*higher_is_better=*/true)
-          : authors_labels(scores, kAuthorsTopFraction, label_fraction_, /*higher_is_better=*/true);
+  const std::vector<int> labels = o1_labels(scores, label_fraction_, label_rule_);
   const int qid = next_qid_++;
   for (std::size_t i = 0; i < scores.size(); ++i) {
     std::fprintf(svmrank_, "%d qid:%d", labels[i], qid);

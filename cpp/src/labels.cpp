@@ -45,6 +45,11 @@ std::vector<int> authors_labels(const std::vector<double>& scores, double fracti
   return labels;
 }
 
+std::vector<int> o1_labels(const std::vector<double>& scores, double fraction, LabelRule rule) {
+  return rule == LabelRule::Paper ? top_fraction_labels(scores, fraction, /*higher_is_better=*/true)
+                                  : authors_labels(scores, kAuthorsTopFraction, fraction, /*higher_is_better=*/true);
+}
+
 bool informative(const std::vector<double>& scores) {
   return scores.size() >= 2 && std::any_of(scores.begin(), scores.end(), [&](double s) { return s != scores[0]; });
 }

@@ -11,10 +11,10 @@ Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line a
 """
 
 from ._core import (FEATURE_SCHEMA_VERSION, DatasetWriter, Grid, InputError, Instance, SolveResult, cgroup_memory_limit_mb,
-                    check_solution, default_memory_limit_mb, feature_names, solve, sum_of_costs)
+                    check_solution, default_memory_limit_mb, feature_names, o1_labels, solve, sum_of_costs)
 
 __all__ = ["FEATURE_SCHEMA_VERSION", "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "cgroup_memory_limit_mb",
-           "check_solution", "default_memory_limit_mb", "feature_names", "solve", "sum_of_costs", "validate",
+           "check_solution", "default_memory_limit_mb", "feature_names", "o1_labels", "solve", "sum_of_costs", "validate",
            "DataSet", "Model", "Provenance", "load_model", "models", "read_model", "save_model", "__version__"]
 
 # Model files of the linear ranker and the models shipped in the package (mlcbs.model_files).

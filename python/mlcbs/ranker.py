@@ -61,6 +61,26 @@ def load_svmrank(path: Path) -> RankData:
     return RankData(np.asarray(x.todense()), y.astype(int), qid)
 
 
+def relabel(data: RankData, svmrank: Path, label_fraction: float, label_rule: str = "paper") -> RankData:
+    """The data set with the labels that collection would have given with another label fraction or rule,
+    recomputed from the raw O1 scores of its sidecar CSV by the collection's own labelling (mlcbs.o1_labels)."""
+    import pandas as pd
+
+    sidecar = svmrank.with_suffix(".csv")
+    try:
+        table = pd.read_csv(sidecar, usecols=["qid", "o1_score"], dtype={"qid": np.int64, "o1_score": np.float64})
+    except (OSError, ValueError) as e:
+        raise InputError(f"{sidecar}: cannot read the qid and o1_score columns to relabel {svmrank} ({e})") from None
+    if len(table) != len(data.qid) or not np.array_equal(table["qid"].to_numpy(), data.qid):
+        raise InputError(f"{sidecar}: its rows are not those of {svmrank} ({len(table)} rows against "
+                         f"{len(data.qid)}); relabelling needs the sidecar written with the data set")
+    scores = table["o1_score"].to_numpy()
+    y = np.empty_like(data.y)
+    for lo, hi in data.queries():
+        y[lo:hi] = mlcbs.o1_labels(scores[lo:hi].tolist(), label_fraction, label_rule=label_rule)
+    return RankData(data.x, y, data.qid)
+
+
 def pairwise(data: RankData, pairs_per_query: int, seed: int) -> tuple[np.ndarray, np.ndarray, int]:
     """Difference vectors (better - worse), their sample weights, and the number of queries with pairs."""
     rng = np.random.default_rng(seed)

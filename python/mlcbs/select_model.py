@@ -1,14 +1,17 @@
 """Model selection by search, not by imitation: train one ranker per C on a map's training set, then pick the
-C whose model searches best (fewest CT nodes) on the map's validation instances, and report both criteria.
+C and label fraction whose model searches best (fewest CT nodes) on the map's validation instances, and report
+both criteria. Other label fractions relabel the collected data from the O1 scores of its sidecar CSV
+(mlcbs.ranker.relabel), with the collection's own labelling function; the test set is relabelled alike.
 
-    python -m mlcbs.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--time-limit 20] [--out DIR]
+    python -m mlcbs.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--label-fractions 0.1 0.2 0.5]
+                                 [--time-limit 20] [--out DIR]
 
 The training set is `<data>/<map>-ml-s` (`python -m mlcbs.collect --protocol MAP --training-set ml-s`) and the
 imitation metrics come from `<data>/<map>-test`. The validation instances are the protocol's validation seeds
 (disjoint from training, test and evaluation) at the map's collection k. For each C it prints the test set's
 swapped pairs and top-pick accuracy (imitation), and the solved count and mean CT nodes expanded on the
 validation instances solved by every model and by CBSH2-WDG (search); the chosen C is the one with the fewest
-mean CT nodes among the models that solve the most. Models are written to --out as `<map>-ml-s-C<C>.json`.
+mean CT nodes among the models that solve the most. Models are written to --out as `<map>-ml-s-C<C>-f<fraction>.json`.
 """
 
 from __future__ import annotations
@@ -23,7 +26,7 @@ from . import protocol
 from .benchmarks.runner import Job, run_job
 from .errors import reports_input_errors
 from .model_files import Provenance, save_model
-from .ranker import instance_of_qid, load_svmrank, metrics, train
+from .ranker import instance_of_qid, load_svmrank, metrics, relabel, train
 
 
 def search_figures(map_path: Path, k: int, weights: list | None, time_limit: float) -> list[dict]:
@@ -35,32 +38,46 @@ def search_figures(map_path: Path, k: int, weights: list | None, time_limit: flo
     return [{"solved": r["status"] == "optimal", "nodes": r["hl_expanded"], "runtime_s": r["runtime_s"]} for r in rows]
 
 
+def label_change(data, relabelled) -> float:
+    """The share of conflicts whose label differs from the collected one."""
+    return float(np.mean(data.y != relabelled.y))
+
+
 @reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--protocol", required=True, choices=list(protocol.SHORT_NAMES))
     p.add_argument("--C", type=float, nargs="+", default=[0.001, 0.01, 0.1, 1.0, 10.0])
+    p.add_argument("--label-fractions", type=float, nargs="+", default=[0.2],
+                   help="label fractions to try (the data are relabelled from their O1 scores; collected with 0.2)")
     p.add_argument("--data", type=Path, default=Path("data"))
     p.add_argument("--time-limit", type=float, default=20.0)
     p.add_argument("--out", type=Path, default=Path("data/models"))
     a = p.parse_args(argv)
     m = protocol.get(a.protocol)
     train_path, test_path = a.data / f"{m.ml_s}.svmrank", a.data / f"{m.stem}-test.svmrank"
-    train_data, test_data = load_svmrank(train_path), load_svmrank(test_path)
+    collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
     results = {"CBSH2-WDG": search_figures(m.map_file(), m.k, None, a.time_limit)}
     imitation = {}
-    for c in a.C:
-        weights, settings = train(train_data, c=c)
-        imitation[c] = metrics(test_data, weights, instance_of_qid(test_path))
-        results[c] = search_figures(m.map_file(), m.k, [float(w) for w in weights], a.time_limit)
-        out = a.out / f"{m.ml_s}-C{c:g}.json"
-        if not out.exists():
-            save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[c]},
-                       provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c))
+    for fraction in a.label_fractions:
+        train_data = relabel(collected_train, train_path, fraction)
+        test_data = relabel(collected_test, test_path, fraction)
+        print(f"label fraction {fraction:g}: {100 * label_change(collected_train, train_data):.2f}% of the training "
+              f"labels and {100 * label_change(collected_test, test_data):.2f}% of the test labels differ from the collected ones; "
+              f"{100 * float(np.mean(train_data.y)):.1f}% of the training conflicts are labelled 1", flush=True)
+        for c in a.C:
+            weights, settings = train(train_data, c=c)
+            imitation[(fraction, c)] = metrics(test_data, weights, instance_of_qid(test_path))
+            results[(fraction, c)] = search_figures(m.map_file(), m.k, [float(w) for w in weights], a.time_limit)
+            out = a.out / f"{m.ml_s}-C{c:g}-f{fraction:g}.json"
+            if not out.exists():
+                save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[(fraction, c)]},
+                           provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c,
+                                                 label_fraction=fraction))
     n = len(protocol.seeds("validation"))
     common = [i for i in range(n) if all(runs[i]["solved"] for runs in results.values())]
     print(f"{m.short} k={m.k}: {n} validation instances, {len(common)} solved by every model")
-    print(f"{'model':<12} {'test swapped %':>14} {'test top pick %':>15} {'solved':>7} {'mean CT nodes':>14} "
+    print(f"{'model':<18} {'test swapped %':>14} {'test top pick %':>15} {'solved':>7} {'mean CT nodes':>14} "
           f"{'mean runtime s':>14}")
     best = None
     for name, runs in results.items():
@@ -70,13 +87,14 @@ def main(argv: list[str] | None = None) -> int:
         im = imitation.get(name)
         sw = f"{100 * im['swapped_pairs']:.2f}" if im else "-"
         tp = f"{100 * im['top_pick_accuracy']:.2f}" if im else "-"
-        label = name if isinstance(name, str) else f"C={name:g}"
-        print(f"{label:<12} {sw:>14} {tp:>15} {solved:>3}/{len(runs):<3} {nodes:>14.1f} {secs:>14.3f}")
+        label = name if isinstance(name, str) else f"f={name[0]:g} C={name[1]:g}"
+        print(f"{label:<18} {sw:>14} {tp:>15} {solved:>3}/{len(runs):<3} {nodes:>14.1f} {secs:>14.3f}")
         if not isinstance(name, str) and (best is None or (solved, -nodes) > best[0]):
             best = ((solved, -nodes), name)
     if best is not None:
-        print(f"chosen by search: C={best[1]:g}; by imitation (fewest swapped pairs): "
-              f"C={min(imitation, key=lambda c: imitation[c]['swapped_pairs']):g}")
+        by_imitation = min(imitation, key=lambda key: imitation[key]["swapped_pairs"])
+        print(f"chosen by search: label fraction {best[1][0]:g}, C={best[1][1]:g}; by imitation (fewest swapped "
+              f"pairs): label fraction {by_imitation[0]:g}, C={by_imitation[1]:g}")
     return 0
 
 

@@ -9,17 +9,16 @@
 #include <string>
 
 #include "mlcbs/deadline.hpp"
+#include "mlcbs/labels.hpp"
 #include "mlcbs/node_observer.hpp"
 
 namespace mlcbs {
 
-// How labels come from the O1 scores (labels.hpp): the paper's rule, top_fraction_labels(scores, label_fraction),
-// the default; or the authors' code's, authors_labels(scores, kAuthorsTopFraction, label_fraction): the top 10%
-// with ties, capped at label_fraction (which must then be at least 0.1).
-enum class LabelRule { Paper, Authors };
-// "paper" or "authors"; anything else is an InputError.
+// "paper" or "authors" (labels.hpp's LabelRule); anything else is an InputError.
 LabelRule parse_label_rule(const std::string& name);
 const char* label_rule_name(LabelRule rule);
+// InputError unless the fraction is in (0, 1], and at least kAuthorsTopFraction with the authors' rule.
+void check_label_fraction(double fraction, LabelRule rule);
 
 // Thrown by a full writer (max_nodes) to stop the solve it observes. It derives from TimeLimitReached, so the
 // search stops as at its deadline, with its statistics, and reports Status::Timeout; callers that set max_nodes

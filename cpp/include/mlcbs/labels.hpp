@@ -26,6 +26,13 @@ std::vector<int> authors_labels(const std::vector<double>& scores, double fracti
 // The authors' rule as collection uses it: the top 10% with ties, capped at the label fraction (default 20%).
 inline constexpr double kAuthorsTopFraction = 0.1;
 
+// How a collection labels a node's O1 scores (higher is better): the paper's rule, top_fraction_labels(scores,
+// fraction), the default; or the authors' code's, authors_labels(scores, kAuthorsTopFraction, fraction): the top
+// 10% with ties, capped at the fraction (which must then be at least 0.1). The one function the dataset writer
+// and the Python relabelling (mlcbs.ranker.relabel) share.
+enum class LabelRule { Paper, Authors };
+std::vector<int> o1_labels(const std::vector<double>& scores, double fraction, LabelRule rule);
+
 // Whether a node's scores carry ranking information: at least two conflicts and not all scores equal.
 bool informative(const std::vector<double>& scores);
 
