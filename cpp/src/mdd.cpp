@@ -17,66 +17,69 @@ Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, 
   auto can_be_at = [&](int v, int t) {
     return std::max(h[v], holding - t) <= cost - t && !constraints.blocks_vertex(v, t) && (t < cost || v == goal);
   };
-  // Forward: the cells reachable at each level without exceeding the cost; edges as (parent, child) indices.
-  std::vector<std::vector<int>> levels(cost + 1);
-  std::vector<std::vector<std::pair<int, int>>> edges(cost);
   if (cost < 0 || !can_be_at(start, 0)) return Mdd{};
-  levels[0].push_back(start);
+  // Forward: the cells reachable at each level without exceeding the cost, all levels back to back in cells_
+  // (level t is [level_start_[t], level_start_[t + 1])), and the edges as (parent, child) indices into cells_.
+  // Flat scratch arrays kept by the builder: building MDDs is hot in lookaheads, and per-level vectors made it
+  // mostly malloc.
+  cells_.assign(1, start);
+  level_start_.assign({0, 1});
+  edges_.clear();
   for (int t = 0; t < cost; ++t) {
     if ((t & 63) == 0) deadline.check();
-    std::vector<int>& next = levels[t + 1];
-    for (int i = 0; i < static_cast<int>(levels[t].size()); ++i) {
-      const int u = levels[t][i];
+    const int begin = level_start_[t], end = level_start_[t + 1];
+    for (int i = begin; i < end; ++i) {
+      const int u = cells_[i];
       auto visit = [&](int v) {
         if (!can_be_at(v, t + 1) || constraints.blocks_move(u, v, t + 1)) return;
         if (index_[v] < 0) {
-          index_[v] = static_cast<int>(next.size());
-          next.push_back(v);
+          index_[v] = static_cast<int>(cells_.size());
+          cells_.push_back(v);
         }
-        edges[t].emplace_back(i, index_[v]);
+        edges_.emplace_back(i, index_[v]);
       };
       visit(u);
       for (const int* n = grid_.neighbours_begin(u); n != grid_.neighbours_end(u); ++n) visit(*n);
     }
-    for (int v : next) index_[v] = -1;
-    if (next.empty()) return Mdd{};
+    for (std::size_t j = end; j < cells_.size(); ++j) index_[cells_[j]] = -1;
+    if (static_cast<int>(cells_.size()) == end) return Mdd{};
+    level_start_.push_back(static_cast<int>(cells_.size()));
   }
-  // Backward: keep the nodes from which the goal at level `cost` is reachable.
-  std::vector<std::vector<char>> alive(cost + 1);
-  for (int t = 0; t <= cost; ++t) alive[t].assign(levels[t].size(), 0);
-  if (levels[cost].empty()) return Mdd{};
-  alive[cost][0] = 1;  // the only cell allowed at the last level is the goal
-  for (int t = cost - 1; t >= 0; --t)
-    for (auto [p, c] : edges[t])
-      if (alive[t + 1][c]) alive[t][p] = 1;
-  if (!alive[0][0]) return Mdd{};
-  // Compact into the flat layout, levels sorted by cell for deterministic iteration.
+  // Backward: keep the nodes from which the goal at level `cost` (the only cell allowed there) is reachable.
+  // Edges of later levels come later in edges_, so one reverse sweep settles each level before the one above.
+  alive_.assign(cells_.size(), 0);
+  alive_[level_start_[cost]] = 1;
+  for (auto e = edges_.rbegin(); e != edges_.rend(); ++e)
+    if (alive_[e->second]) alive_[e->first] = 1;
+  if (!alive_[0]) return Mdd{};
+  // Compact into the flat layout, levels sorted by cell for deterministic iteration, children sorted.
   Mdd mdd;
-  std::vector<std::vector<int>> new_index(cost + 1);
+  new_index_.assign(cells_.size(), -1);
+  mdd.level_offset_.reserve(cost + 2);
   mdd.level_offset_.push_back(0);
   for (int t = 0; t <= cost; ++t) {
-    std::vector<int> order;
-    for (int i = 0; i < static_cast<int>(levels[t].size()); ++i)
-      if (alive[t][i]) order.push_back(i);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return levels[t][a] < levels[t][b]; });
-    new_index[t].assign(levels[t].size(), -1);
-    for (int i : order) {
-      new_index[t][i] = static_cast<int>(mdd.loc_.size());
-      mdd.loc_.push_back(levels[t][i]);
+    order_.clear();
+    for (int i = level_start_[t]; i < level_start_[t + 1]; ++i)
+      if (alive_[i]) order_.push_back(i);
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) { return cells_[a] < cells_[b]; });
+    for (int i : order_) {
+      new_index_[i] = static_cast<int>(mdd.loc_.size());
+      mdd.loc_.push_back(cells_[i]);
     }
     mdd.level_offset_.push_back(static_cast<int>(mdd.loc_.size()));
   }
-  std::vector<std::vector<int>> children(mdd.loc_.size());
-  for (int t = 0; t < cost; ++t)
-    for (auto [p, c] : edges[t])
-      if (new_index[t][p] >= 0 && new_index[t + 1][c] >= 0) children[new_index[t][p]].push_back(new_index[t + 1][c]);
-  mdd.child_offset_.push_back(0);
-  for (auto& list : children) {
-    std::sort(list.begin(), list.end());
-    mdd.child_.insert(mdd.child_.end(), list.begin(), list.end());
-    mdd.child_offset_.push_back(static_cast<int>(mdd.child_.size()));
-  }
-  mdd.child_.push_back(-1);  // keeps children_end() of the last node addressable
+  const std::size_t nodes = mdd.loc_.size();
+  mdd.child_offset_.assign(nodes + 1, 0);  // counts first, then the prefix sums
+  for (auto [p, c] : edges_)
+    if (new_index_[p] >= 0 && new_index_[c] >= 0) ++mdd.child_offset_[new_index_[p] + 1];
+  for (std::size_t i = 0; i < nodes; ++i) mdd.child_offset_[i + 1] += mdd.child_offset_[i];
+  mdd.child_.resize(mdd.child_offset_[nodes] + 1);
+  order_.assign(mdd.child_offset_.begin(), mdd.child_offset_.end() - 1);  // each node's next free slot
+  for (auto [p, c] : edges_)
+    if (new_index_[p] >= 0 && new_index_[c] >= 0) mdd.child_[order_[new_index_[p]]++] = new_index_[c];
+  for (std::size_t i = 0; i < nodes; ++i)
+    std::sort(mdd.child_.begin() + mdd.child_offset_[i], mdd.child_.begin() + mdd.child_offset_[i + 1]);
+  mdd.child_.back() = -1;  // keeps children_end() of the last node addressable
   return mdd;
 }
 

@@ -50,6 +50,10 @@ class MddBuilder {
  private:
   const Grid& grid_;
   std::vector<int> index_;  // cell -> node index in the level being built, -1 when absent
+  // Scratch of build(), kept to avoid reallocation (see there).
+  std::vector<int> cells_, level_start_, new_index_, order_;
+  std::vector<std::pair<int, int>> edges_;
+  std::vector<char> alive_;
 };
 
 // MDDs keyed by (agent, cost, constraint set). Equal constraint sets reached on different branches hit.

@@ -49,7 +49,8 @@ def main(argv: list[str] | None = None) -> int:
             k = protocol.get(short).k
             instance = mlcbs.Instance.random(mlcbs.Grid.load(protocol.get(short).map_file()), k, a.seed)
             runs = {}
-            for config, options in (("baseline", {"reuse_lookahead": False}), ("fast", {})):
+            for config, options in (("baseline", {"reuse_lookahead": False, "threads": 1}),
+                                    ("fast", {"threads": a.threads})):
                 runs[config] = record(instance, Path(tmp) / f"{short}-{config}", short, a.nodes, a.time_limit,
                                       **options)
             same = all(filecmp.cmp(Path(tmp) / f"{short}-baseline.{ext}", Path(tmp) / f"{short}-fast.{ext}",
