@@ -6,6 +6,13 @@
 
 namespace mlcbs {
 
+void ConflictAvoidanceTable::refresh_used(int cell) {
+  const std::uint64_t bit = std::uint64_t(1) << (cell & 63);
+  std::uint64_t& word = used_[static_cast<std::size_t>(cell) >> 6];
+  if (cells_[cell].visits != 0 || cells_[cell].rest_from != kNever) word |= bit;
+  else word &= ~bit;
+}
+
 void ConflictAvoidanceTable::apply(const Path& p, int delta) {
   const int cost = path_cost(p);
   for (int t = 0; t < cost; ++t) {
@@ -13,10 +20,13 @@ void ConflictAvoidanceTable::apply(const Path& p, int delta) {
     std::vector<int>& visits = visits_[p[t]];
     if (delta > 0) visits.push_back(t);
     else visits.erase(std::find(visits.begin(), visits.end(), t));
+    cells_[p[t]].visits += delta;
+    refresh_used(p[t]);
     if (t > 0 && p[t] != p[t - 1]) moves_.add(move_key(p[t - 1], p[t], t, width_), delta);
   }
   if (cost > 0) moves_.add(move_key(p[cost - 1], p[cost], cost, width_), delta);
-  rest_from_[p.back()] = delta > 0 ? cost : kNever;
+  cells_[p.back()].rest_from = delta > 0 ? cost : kNever;
+  refresh_used(p.back());
 }
 
 void ConflictAvoidanceTable::set_path(int agent, const Path* path) {
@@ -36,11 +46,14 @@ void ConflictAvoidanceTable::clear_path(int agent) {
   horizon_ = *std::max_element(costs_.begin(), costs_.end());
 }
 
-int ConflictAvoidanceTable::step_conflicts(int from, int to, int t, const Path* own) const {
-  // Cells nobody passes through (most of a map) need no hash lookup.
-  int n = visits_[to].empty() ? 0 : at_.get(vertex_key(to, t));
-  if (rest_from_[to] <= t) ++n;
-  if (from != to && (!visits_[from].empty() || rest_from_[from] != kNever)) n += moves_.get(move_key(to, from, t, width_));
+int ConflictAvoidanceTable::used_step_conflicts(int from, int to, int t, const Path* own) const {
+  const CellUse& at = cells_[to];
+  int n = at.visits == 0 ? 0 : at_.get(vertex_key(to, t));
+  if (at.rest_from <= t) ++n;
+  if (from != to) {
+    const CellUse& left = cells_[from];
+    if (left.visits != 0 || left.rest_from != kNever) n += moves_.get(move_key(to, from, t, width_));
+  }
   if (own != nullptr) {  // remove what the agent's own old path contributed
     const int cost = path_cost(*own);
     if (cell_at(*own, t) == to) --n;

@@ -14,8 +14,8 @@ namespace mlcbs {
 class ConflictAvoidanceTable {
  public:
   ConflictAvoidanceTable(const Grid& grid, int num_agents)
-      : width_(grid.width()), paths_(num_agents, nullptr), costs_(num_agents, 0), rest_from_(grid.num_cells(), kNever),
-        visits_(grid.num_cells()) {}
+      : width_(grid.width()), paths_(num_agents, nullptr), costs_(num_agents, 0), cells_(grid.num_cells()),
+        used_((static_cast<std::size_t>(grid.num_cells()) + 63) / 64, 0), visits_(grid.num_cells()) {}
 
   // Makes `path` (which must outlive its use here) the current path of `agent`.
   void set_path(int agent, const Path* path);
@@ -24,7 +24,11 @@ class ConflictAvoidanceTable {
 
   // Conflicts of being at `to` at time t after moving from `from` (from == to: waiting): vertex conflicts,
   // including with agents resting at their goals, plus swaps. `own` is the planning agent's old path, or null.
-  int step_conflicts(int from, int to, int t, const Path* own) const;
+  int step_conflicts(int from, int to, int t, const Path* own) const {
+    // Every conflict term needs some path at `to` (a move to -> from included), the own old path too; most steps
+    // of a search go where no path is, so that case is answered here, inline.
+    return used(to) ? used_step_conflicts(from, to, t, own) : 0;
+  }
   // Conflicts of resting at `goal` from time t on: later visits of other agents to that cell.
   int resting_conflicts(int goal, int t, const Path* own) const;
   // After this time step no other agent moves.
@@ -40,7 +44,18 @@ class ConflictAvoidanceTable {
   std::vector<int> costs_;
   FlatMap at_;                             // vertex_key(cell, t) -> agents there while travelling
   FlatMap moves_;                          // move_key(from, to, t) -> agents making that move
-  std::vector<int> rest_from_;             // cell -> time an agent starts resting there (kNever: none)
+  // What step_conflicts asks of a cell first, in one place (one cache miss on a large map).
+  struct CellUse {
+    int visits = 0;          // how many (agent, time) visits while travelling: visits_[cell].size()
+    int rest_from = kNever;  // the time an agent starts resting there (kNever: none)
+  };
+  std::vector<CellUse> cells_;
+  // One bit per cell: whether any path uses it (visits or rests). Small enough to stay in cache, and a step
+  // onto an unused cell has no conflict at all (step_conflicts), which is most steps.
+  std::vector<std::uint64_t> used_;
+  bool used(int cell) const { return used_[static_cast<std::size_t>(cell) >> 6] >> (cell & 63) & 1; }
+  void refresh_used(int cell);
+  int used_step_conflicts(int from, int to, int t, const Path* own) const;
   std::vector<std::vector<int>> visits_;   // cell -> times some agent is there while travelling
 };
 

@@ -37,9 +37,9 @@ class ConstraintTable {
   ConstraintTable(int width, int goal) : width_(width), goal_(goal) {}
   void add(const Constraint& c);
 
-  bool blocks_vertex(int loc, int t) const { return !vertex_.empty() && vertex_.contains(vertex_key(loc, t)); }
+  bool blocks_vertex(int loc, int t) const { return at_time(vertex_times_, t) && vertex_.contains(vertex_key(loc, t)); }
   bool blocks_move(int from, int to, int t) const {
-    return !move_.empty() && move_.contains(move_key(from, to, t, width_));
+    return at_time(move_times_, t) && move_.contains(move_key(from, to, t, width_));
   }
   // The earliest time from which the agent may rest at its goal forever (after the last vertex constraint there).
   int goal_holding_time() const { return last_goal_constraint_ + 1; }
@@ -47,9 +47,18 @@ class ConstraintTable {
   int latest_time() const { return latest_; }
 
  private:
+  // Whether bit t is set: the times at which some constraint of the kind exists. The low level asks about every
+  // step it generates, and most times have no constraint, so most questions end here without a hash probe.
+  static bool at_time(const std::vector<std::uint64_t>& bits, int t) {
+    const auto word = static_cast<std::size_t>(t) >> 6;
+    return word < bits.size() && (bits[word] >> (t & 63) & 1);
+  }
+  static void mark_time(std::vector<std::uint64_t>& bits, int t);
+
   int width_, goal_;
   int last_goal_constraint_ = -1, latest_ = -1;
   FlatMap vertex_, move_;  // keys only
+  std::vector<std::uint64_t> vertex_times_, move_times_;
 };
 
 }  // namespace mlcbs

@@ -1,20 +1,27 @@
 """How fast is training-data collection? Recorded CT nodes per minute per map, baseline against fast, on
 fixed instances, with a check that both wrote byte-identical datasets.
 
-    python -m mlcbs.benchmarks.collection [--maps city game ...] [--nodes 40] [--time-limit 600]
+    python -m mlcbs.benchmarks.collection [--maps city game ...] [--nodes 40] [--threads 2]
+                                          [--baseline-python OLD/bin/python] [--time-limit 600]
 
 Each map's instance is the paper's (random start/goal pairs in the largest component, the map's collection
 k, seed 1). The run follows O1 and records every node, as collection does, until `--nodes` CT nodes are
-expanded (a node limit, so both configurations record the same nodes). The baseline is the search with
-one thread and no reuse of low-level searches across nodes; the fast one uses the reuse and `--threads`.
-Prints, per map: nodes observed and written, minutes, written nodes per minute, the speedup, and whether
-the two datasets are identical.
+expanded (a node limit, so every configuration records the same nodes). The configurations:
+- `before`, with --baseline-python: the same recording by another installation of mlcbs, run by that
+  interpreter in a subprocess (e.g. a venv holding the release the speed-up is measured from);
+- `baseline`: this build with one thread and without the reuse of low-level searches across nodes;
+- `fast`: this build with the reuse and `--threads` threads (0: all cores).
+Prints, per map: nodes observed and written, minutes, written nodes per minute, the speedup over the first
+configuration, and whether every configuration wrote the same files as the first.
 """
 
 from __future__ import annotations
 
 import argparse
 import filecmp
+import json
+import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -23,6 +30,22 @@ from pathlib import Path
 import mlcbs
 
 from .. import protocol
+
+# What `before` runs: only the API every release has had (no threads, no reuse option).
+_RECORD_SCRIPT = """
+import json, sys, time
+import mlcbs
+map_path, k, seed, files, name, nodes, time_limit = sys.argv[1:]
+instance = mlcbs.Instance.random(mlcbs.Grid.load(map_path), int(k), int(seed))
+with mlcbs.DatasetWriter(files + ".svmrank", files + ".csv", name) as writer:
+    start = time.monotonic()
+    result = mlcbs.solve(instance, time_limit=float(time_limit), node_limit=int(nodes), selector="o1",
+                         recorder=writer)
+    seconds = time.monotonic() - start
+    print(json.dumps({"status": result.status, "seconds": seconds, "written": writer.nodes_written,
+                      "observed": writer.nodes_written + writer.nodes_skipped, "version": mlcbs.__file__}))
+"""
+
 
 def record(instance: mlcbs.Instance, files: Path, name: str, nodes: int, time_limit: float, **options) -> dict:
     with mlcbs.DatasetWriter(f"{files}.svmrank", f"{files}.csv", name) as writer:
@@ -34,6 +57,17 @@ def record(instance: mlcbs.Instance, files: Path, name: str, nodes: int, time_li
                 "observed": writer.nodes_written + writer.nodes_skipped}
 
 
+def record_with(python: str, map_path: Path, k: int, seed: int, files: Path, name: str, nodes: int,
+                time_limit: float) -> dict:
+    """record() by another installation: `python` runs the script from a neutral folder, without PYTHONPATH,
+    so that it imports its own mlcbs."""
+    env = {key: value for key, value in os.environ.items() if key != "PYTHONPATH"}
+    out = subprocess.run([python, "-c", _RECORD_SCRIPT, str(map_path.resolve()), str(k), str(seed), str(files), name,
+                          str(nodes), str(time_limit)], cwd=tempfile.gettempdir(), env=env, check=True,
+                         capture_output=True, text=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", nargs="+", default=list(protocol.SHORT_NAMES), choices=list(protocol.SHORT_NAMES))
@@ -41,24 +75,29 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--time-limit", type=float, default=600)
     p.add_argument("--threads", type=int, default=0, help="0: all cores")
+    p.add_argument("--baseline-python", help="an interpreter with another mlcbs installed: adds the `before` run")
     a = p.parse_args(argv)
     print(f"{'map':<10} {'k':>4} {'config':<9} {'status':<10} {'observed':>8} {'written':>7} {'minutes':>8} "
           f"{'written/min':>11} {'speedup':>7}  identical")
     with tempfile.TemporaryDirectory() as tmp:
         for short in a.maps:
-            k = protocol.get(short).k
-            instance = mlcbs.Instance.random(mlcbs.Grid.load(protocol.get(short).map_file()), k, a.seed)
+            m = protocol.get(short)
+            instance = mlcbs.Instance.random(mlcbs.Grid.load(m.map_file()), m.k, a.seed)
             runs = {}
+            if a.baseline_python:
+                runs["before"] = record_with(a.baseline_python, m.map_file(), m.k, a.seed, Path(tmp) / f"{short}-before",
+                                             short, a.nodes, a.time_limit)
             for config, options in (("baseline", {"reuse_lookahead": False, "threads": 1}),
                                     ("fast", {"threads": a.threads})):
                 runs[config] = record(instance, Path(tmp) / f"{short}-{config}", short, a.nodes, a.time_limit,
                                       **options)
-            same = all(filecmp.cmp(Path(tmp) / f"{short}-baseline.{ext}", Path(tmp) / f"{short}-fast.{ext}",
-                                   shallow=False) for ext in ("svmrank", "csv"))
+            first = next(iter(runs))
             for config, r in runs.items():
+                same = all(filecmp.cmp(Path(tmp) / f"{short}-{first}.{ext}", Path(tmp) / f"{short}-{config}.{ext}",
+                                       shallow=False) for ext in ("svmrank", "csv"))
                 rate = 60 * r["written"] / r["seconds"]
-                speedup = runs["baseline"]["seconds"] / r["seconds"]
-                print(f"{short:<10} {k:>4} {config:<9} {r['status']:<10} {r['observed']:>8} {r['written']:>7} "
+                speedup = runs[first]["seconds"] / r["seconds"]
+                print(f"{short:<10} {m.k:>4} {config:<9} {r['status']:<10} {r['observed']:>8} {r['written']:>7} "
                       f"{r['seconds'] / 60:>8.2f} {rate:>11.1f} {speedup:>6.2f}x  {'yes' if same else 'NO'}",
                       flush=True)
     return 0
