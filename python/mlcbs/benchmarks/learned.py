@@ -1,7 +1,10 @@
-"""A learned ranker against CBSH2-WDG (O0) on random instances of one map, in one command:
+"""Learned rankers against CBSH2-WDG (O0) on random instances of one map, in one command:
 
-    python -m mlcbs.benchmarks.learned MODEL MAP --k 18 --seeds 101-150 [--time-limit 60]
+    python -m mlcbs.benchmarks.learned MODEL [MODEL ...] MAP --k 18 --seeds 101-150 [--time-limit 60]
                                        [--csv results/learned.csv] [--workers 2] [--o0-when-cardinals]
+
+MODEL is a shipped model name (e.g. random-20-20-25-v1-ml-s and -ml-o) or a model file. Runs already in the
+CSV are kept and not run again, so models can be added to an earlier comparison.
 
 Instances are k start/goal pairs drawn with each seed in the map's largest component. Prints the solved
 counts, runtime and CT nodes on the instances all solve, and PAR10 (an unsolved run counts 10 x the limit).
@@ -31,7 +34,7 @@ def par10(df: pd.DataFrame, config: str, time_limit: float) -> float:
 @reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("model", help="a shipped model name (mlcbs.models()) or a model file")
+    p.add_argument("models", nargs="+", help="shipped model names (mlcbs.models()) or model files")
     p.add_argument("map", type=Path)
     p.add_argument("--k", type=int, required=True)
     p.add_argument("--seeds", type=parse_seeds, default=parse_seeds("101-150"))
@@ -40,12 +43,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=default_workers())
     p.add_argument("--o0-when-cardinals", action="store_true")
     a = p.parse_args(argv)
-    read = read_model(a.model)
-    learned = f"ML:{read.name}"
-    model = {"selector": "linear", "linear_weights": read.weights}
-    configs = {"CBSH2-WDG": {}, learned: model}
-    if a.o0_when_cardinals:
-        configs[f"{learned}+o0cardinals"] = {**model, "o0_when_cardinals": True}
+    configs = {"CBSH2-WDG": {}}
+    for reference in a.models:
+        read = read_model(reference)
+        learned = f"ML:{read.name}"
+        model = {"selector": "linear", "linear_weights": read.weights}
+        configs[learned] = model
+        if a.o0_when_cardinals:
+            configs[f"{learned}+o0cardinals"] = {**model, "o0_when_cardinals": True}
     jobs = [Job(str(a.map), f"random:{s}", a.k, name, {**options, "seed": s, "time_limit": a.time_limit})
             for name, options in configs.items() for s in a.seeds]
     run_with_progress(jobs, a.csv, a.workers)
@@ -55,8 +60,9 @@ def main(argv: list[str] | None = None) -> int:
     print(commonly_solved_table(df, list(configs)))
     for name in configs:
         print(f"PAR10 {name}: {par10(df, name, a.time_limit):.3f} s")
-    ratio, n = node_ratio(df, "CBSH2-WDG", learned)
-    print(f"CT nodes, CBSH2-WDG / {learned}, over the {n} instances both solve: {ratio:.2f}x")
+    for name in list(configs)[1:]:
+        ratio, n = node_ratio(df, "CBSH2-WDG", name)
+        print(f"CT nodes, CBSH2-WDG / {name}, over the {n} instances both solve: {ratio:.2f}x")
     print(f"instances where solved costs disagree: {len(cost_disagreements(df))}")
     return 0
 
