@@ -1,0 +1,109 @@
+"""The protocol's models (mlcbs.protocol) from the collected data, in one command per map:
+
+    python -m mlcbs.protocol_models --protocol random [--kinds ml-s ml-o] [--data data]
+                                    [--out python/mlcbs/shipped_models] [--C 0.01] [--label-fraction 0.2]
+
+For each kind it merges the training set (`<data>/<map>-ml-s` from the map's own `<data>/<map>-train`, or
+`-ml-o` from the five other maps' training folders, with the protocol's quotas and caps) and the map's test
+set (`<data>/<map>-test`), unless they are there already; trains the ranker (mlcbs.ranker.train) at C, on
+labels recomputed for `--label-fraction` when it is not the collected one (mlcbs.ranker.relabel); and writes
+`<out>/<model name>.json`. The provenance is read, not typed: maps, k and seeds from the protocol, and the
+collection's oracle, time limit, node cap and label fraction from the manifests of the folders the set was
+merged from (which must agree). An existing model file is never overwritten.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from . import protocol
+from .collect import build_training_set
+from .errors import reports_input_errors
+from .files import InputError, read_rows
+from .model_files import Provenance, save_model
+from .ranker import data_set, instance_of_qid, load_svmrank, metrics, relabel, train
+
+SHIPPED = Path(__file__).resolve().parent / "shipped_models"
+
+
+def collection_settings(folders: list[Path]) -> dict:
+    """The settings every instance of these collected folders was recorded with (their manifests)."""
+    seen: dict[str, set] = {"selector": set(), "time_limit": set(), "max_nodes_per_instance": set(),
+                            "label_fraction": set(), "label_rule": set()}
+    for folder in folders:
+        manifest = folder / "manifest.csv"
+        if not manifest.is_file():
+            raise InputError(f"{manifest}: not found; collect it first (python -m mlcbs.collect --protocol ...)")
+        for row in read_rows(manifest):
+            for key, values in seen.items():
+                values.add(row[key])
+    mixed = {key: sorted(values) for key, values in seen.items() if len(values) > 1}
+    if mixed:
+        raise InputError(f"{', '.join(map(str, folders))}: collected with different settings {mixed}")
+    one = {key: next(iter(values)) for key, values in seen.items() if values}
+    if one.get("label_rule", "paper") != "paper":
+        raise InputError(f"{folders[0]}: collected with label rule {one['label_rule']}; these models use the paper's")
+    return one
+
+
+def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fraction: float | None) -> Path:
+    m = protocol.get(name)
+    model_name = m.ml_s if kind == "ml-s" else m.ml_o
+    target = out / f"{model_name}.json"
+    if target.exists():
+        raise InputError(f"{target}: already exists; refusing to overwrite it")
+    sources = [m] if kind == "ml-s" else protocol.others(name)
+    settings = collection_settings([s.folder("train", data) for s in sources])
+    collected_fraction = float(settings["label_fraction"])
+    paths = {}
+    for which, merged in ((kind, data / f"{model_name}.svmrank"), ("test", data / f"{m.stem}-test.svmrank")):
+        if not merged.is_file():
+            build_training_set(name, which, data)
+        paths[which] = merged
+    fraction = collected_fraction if label_fraction is None else label_fraction
+    train_data, test_data = load_svmrank(paths[kind]), load_svmrank(paths["test"])
+    if fraction != collected_fraction:
+        train_data = relabel(train_data, paths[kind], fraction)
+        test_data = relabel(test_data, paths["test"], fraction)
+    weights, training = train(train_data, c=c)
+    training["train"] = str(paths[kind])
+    found = {"train": metrics(train_data, weights), "test": metrics(test_data, weights, instance_of_qid(paths["test"]))}
+    provenance = Provenance(
+        maps=[s.stem for s in sources],
+        k=m.k if kind == "ml-s" else {s.stem: s.k for s in sources},
+        seeds=protocol.seeds("train") if kind == "ml-s" else {s.stem: protocol.seeds("train") for s in sources},
+        oracle=settings["selector"], time_limit_s=float(settings["time_limit"]),
+        node_limit=int(settings["max_nodes_per_instance"]) or None, label_fraction=fraction, C=c,
+        sampling={"max_nodes": protocol.ML_S_NODES if kind == "ml-s" else None,
+                  "per_map": protocol.ML_O_NODES_PER_MAP if kind == "ml-o" else None,
+                  "max_per_instance": protocol.ML_S_MAX_PER_INSTANCE if kind == "ml-s" else protocol.ML_O_MAX_PER_INSTANCE,
+                  "pairs_per_query": training["pairs_per_query"], "seed": protocol.MERGE_SEED},
+        train=data_set(paths[kind], train_data, found["train"]), test=data_set(paths["test"], test_data, found["test"]))
+    save_model(target, weights, training, found, provenance=provenance)
+    print(f"{target}: trained on {found['train']['queries']} nodes ({100 * float(np.mean(train_data.y)):.1f}% of the "
+          f"conflicts labelled 1); test ({found['test']['queries']} nodes): swapped pairs "
+          f"{100 * found['test']['swapped_pairs']:.2f}%, top pick {100 * found['test']['top_pick_accuracy']:.2f}%")
+    return target
+
+
+@reports_input_errors
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--protocol", required=True, choices=list(protocol.SHORT_NAMES))
+    p.add_argument("--kinds", nargs="+", default=["ml-s", "ml-o"], choices=["ml-s", "ml-o"])
+    p.add_argument("--data", type=Path, default=Path("data"))
+    p.add_argument("--out", type=Path, default=SHIPPED)
+    p.add_argument("--C", type=float, default=0.01)
+    p.add_argument("--label-fraction", type=float, help="default: the collected one")
+    a = p.parse_args(argv)
+    for kind in a.kinds:
+        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
