@@ -1,2 +1,5 @@
+defaults:
+  - base_map   # mlcbs.experiment.MapConfig: path, scen_pattern, models_of
+  - _self_
 path: maps/movingai/den312d.map
 scen_pattern: maps/movingai/den312d-random-{scen}.scen

@@ -1,7 +1,8 @@
-# ML-O: the shipped model trained on the five other maps, `<map>-ml-o` (<map> = the map file's stem).
-# A map without one is an error naming the missing model.
+# ML-O: the shipped model trained on the five other maps, `<map>-ml-o` (<map> = the map file's stem, or the
+# map config's models_of). A map without one is an error naming the missing model.
+defaults:
+  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - _self_
 name: ML-O
-heuristic: wdg
 selector: linear
-bypass: true
 model: "{map}-ml-o"   # a shipped model name ({map} is filled in) or a model file path

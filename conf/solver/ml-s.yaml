@@ -1,7 +1,9 @@
-# ML-S: the shipped model trained on the map being solved, `<map>-ml-s` (<map> = the map file's stem, e.g.
-# random-20-20-25-v1-ml-s, 31x79-w5-ml-s). A map without one is an error naming the missing model.
+# ML-S: the shipped model trained on the map being solved, `<map>-ml-s` (<map> = the map file's stem, or the
+# map config's models_of: random-20-20-25-v2..v5 use random-20-20-25-v1's). A map without one is an error naming
+# the missing model.
+defaults:
+  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - _self_
 name: ML-S
-heuristic: wdg
 selector: linear
-bypass: true
 model: "{map}-ml-s"   # a shipped model name ({map} is filled in) or a model file path

@@ -1,8 +1,9 @@
-# The learned ranker with a chosen model: solver.model=NAME (a shipped model, see mlcbs.models()) or a
-# model file path (with a '/' or ending in .json); set a name that tells models apart.
+# The learned ranker with a chosen model: solver.model=NAME (a shipped model, see mlcbs.models()) or a model
+# file path (with a '/' or ending in .json); set solver.name to tell models apart in the report.
 # ml-s / ml-o pick the shipped model of the map being solved.
+defaults:
+  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - _self_
 name: ML
-heuristic: wdg
 selector: linear
-bypass: true
 model: random-20-20-25-v1-ml-s

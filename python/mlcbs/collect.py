@@ -49,7 +49,7 @@ from typing import Iterable, Iterator, TextIO
 
 import mlcbs
 
-from .benchmarks.runner import run_in_pool
+from .runs import run_in_pool
 from .errors import reports_input_errors
 from . import protocol
 from .files import InputError, publish, read_rows, read_text

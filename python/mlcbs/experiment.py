@@ -1,75 +1,334 @@
-"""Hydra-driven experiments: one solve per job, configured from the repository's `conf/` folder.
+"""The paper's experiments from Hydra: one solve per job, presets for the paper's tables, resumable sweeps.
 
-    python -m mlcbs.experiment k=30 scen=2                            # one run with the defaults
-    python -m mlcbs.experiment --multirun map=room-32-32-4 solver=cbsh2,icbs k=20,25 scen=1,2,3
+    mlcbs-experiment k=30 scen=2                                    # one run (python -m mlcbs.experiment works too)
+    mlcbs-experiment -m map=room-32-32-4 solver=cbsh2,icbs k=20,25 scen=1,2,3
+    mlcbs-experiment experiment=quickstart                          # collect, train, compare ML-S with CBSH2
+    mlcbs-experiment -m experiment=main [scale=paper] [hydra/launcher=joblib|slurm]
 
-Groups: `map` (path and scenario pattern), `solver` (heuristic, selector, bypass, model: a shipped model
-name or a file; `ml-s` / `ml-o` take the shipped `<map>-ml-s` / `<map>-ml-o` of the map). Every finished
-run appends a row to `results` (the stats CSV columns); runs already there are skipped, so re-running a
-sweep resumes it. Run from the repository root (relative paths are taken from there), or pass
-`--config-dir` yourself.
+The configs are the package's copy of the repository's `conf/` (found from any directory); `--config-dir DIR`
+adds DIR before it, so DIR's files (a new preset, another `config.yaml`) take precedence. Every job's config is
+checked against the dataclasses below (ExperimentConfig) when it starts, and by the sweeper for every job of a
+sweep before any runs. Groups: `map` (path, scenario pattern), `solver` (every option of mlcbs.solve; `model` a
+shipped model name or a file; `{map}` in it is the map's stem, or its `models_of`), `experiment` (presets,
+conf/experiment/*.yaml), `scale` (small: each preset's own size; paper: the paper's).
+
+The instance of a job is, by precedence: `instance_seed` (a seeded random instance in the map's largest
+component), `instance` (the instance-th seed of the protocol set `instance_set`, mlcbs.protocol), or `scen` (the
+map's scenario file number). `k: null` takes the protocol's collection k of the map.
+
+Each finished run appends one row to `results` (mlcbs.runs: the stats CSV columns, then the job's key and full
+configuration); a run whose key is there already is skipped, so rerunning a sweep resumes it.
 """
 
 from __future__ import annotations
 
+import logging
+import math
 import sys
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, Dict, List, Optional
 
 import hydra
-from omegaconf import DictConfig
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING, DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
 
-from .benchmarks.runner import Job, append_row, done_keys, run_job
+from . import protocol
 from .files import InputError
-from .model_files import is_model_name, load_model, models
+from .model_files import is_model_name, models
+from .runs import Job, check_results_file, is_done, record, run_job
+
+log = logging.getLogger("mlcbs.experiment")
+
+_SOURCE_ROOT = Path(__file__).resolve().parents[2]  # the repository, when running from a source tree
 
 
-def model_of(cfg: DictConfig) -> str:
-    """solver.model with `{map}` replaced by the map file's stem: a shipped model name (checked here, so that
-    a map without its model is a clear error) or a model file path."""
-    map_name = Path(cfg.map.path).stem
-    model = str(cfg.solver.model).replace("{map}", map_name)
-    if is_model_name(model) and model not in models():
-        raise InputError(f"solver {cfg.solver.name}: no shipped model {model} for map {map_name} "
-                         f"(shipped: {', '.join(models()) or 'none'})")
-    return model
+def config_dir() -> Path:
+    """The package's configs (installed from the repository's conf/), else the source tree's conf/."""
+    installed = Path(__file__).resolve().parent / "conf"
+    return installed if (installed / "config.yaml").is_file() else _SOURCE_ROOT / "conf"
 
 
-def job_from(cfg: DictConfig) -> Job:
-    if cfg.instance_seed is not None:
-        scen = f"random:{cfg.instance_seed}"
-    elif cfg.map.scen_pattern is None:
-        raise ValueError(f"map {cfg.map.path} has no scenario files: set instance_seed")
-    else:
-        scen = cfg.map.scen_pattern.format(scen=cfg.scen)
-    options = {"heuristic": cfg.solver.heuristic, "selector": cfg.solver.selector, "bypass": cfg.solver.bypass,
-               "seed": cfg.seed, "time_limit": cfg.time_limit}
-    if cfg.solver.model is not None:
-        options["linear_weights"] = load_model(model_of(cfg))
-    return Job(cfg.map.path, scen, cfg.k, cfg.solver.name, options)
+HEURISTICS = ("none", "cg", "dg", "wdg")
+SELECTORS = ("o0", "earliest", "random", "o1", "o2", "o1o2", "linear")
+PIPELINES = ("quickstart", "accuracy")
 
 
-@hydra.main(version_base=None, config_path=None, config_name="config")
-def run(cfg: DictConfig) -> None:
-    job = job_from(cfg)
-    results = Path(cfg.results)
-    if job.key() in done_keys(results):
-        print(f"{' '.join(job.key())}: already in {results}")
+# ---- structured configs: the schema every job's config is checked against -------------------------------------
+
+@dataclass
+class MapConfig:
+    path: str = MISSING                    # a .map file; relative paths: see resolve_path
+    scen_pattern: Optional[str] = None     # scenario files, `{scen}` the number; null: seeded instances only
+    models_of: Optional[str] = None        # the map stem whose shipped models apply (default: this map's stem)
+
+
+@dataclass
+class SolverConfig:
+    """A name and every option of mlcbs.solve (the job's key includes all of them)."""
+    name: str = MISSING
+    heuristic: str = "wdg"
+    selector: str = "o0"
+    bypass: bool = True
+    model: Optional[str] = None            # a shipped model name or a model file, for selector=linear
+    o0_when_cardinals: bool = False
+    pair_node_budget: int = 16
+    node_limit: int = 0                    # CT expansions; 0: none
+    memory_limit_mb: float = 0.0           # 0: 80% of the machine's (or the cgroup's) memory
+    reuse_lookahead: bool = True
+    threads: int = 0
+
+
+@dataclass
+class CollectConfig:
+    """Collection and training for the quickstart; null takes the protocol's value (mlcbs.protocol)."""
+    instances: Optional[int] = None        # training instances: the first N of the protocol's train seeds
+    time_limit: Optional[float] = None     # per instance (protocol: COLLECT_TIME_LIMIT)
+    max_nodes_per_instance: Optional[int] = None   # (protocol: COLLECT_MAX_NODES_PER_INSTANCE)
+    max_nodes: Optional[int] = None        # nodes in the training set (protocol: ML_S_NODES)
+    max_per_instance: Optional[int] = None  # at most this many from one instance (protocol: ML_S_MAX_PER_INSTANCE)
+    selector: str = "o1"                   # the oracle followed
+    C: float = 0.01
+    data: str = "data/quickstart"          # the collection folder and the merged training set
+
+
+@dataclass
+class ReportConfig:
+    out: Optional[str] = None              # after a sweep or a pipeline, write tables and plots here
+    baseline: str = "CBSH2-WDG"            # the solver the others are compared with
+
+
+@dataclass
+class AccuracyConfig:
+    data: str = "data"                     # merged test sets <data>/<stem>-test.svmrank
+    maps: Optional[List[str]] = None       # protocol maps (short names); null: all six
+    models: Optional[str] = None           # a folder of <stem>-ml-s.json / -ml-o.json (default: the shipped)
+
+
+@dataclass
+class ExperimentConfig:
+    map: MapConfig = field(default_factory=MapConfig)
+    solver: SolverConfig = field(default_factory=SolverConfig)
+    k: Optional[int] = 20                  # agents; null: the protocol's k for the map
+    scen: int = 1
+    instance_seed: Optional[int] = None
+    instance: Optional[int] = None
+    instance_set: str = "evaluation"
+    seed: int = 0                          # the solver's tie-breaking seed
+    time_limit: float = 60.0
+    time_limit_by_map: Dict[str, float] = field(default_factory=dict)   # map stem -> seconds
+    instances: int = 20                    # instances per (map, k) in the presets' sweeps
+    scale: str = "small"
+    results: str = "results/experiments.csv"
+    root: Optional[str] = None             # a folder holding maps/ (besides the current one and the source tree)
+    pipeline: Optional[str] = None         # quickstart | accuracy: a run that is not one solve
+    workers: int = 0                       # a pipeline's parallel solves; 0: all cores
+    collect: CollectConfig = field(default_factory=CollectConfig)
+    report: ReportConfig = field(default_factory=ReportConfig)
+    accuracy: AccuracyConfig = field(default_factory=AccuracyConfig)
+
+    def __post_init__(self) -> None:
+        s = self.solver
+        if s.heuristic not in HEURISTICS:
+            raise InputError(f"solver.heuristic={s.heuristic}: one of {', '.join(HEURISTICS)}")
+        if s.selector not in SELECTORS:
+            raise InputError(f"solver.selector={s.selector}: one of {', '.join(SELECTORS)}")
+        if (s.selector == "linear") != (s.model is not None):
+            raise InputError(f"solver {s.name}: selector=linear needs a model and a model needs selector=linear "
+                             f"(selector={s.selector}, model={s.model})")
+        for name, value in [("time_limit", self.time_limit), *((f"time_limit_by_map.{m}", v)
+                                                              for m, v in self.time_limit_by_map.items())]:
+            if not (math.isfinite(value) and value > 0):
+                raise InputError(f"{name}={value}: must be a positive number of seconds")
+        if self.k is not None and self.k < 1:
+            raise InputError(f"k={self.k}: must be at least 1")
+        for name in ("instance", "instance_seed", "scen", "seed", "instances", "workers"):
+            value = getattr(self, name)
+            if value is not None and value < 0:
+                raise InputError(f"{name}={value}: must not be negative")
+        if self.pipeline is not None and self.pipeline not in PIPELINES:
+            raise InputError(f"pipeline={self.pipeline}: one of {', '.join(PIPELINES)}")
+        if self.instance_set not in protocol.SEEDS:
+            raise InputError(f"instance_set={self.instance_set}: one of {', '.join(protocol.SEEDS)}")
+
+
+def settings_of(cfg: DictConfig) -> ExperimentConfig:
+    """The job's config checked against ExperimentConfig (types, unknown keys, values); InputError naming the
+    problem."""
+    try:
+        job_keys = [k for k in cfg.keys() if k != "hydra"]  # a sweeper's composed config has the hydra node
+        plain = OmegaConf.to_container(OmegaConf.masked_copy(cfg, job_keys), resolve=True)
+        merged = OmegaConf.merge(OmegaConf.structured(ExperimentConfig), plain)
+        return OmegaConf.to_object(merged)
+    except OmegaConfBaseException as e:
+        raise InputError(f"config: {str(e).splitlines()[0]} ({getattr(e, 'full_key', '') or 'top level'})") from None
+
+
+# The schemas of the map and solver groups: each conf/map and conf/solver file extends them (`defaults:
+# [base_map]`), so every option can be overridden from the command line and is type-checked when composed.
+ConfigStore.instance().store(group="map", name="base_map", node=MapConfig)
+ConfigStore.instance().store(group="solver", name="base_solver", node=SolverConfig)
+
+
+# ---- from a config to a job -------------------------------------------------------------------------------------
+
+def resolve_path(path: str, root: Optional[str] = None) -> Path:
+    """An input path: absolute as given; relative to the current directory, then to `root`, then to the source
+    tree this package runs from, the first that exists. InputError listing the places searched."""
+    p = Path(path)
+    if p.is_absolute():
+        if not p.exists():
+            raise InputError(f"{p}: no such file")
+        return p
+    bases = [Path.cwd(), *([Path(root)] if root else []), _SOURCE_ROOT]
+    for base in bases:
+        if (base / p).exists():
+            return base / p
+    raise InputError(f"{path}: not found under {', '.join(str(b) for b in dict.fromkeys(bases))} (run from the "
+                     "repository root, or set root=FOLDER)")
+
+
+def instance_seeds(which: str, n: int) -> list[int]:
+    """The first n seeds of a protocol set. The paper's scale needs more evaluation instances (100) than the
+    protocol's set holds: further seeds continue after the set's last one, and must not meet another set."""
+    seeds = protocol.seeds(which)
+    if n <= len(seeds):
+        return seeds[:n]
+    more = list(range(seeds[-1] + 1, seeds[-1] + 1 + n - len(seeds)))
+    others = {s for name in protocol.SEEDS if name != which for s in protocol.seeds(name)}
+    if others & set(more):
+        raise InputError(f"{n} instances of set {which}: seeds {min(others & set(more))}... belong to another set")
+    return seeds + more
+
+
+def map_stem(settings: ExperimentConfig) -> str:
+    return Path(settings.map.path).stem
+
+
+def k_of(settings: ExperimentConfig) -> int:
+    if settings.k is not None:
+        return settings.k
+    try:
+        return protocol.get(map_stem(settings)).k
+    except InputError:
+        raise InputError(f"k=null takes the protocol's k, but map {map_stem(settings)} is not a protocol map "
+                         f"({', '.join(m.stem for m in protocol.MAPS)}): set k") from None
+
+
+def time_limit_of(settings: ExperimentConfig) -> float:
+    return float(settings.time_limit_by_map.get(map_stem(settings), settings.time_limit))
+
+
+def model_of(settings: ExperimentConfig) -> Optional[str]:
+    """solver.model with `{map}` replaced by the map's stem (or its models_of): a shipped model name (checked
+    here, so that a map without its model is a clear error naming it) or a model file path."""
+    if settings.solver.model is None:
+        return None
+    owner = settings.map.models_of or map_stem(settings)
+    model = settings.solver.model.replace("{map}", owner)
+    if is_model_name(model):
+        if model not in models():
+            raise InputError(f"solver {settings.solver.name}: no shipped model {model} for map {map_stem(settings)} "
+                             f"(shipped: {', '.join(models()) or 'none'}; train it, or set solver.model=FILE)")
+        return model
+    return str(resolve_path(model, settings.root))
+
+
+def scen_of(settings: ExperimentConfig) -> str:
+    if settings.instance_seed is not None:
+        return f"random:{settings.instance_seed}"
+    if settings.instance is not None:
+        return f"random:{instance_seeds(settings.instance_set, settings.instance + 1)[settings.instance]}"
+    if settings.map.scen_pattern is None:
+        raise InputError(f"map {settings.map.path} has no scenario files: set instance_seed or instance")
+    return str(resolve_path(settings.map.scen_pattern.format(scen=settings.scen), settings.root))
+
+
+def solve_options(settings: ExperimentConfig) -> dict:
+    s = settings.solver
+    return {"heuristic": s.heuristic, "selector": s.selector, "bypass": s.bypass, "seed": settings.seed,
+            "time_limit": time_limit_of(settings), "node_limit": s.node_limit, "pair_node_budget": s.pair_node_budget,
+            "memory_limit_mb": s.memory_limit_mb, "o0_when_cardinals": s.o0_when_cardinals,
+            "reuse_lookahead": s.reuse_lookahead, "threads": s.threads}
+
+
+def job_from(settings: ExperimentConfig) -> Job:
+    """The solve a (checked) job config describes."""
+    map_path = str(resolve_path(settings.map.path, settings.root))
+    return Job(map_path, scen_of(settings), k_of(settings), settings.solver.name, solve_options(settings),
+               model=model_of(settings))
+
+
+def job_and_results(cfg: DictConfig) -> tuple[Optional[Job], Path]:
+    """The job of a composed config (None for a pipeline) and its results file; used by the sweeper to check
+    every job and skip the done ones before launching."""
+    settings = settings_of(cfg)
+    if settings.pipeline is not None:
+        return None, Path(settings.results)
+    return job_from(settings), Path(settings.results)
+
+
+# ---- resolvers usable in the configs -----------------------------------------------------------------------------
+
+def _protocol(name: str, field_name: Optional[str] = None):
+    """${protocol:CONSTANT} (e.g. COLLECT_TIME_LIMIT) or ${protocol:MAP,FIELD} (e.g. random,k)."""
+    if field_name is None:
+        if not name.isupper() or not hasattr(protocol, name):
+            raise InputError(f"${{protocol:{name}}}: not a constant of mlcbs.protocol")
+        return getattr(protocol, name)
+    return getattr(protocol.get(name), field_name)
+
+
+if not OmegaConf.has_resolver("protocol"):
+    OmegaConf.register_new_resolver("protocol", _protocol)
+
+
+# ---- the Hydra app ------------------------------------------------------------------------------------------------
+
+def _refuse_unswept_grid(cfg: DictConfig) -> None:
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+    if not HydraConfig.initialized():
         return
+    hc = HydraConfig.get()
+    if hc.mode == RunMode.RUN and hc.sweeper.get("grid"):
+        raise InputError(f"experiment={hc.runtime.choices.get('experiment')} is a sweep: run it with --multirun (-m)")
+
+
+def run_one(cfg: DictConfig) -> str:
+    """One job: a pipeline, or one solve appended to the results file unless its key is there already. Returns
+    the run's status ('done' when skipped)."""
+    _refuse_unswept_grid(cfg)
+    settings = settings_of(cfg)
+    if settings.pipeline is not None:
+        from . import presets
+        return presets.run_pipeline(settings)
+    job = job_from(settings)
+    results = Path(settings.results)
+    check_results_file(results)
+    key = job.key()
+    if is_done(results, key):
+        log.info(f"{job.config} {Path(job.map_path).name} {job.scen_name()} k={job.k}: already in {results} "
+                 f"(job {key})")
+        return "done"
     row = run_job(job)
-    append_row(results, row)
-    print(f"{row['solver']} {row['map']} {row['scen']} k={row['k']}: {row['status']} cost={row['cost']} "
-          f"nodes={row['hl_expanded']} {row['runtime_s']:.3f}s -> {results}")
+    if not record(results, row):
+        log.info(f"job {key}: written meanwhile by another process; not written twice")
+    log.info(f"{row['solver']} {row['map']} {row['scen']} k={row['k']}: {row['status']} cost={row['cost']} "
+             f"nodes={row['hl_expanded']} {row['runtime_s']:.3f}s -> {results} (job {key})")
+    return str(row["status"])
+
+
+@hydra.main(version_base=None, config_path=str(config_dir()), config_name="config")
+def run(cfg: DictConfig) -> Any:
+    return run_one(cfg)
 
 
 def main() -> None:
-    if not any(a.startswith(("--config-dir", "-cd")) for a in sys.argv[1:]):
-        conf = Path.cwd() / "conf"
-        if not (conf / "config.yaml").exists():
-            sys.exit(f"mlcbs.experiment: {conf / 'config.yaml'} not found; run from the repository root "
-                     "or pass --config-dir")
-        sys.argv[1:1] = ["--config-dir", str(conf)]
     run()
 
 
 if __name__ == "__main__":
-    main()
+    from mlcbs.experiment import main as _main  # the task function must live in mlcbs.experiment, not __main__
+    _main()

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
-from .benchmarks.runner import Job, run_job
+from .runs import Job, run_job
 from .errors import reports_input_errors
 from .model_files import Provenance, save_model
 from .ranker import instance_of_qid, load_svmrank, metrics, train

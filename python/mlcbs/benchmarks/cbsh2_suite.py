@@ -17,7 +17,7 @@ import pandas as pd
 
 from ..configs import CONFIGS
 from .report import commonly_solved_table, cost_disagreements, node_ratio
-from .runner import Job, default_workers, run_with_progress
+from ..runs import Job, default_workers, run_with_progress
 
 
 # (map, scenarios, agent counts)

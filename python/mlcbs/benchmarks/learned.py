@@ -20,7 +20,7 @@ from ..collect import parse_seeds
 from ..errors import reports_input_errors
 from ..model_files import read_model
 from .report import commonly_solved_table, cost_disagreements, node_ratio
-from .runner import Job, default_workers, run_with_progress
+from ..runs import Job, default_workers, run_with_progress
 
 
 def par10(df: pd.DataFrame, config: str, time_limit: float) -> float:

@@ -21,7 +21,7 @@ from pathlib import Path
 import pandas as pd
 
 from .report import cost_disagreements
-from .runner import Job, default_workers, run_with_progress
+from ..runs import Job, default_workers, run_with_progress
 
 SELECTORS = ["o0", "o1", "o2", "o1o2"]
 # set name -> (k, [(map file, scenario file)])

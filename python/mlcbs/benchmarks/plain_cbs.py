@@ -16,7 +16,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..configs import CONFIGS
-from .runner import Job, run_jobs
+from ..runs import Job, run_jobs
 
 
 def summarize(df: pd.DataFrame, time_limit: float) -> str:

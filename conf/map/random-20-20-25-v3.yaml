@@ -1,0 +1,6 @@
+defaults:
+  - base_map   # mlcbs.experiment.MapConfig: path, scen_pattern, models_of
+  - _self_
+path: maps/paper/random-20-20-25-v3.map
+scen_pattern: maps/paper/random-20-20-25-v3-test{scen}.scen
+models_of: random-20-20-25-v1   # ML-S / ML-O of the random map (mlcbs.protocol) apply

@@ -1,0 +1,501 @@
+"""Tables and plots from results files, the paper's way (Tables 1 and 3, the success-rate figures):
+
+    mlcbs-report RESULTS.csv [RESULTS.csv ...] --out DIR [--baseline CBSH2-WDG] [--time-limit S]
+    python -m mlcbs.report ...            (the same)
+
+writes, in DIR (the files are derived, so they are replaced):
+
+- `table.md`, `table.csv`: per map and k, for every solver: the runs, the success rate, the instances solved
+  by both the solver and the baseline, the mean runtime, CT size (CT nodes expanded), oracle time and search
+  time (runtime minus oracle time) on the instances solved by every solver of that map and k ("commonly
+  solved"), and PAR10 (the mean runtime over all runs, an unsolved run counting 10 times its time limit). Per
+  map, the improvement over the baseline: 1 - solver / baseline for the runtime and CT size over the map's
+  commonly solved instances (all k pooled) and for PAR10 over all the map's runs. Then the overall success of
+  each solver over all runs.
+- `ratios.md`, `ratios.csv`: per map and overall, for every solver against the baseline on the instances both
+  solve: the geometric means of the runtime and CT-size ratios (solver / baseline; CT sizes below 1 count as 1)
+  with 95% bootstrap intervals (10,000 resamples of the instances, seed 0), and the p-value of a two-sided
+  Wilcoxon signed-rank test of the log ratios.
+- `success_vs_k.png` (success rate against k, one panel per map), `success_vs_time.png` (the share of runs
+  solved within t seconds, for t up to the limit, from the run times of the runs at the largest limit: one panel
+  per map, a line per solver and k), `runtime_scatter.png` (log-log runtimes of each solver against the
+  baseline's on the same instances; unsolved runs sit at their limit).
+
+Maps that differ only in a `-vN` suffix (random-20-20-25-v1..v5) are one map here, as in the paper. An
+instance is (map, scenario, k, solver seed). A solver is a row's `solver` name; when rows of one name differ in
+their configuration (the `job` column: an option, the model, the time limit; the seed aside), each
+configuration is its own solver, named with what differs, e.g. `CBSH2-WDG[selector=o1]`. Rows with the same
+job key count once. Files from before the `job` columns are read too (PAR10 then needs --time-limit).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import re
+import sys
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import pandas as pd
+
+from .errors import reports_input_errors
+from .files import InputError, read_rows
+
+REQUIRED = ["map", "scen", "k", "solver", "status", "runtime_s", "hl_expanded"]
+BOOTSTRAP = 10_000
+
+
+# ---- reading --------------------------------------------------------------------------------------------------
+
+def family(map_name: str) -> str:
+    """A map's name in the report: the file name without .map and without a -vN suffix."""
+    return re.sub(r"-v\d+$", "", str(map_name).removesuffix(".map"))
+
+
+def _signature(job: str) -> str:
+    """The configuration of a run apart from its instance and seed (what tells solvers of one name apart)."""
+    if not job:
+        return ""
+    d = json.loads(job)
+    options = dict(d.get("options", {}))
+    options.pop("seed", None)
+    return json.dumps({"options": options, "model_sha256": d.get("model_sha256"), "solver": d.get("solver"),
+                       "version": d.get("version")}, sort_keys=True)
+
+
+def _differences(signatures: list[str]) -> dict[str, str]:
+    """For signatures of one solver name: a short text of what each one's options are where they differ."""
+    parsed = {s: json.loads(s) for s in signatures}
+    flat = {s: {**{f"{k}": v for k, v in p["options"].items()}, "model": (p["model_sha256"] or "")[:8],
+                "version": p["version"]} for s, p in parsed.items()}
+    keys = sorted({k for f in flat.values() for k in f})
+    differing = [k for k in keys if len({json.dumps(f.get(k)) for f in flat.values()}) > 1]
+    return {s: ",".join(f"{k}={_short(flat[s].get(k))}" for k in differing) for s in signatures}
+
+
+def _short(v) -> str:
+    if isinstance(v, float) and v.is_integer():
+        return str(int(v))
+    return str(v).lower() if isinstance(v, bool) else str(v)
+
+
+def load(paths: list[Path], time_limit: Optional[float] = None) -> pd.DataFrame:
+    """The rows of the results files, one frame: checked columns, numbers parsed, a `label` per solver
+    configuration, `family`, `instance`, `solved`, `limit` (each run's time limit) and `par10`."""
+    frames = []
+    for path in paths:
+        rows = list(read_rows(Path(path)))
+        if not rows:
+            continue
+        df = pd.DataFrame(rows)
+        missing = [c for c in REQUIRED if c not in df.columns]
+        if missing:
+            raise InputError(f"{path}: not a results file (no column {', '.join(missing)})")
+        if "time_limit" not in df.columns or (df["time_limit"] == "").any():
+            if time_limit is None:
+                raise InputError(f"{path}: has runs without a time_limit column (an older file): give --time-limit")
+            df["time_limit"] = df.get("time_limit", pd.Series([""] * len(df))).replace("", str(time_limit))
+        df["source"] = str(path)
+        frames.append(df)
+    if not frames:
+        raise InputError(f"no runs in {', '.join(str(p) for p in paths)}")
+    df = pd.concat(frames, ignore_index=True)
+    if "job_key" in df.columns:
+        keyed = df["job_key"].fillna("") != ""
+        df = pd.concat([df[keyed].drop_duplicates("job_key"), df[~keyed]], ignore_index=True)
+    for c in ("k", "runtime_s", "hl_expanded", "time_limit", "time_oracle_s"):
+        if c in df.columns:
+            df[c] = pd.to_numeric(df[c], errors="coerce")
+    bad = df[df[["k", "runtime_s", "hl_expanded", "time_limit"]].isna().any(axis=1)]
+    if len(bad):
+        raise InputError(f"{bad.iloc[0]['source']}: a row with a k, runtime_s, hl_expanded or time_limit that is not "
+                         f"a number ({bad.iloc[0]['solver']} {bad.iloc[0]['scen']})")
+    df["k"] = df["k"].astype(int)
+    df["seed"] = df["seed"].replace("", "0") if "seed" in df.columns else "0"
+    if "time_oracle_s" not in df.columns:
+        df["time_oracle_s"] = np.nan
+    df["signature"] = df["job"].fillna("").map(_signature) if "job" in df.columns else ""
+    df["label"] = df["solver"]
+    for name, group in df.groupby("solver"):
+        signatures = sorted(set(group["signature"]))
+        if len(signatures) > 1:
+            known = [s for s in signatures if s]
+            text = _differences(known) if len(known) > 1 else {s: "" for s in known}
+            text[""] = "no job column"
+            df.loc[group.index, "label"] = group["signature"].map(lambda s: f"{name}[{text[s]}]" if text[s] else name)
+    df["family"] = df["map"].map(family)
+    df["instance"] = df["map"].astype(str) + "|" + df["scen"].astype(str) + "|" + df["k"].astype(str) + "|" + \
+        df["seed"].astype(str)
+    df["solved"] = df["status"] == "optimal"
+    df["limit"] = df["time_limit"]
+    df["par10"] = df["runtime_s"].where(df["solved"], 10 * df["limit"])
+    df["search_s"] = df["runtime_s"] - df["time_oracle_s"]
+    duplicated = df.duplicated(["label", "instance"])
+    if duplicated.any():
+        row = df[duplicated].iloc[0]
+        print(f"warning: {duplicated.sum()} runs repeat a solver's instance and count once (e.g. {row['label']} "
+              f"{row['map']} {row['scen']} k={row['k']} seed={row['seed']} in {row['source']})", file=sys.stderr)
+        df = df[~duplicated].reset_index(drop=True)
+    return df
+
+
+def ordered_labels(df: pd.DataFrame, baseline: str) -> list[str]:
+    """The solvers, the baseline first, then in order of first appearance."""
+    labels = list(dict.fromkeys(df["label"]))
+    return sorted(labels, key=lambda s: (s != baseline, labels.index(s)))
+
+
+# ---- tables ----------------------------------------------------------------------------------------------------
+
+def commonly_solved(group: pd.DataFrame, labels: list[str]) -> list[str]:
+    """The instances solved by every one of `labels` in this group."""
+    solved = group[group["solved"]].groupby("instance")["label"].apply(set)
+    return sorted(i for i, s in solved.items() if set(labels) <= s)
+
+
+def table(df: pd.DataFrame, baseline: str) -> pd.DataFrame:
+    """Table 1 / Table 3 in long form: one row per (map, k, solver), then per map one improvement row per solver,
+    then one overall row per solver."""
+    labels = ordered_labels(df, baseline)
+    out = []
+    for fam, by_map in df.groupby("family", sort=True):
+        present = [s for s in labels if s in set(by_map["label"])]
+        pooled_common = []
+        for k, group in by_map.groupby("k", sort=True):
+            here = [s for s in present if s in set(group["label"])]
+            common = commonly_solved(group, here)
+            pooled_common += common
+            base_solved = set(group[(group["label"] == baseline) & group["solved"]]["instance"])
+            for s in here:
+                mine = group[group["label"] == s]
+                both = mine[mine["instance"].isin(common)]
+                out.append({"row": "k", "map": fam, "k": k, "solver": s, "runs": len(mine),
+                            "solved": int(mine["solved"].sum()), "success_pct": 100 * mine["solved"].mean(),
+                            "solved_with_baseline": (int(mine[mine["solved"]]["instance"].isin(base_solved).sum())
+                                                     if baseline in here else np.nan),
+                            "commonly_solved": len(common), "runtime_s": _mean(both["runtime_s"]),
+                            "ct_nodes": _mean(both["hl_expanded"]), "oracle_s": _mean(both["time_oracle_s"]),
+                            "search_s": _mean(both["search_s"]), "par10_s": mine["par10"].mean()})
+        if baseline in present:
+            common = by_map[by_map["instance"].isin(pooled_common)]
+            base_common = common[common["label"] == baseline]
+            base_all = by_map[by_map["label"] == baseline]
+            for s in present:
+                mine, mine_all = common[common["label"] == s], by_map[by_map["label"] == s]
+                out.append({"row": "improvement", "map": fam, "k": np.nan, "solver": s, "runs": len(mine_all),
+                            "solved": int(mine_all["solved"].sum()), "success_pct": 100 * mine_all["solved"].mean(),
+                            "commonly_solved": len(set(pooled_common)),
+                            "runtime_s": _gain(mine["runtime_s"], base_common["runtime_s"]),
+                            "ct_nodes": _gain(mine["hl_expanded"], base_common["hl_expanded"]),
+                            "par10_s": _gain(mine_all["par10"], base_all["par10"])})
+    for s in labels:
+        mine = df[df["label"] == s]
+        out.append({"row": "overall", "map": "all", "k": np.nan, "solver": s, "runs": len(mine),
+                    "solved": int(mine["solved"].sum()), "success_pct": 100 * mine["solved"].mean(),
+                    "par10_s": mine["par10"].mean()})
+    return pd.DataFrame(out)
+
+
+def _mean(values: pd.Series) -> float:
+    values = values.dropna()
+    return float(values.mean()) if len(values) else float("nan")
+
+
+def _gain(mine: pd.Series, base: pd.Series) -> float:
+    """The improvement 1 - mean(mine) / mean(base), in percent."""
+    if not len(mine) or not len(base) or base.mean() == 0:
+        return float("nan")
+    return 100 * (1 - mine.mean() / base.mean())
+
+
+def _geomean_ci(log_ratios: np.ndarray, rng: np.random.Generator) -> tuple[float, float, float]:
+    if len(log_ratios) == 0:
+        return (float("nan"),) * 3
+    means = rng.choice(log_ratios, size=(BOOTSTRAP, len(log_ratios)), replace=True).mean(axis=1)
+    lo, hi = np.quantile(means, [0.025, 0.975])
+    return float(np.exp(log_ratios.mean())), float(np.exp(lo)), float(np.exp(hi))
+
+
+def _wilcoxon(log_ratios: np.ndarray) -> float:
+    if len(log_ratios) < 2 or not np.any(log_ratios != 0):
+        return float("nan")
+    from scipy.stats import wilcoxon
+    return float(wilcoxon(log_ratios).pvalue)
+
+
+def ratios(df: pd.DataFrame, baseline: str) -> pd.DataFrame:
+    """Per map and overall, each solver against the baseline on the instances both solve."""
+    out = []
+    labels = [s for s in ordered_labels(df, baseline) if s != baseline]
+    if baseline not in set(df["label"]):
+        return pd.DataFrame(out)
+    scopes = [(fam, g) for fam, g in df.groupby("family", sort=True)] + [("all", df)]
+    for scope, group in scopes:
+        base = group[(group["label"] == baseline) & group["solved"]].set_index("instance")
+        for s in labels:
+            mine = group[(group["label"] == s) & group["solved"]].set_index("instance")
+            both = base.index.intersection(mine.index)
+            if not len(both):
+                continue
+            rng = np.random.default_rng(0)
+            row = {"map": scope, "solver": s, "baseline": baseline, "instances": len(both)}
+            for name, column in (("runtime", "runtime_s"), ("ct_nodes", "hl_expanded")):
+                a = np.maximum(mine.loc[both, column].to_numpy(float), 1.0 if column == "hl_expanded" else 1e-9)
+                b = np.maximum(base.loc[both, column].to_numpy(float), 1.0 if column == "hl_expanded" else 1e-9)
+                logs = np.log(a / b)
+                g, lo, hi = _geomean_ci(logs, rng)
+                row.update({f"{name}_ratio": g, f"{name}_ci_low": lo, f"{name}_ci_high": hi,
+                            f"{name}_wilcoxon_p": _wilcoxon(logs)})
+            out.append(row)
+    return pd.DataFrame(out)
+
+
+def _fmt(v, spec: str) -> str:
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "-"
+    return format(v, spec)
+
+
+def table_markdown(t: pd.DataFrame, baseline: str) -> str:
+    lines = [f"Success rate; runtime, CT size (nodes expanded), oracle and search time as means over the instances "
+             f"solved by every solver of the map and k; PAR10 over all runs (unsolved: 10 x the limit). "
+             f"Baseline: {baseline}.", ""]
+    if baseline not in set(t["solver"]):
+        lines[-1:] = [f"(The baseline {baseline} is not among the solvers: pass --baseline NAME, one of "
+                      f"{', '.join(dict.fromkeys(t['solver']))}.)", ""]
+    for fam, rows in t[t["row"] != "overall"].groupby("map", sort=False):
+        lines += [f"### {fam}", "",
+                  f"| k | solver | runs | success % | solved (with {baseline}) | common | runtime s | CT nodes | "
+                  "oracle s | search s | PAR10 s |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for _, r in rows[rows["row"] == "k"].iterrows():
+            lines.append(f"| {r['k']:.0f} | {r['solver']} | {r['runs']} | {_fmt(r['success_pct'], '.1f')} | "
+                         f"{r['solved']} ({_fmt(r['solved_with_baseline'], '.0f')}) | {r['commonly_solved']:.0f} | "
+                         f"{_fmt(r['runtime_s'], '.3f')} | {_fmt(r['ct_nodes'], ',.0f')} | {_fmt(r['oracle_s'], '.3f')} | "
+                         f"{_fmt(r['search_s'], '.3f')} | {_fmt(r['par10_s'], '.2f')} |")
+        for _, r in rows[(rows["row"] == "improvement") & (rows["solver"] != baseline)].iterrows():
+            lines.append(f"| | improvement over {baseline}: {r['solver']} | {r['runs']} | {_fmt(r['success_pct'], '.1f')} "
+                         f"| {r['solved']} | {r['commonly_solved']:.0f} | {_fmt(r['runtime_s'], '.1f')}% | "
+                         f"{_fmt(r['ct_nodes'], '.1f')}% | | | {_fmt(r['par10_s'], '.1f')}% |")
+        lines.append("")
+    lines += ["### overall", "", "| solver | runs | solved | success % | PAR10 s |", "|---|---|---|---|---|"]
+    for _, r in t[t["row"] == "overall"].iterrows():
+        lines.append(f"| {r['solver']} | {r['runs']} | {r['solved']} | {_fmt(r['success_pct'], '.1f')} | "
+                     f"{_fmt(r['par10_s'], '.2f')} |")
+    return "\n".join(lines) + "\n"
+
+
+def ratios_markdown(r: pd.DataFrame) -> str:
+    lines = ["Geometric means of solver / baseline on the instances both solve, 95% bootstrap intervals, and the "
+             "p-value of a paired Wilcoxon signed-rank test of the log ratios (below 1: the solver is faster / "
+             "smaller).", "",
+             "| map | solver | baseline | instances | runtime ratio [95% CI] | p | CT-size ratio [95% CI] | p |",
+             "|---|---|---|---|---|---|---|---|"]
+    for _, x in r.iterrows():
+        lines.append(f"| {x['map']} | {x['solver']} | {x['baseline']} | {x['instances']} | "
+                     f"{x['runtime_ratio']:.3f} [{x['runtime_ci_low']:.3f}, {x['runtime_ci_high']:.3f}] | "
+                     f"{_fmt(x['runtime_wilcoxon_p'], '.2g')} | {x['ct_nodes_ratio']:.3f} [{x['ct_nodes_ci_low']:.3f}, "
+                     f"{x['ct_nodes_ci_high']:.3f}] | {_fmt(x['ct_nodes_wilcoxon_p'], '.2g')} |")
+    return "\n".join(lines) + "\n"
+
+
+# ---- plots -----------------------------------------------------------------------------------------------------
+
+def _panels(n: int):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    cols = min(3, max(1, n))
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    return plt, fig, list(axes.flat)
+
+
+def plot_success_vs_k(df: pd.DataFrame, baseline: str, path: Path) -> None:
+    labels = ordered_labels(df, baseline)
+    families = sorted(df["family"].unique())
+    plt, fig, axes = _panels(len(families))
+    for ax, fam in zip(axes, families):
+        mine = df[df["family"] == fam]
+        for s in labels:
+            rate = mine[mine["label"] == s].groupby("k")["solved"].mean() * 100
+            if len(rate):
+                ax.plot(rate.index, rate.values, marker="o", label=s)
+        ax.set_title(fam)
+        ax.set_xlabel("agents k")
+        ax.set_ylabel("success rate (%)")
+        ax.set_ylim(-3, 103)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_success_vs_time(df: pd.DataFrame, baseline: str, path: Path) -> None:
+    """Per map, the share of runs solved within t, from the runs at the largest limit of each solver name."""
+    families = sorted(df["family"].unique())
+    plt, fig, axes = _panels(len(families))
+    styles = ["-", "--", ":", "-."]
+    for ax, fam in zip(axes, families):
+        mine = df[df["family"] == fam]
+        largest = mine.groupby("solver")["limit"].transform("max")
+        mine = mine[mine["limit"] == largest]
+        limit = float(mine["limit"].max())
+        t = np.geomspace(max(1e-3, min(limit / 1e4, float(mine["runtime_s"].min()) or 1e-3)), limit, 200)
+        ks = sorted(mine["k"].unique())
+        for c, s in enumerate(ordered_labels(mine, baseline)):
+            for j, k in enumerate(ks):
+                runs = mine[(mine["label"] == s) & (mine["k"] == k)]
+                if not len(runs):
+                    continue
+                times = np.sort(runs[runs["solved"]]["runtime_s"].to_numpy())
+                share = 100 * np.searchsorted(times, t, side="right") / len(runs)
+                ax.plot(t, share, color=f"C{c}", linestyle=styles[j % len(styles)],
+                        label=f"{s} k={k}" if len(ks) > 1 else s)
+        ax.set_xscale("log")
+        ax.set_title(f"{fam} (limit {limit:g} s)")
+        ax.set_xlabel("time limit (s)")
+        ax.set_ylabel("solved (%)")
+        ax.set_ylim(-3, 103)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_runtime_scatter(df: pd.DataFrame, baseline: str, path: Path) -> bool:
+    others = [s for s in ordered_labels(df, baseline) if s != baseline]
+    if baseline not in set(df["label"]) or not others:
+        return False
+    plt, fig, axes = _panels(len(others))
+    base = df[df["label"] == baseline].set_index("instance")
+    for ax, s in zip(axes, others):
+        mine = df[df["label"] == s].set_index("instance")
+        both = base.index.intersection(mine.index)
+        x = base.loc[both, "runtime_s"].where(base.loc[both, "solved"], base.loc[both, "limit"]).clip(lower=1e-4)
+        y = mine.loc[both, "runtime_s"].where(mine.loc[both, "solved"], mine.loc[both, "limit"]).clip(lower=1e-4)
+        for fam in sorted(set(mine.loc[both, "family"])):
+            sel = mine.loc[both, "family"] == fam
+            ax.scatter(x[sel], y[sel], s=10, alpha=0.6, label=fam)
+        if len(both):
+            lo, hi = float(min(x.min(), y.min())), float(max(x.max(), y.max()))
+            ax.plot([lo, hi], [lo, hi], color="grey", linewidth=0.8)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel(f"{baseline} runtime (s)")
+        ax.set_ylabel(f"{s} runtime (s)")
+        ax.set_title(f"{s} vs {baseline} ({len(both)} runs)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return True
+
+
+# ---- the command -----------------------------------------------------------------------------------------------
+
+def _replace(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def write_report(paths: list[Path], out: Path, baseline: str = "CBSH2-WDG", time_limit: Optional[float] = None,
+                 plots: bool = True) -> list[Path]:
+    """Writes the tables and plots of the results files into `out`; returns the files written."""
+    df = load([Path(p) for p in paths], time_limit)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    t, r = table(df, baseline), ratios(df, baseline)
+    written = []
+    for name, text in (("table.md", table_markdown(t, baseline)), ("table.csv", t.to_csv(index=False)),
+                       ("ratios.md", ratios_markdown(r)), ("ratios.csv", r.to_csv(index=False))):
+        _replace(out / name, text)
+        written.append(out / name)
+    if plots:
+        plot_success_vs_k(df, baseline, out / "success_vs_k.png")
+        plot_success_vs_time(df, baseline, out / "success_vs_time.png")
+        written += [out / "success_vs_k.png", out / "success_vs_time.png"]
+        if plot_runtime_scatter(df, baseline, out / "runtime_scatter.png"):
+            written.append(out / "runtime_scatter.png")
+    return written
+
+
+def read_markdown(written: list[Path]) -> str:
+    return "\n".join(p.read_text(encoding="utf-8") for p in written if p.suffix == ".md")
+
+
+# The text tables of the benchmark scripts (mlcbs.benchmarks.*), kept as they print.
+
+def commonly_solved_table(df: pd.DataFrame, configs: list[str]) -> str:
+    """Per (map, k) and configuration: solved counts, and runtime / CT-node statistics on the instances solved by
+    every configuration."""
+    df = df[df["solver"].isin(configs)].copy()
+    df["solved"] = df["status"] == "optimal"
+    lines = []
+    for (map_name, k), group in df.groupby(["map", "k"], sort=True):
+        runs = group.pivot_table(index="scen", columns="solver", values="solved", aggfunc="first")
+        present = [c for c in configs if c in runs.columns]
+        common = runs.index[runs[present].fillna(False).all(axis=1)] if present else []
+        lines.append(f"\n{map_name}  k={k}  ({len(runs)} instances, {len(common)} solved by all)")
+        width = max([12, *(len(c) for c in present)])
+        lines.append(f"  {'solver':<{width}} {'solved':>7} {'med_s':>8} {'mean_s':>8} {'med_nodes':>10} {'mean_nodes':>11}")
+        for c in present:
+            mine = group[group["solver"] == c]
+            solved = mine[mine["solved"]]
+            both = mine[mine["scen"].isin(common)]
+            cell = lambda s, f: f"{f(s):.3f}" if len(s) else "-"
+            nodes = lambda s, f: f"{f(s):.0f}" if len(s) else "-"
+            lines.append(f"  {c:<{width}} {len(solved):>3}/{len(mine):<3} {cell(both['runtime_s'], pd.Series.median):>8} "
+                         f"{cell(both['runtime_s'], pd.Series.mean):>8} {nodes(both['hl_expanded'], pd.Series.median):>10} "
+                         f"{nodes(both['hl_expanded'], pd.Series.mean):>11}")
+    return "\n".join(lines)
+
+
+def node_ratio(df: pd.DataFrame, baseline: str, config: str) -> tuple[float, int]:
+    """Total CT nodes expanded by `baseline` over `config` on the instances both solve, and their number."""
+    solved = df[df["status"] == "optimal"]
+    a = solved[solved["solver"] == baseline].set_index(["map", "scen", "k"])["hl_expanded"]
+    b = solved[solved["solver"] == config].set_index(["map", "scen", "k"])["hl_expanded"]
+    both = a.index.intersection(b.index)
+    if len(both) == 0:
+        return float("nan"), 0
+    return float(a[both].sum()) / max(1.0, float(b[both].sum())), len(both)
+
+
+def cost_disagreements(df: pd.DataFrame) -> pd.DataFrame:
+    """Instances on which configurations that solved them report different costs (must be empty)."""
+    solved = df[df["status"] == "optimal"]
+    costs = solved.groupby(["map", "scen", "k"])["cost"].nunique()
+    return costs[costs > 1].reset_index()
+
+
+@reports_input_errors
+def main(argv: Optional[list[str]] = None) -> int:
+    p = argparse.ArgumentParser(prog="mlcbs-report", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("results", type=Path, nargs="+", help="results CSVs (mlcbs-experiment, the benchmarks)")
+    p.add_argument("--out", type=Path, required=True, help="the folder of the tables and plots")
+    p.add_argument("--baseline", default="CBSH2-WDG", help="the solver the others are compared with")
+    p.add_argument("--time-limit", type=float, help="seconds, for runs whose file has no time_limit column")
+    p.add_argument("--no-plots", action="store_true")
+    a = p.parse_args(argv)
+    for path in a.results:
+        if not path.is_file():
+            raise InputError(f"{path}: no such file")
+    written = write_report(a.results, a.out, a.baseline, a.time_limit, plots=not a.no_plots)
+    print(read_markdown(written))
+    print("written: " + ", ".join(str(w) for w in written))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
