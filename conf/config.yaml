@@ -24,7 +24,7 @@ time_limit_by_map: {} # map stem -> seconds, instead of time_limit on that map
 instances: 20         # instances per (map, k) in the presets' sweeps
 scale: small
 results: results/experiments.csv   # relative to the directory the command is run from
-root: null            # a folder holding maps/ (relative map paths are looked up in the current directory,
+root: ${oc.env:MLCBS_ROOT,null}   # a folder holding maps/ (relative map paths are looked up in the current folder,
                       # then here, then in the source tree the package runs from)
 pipeline: null        # quickstart | accuracy: a run that is not one solve (set by those presets)
 workers: 0            # a pipeline's parallel solves and collections; 0: all cores

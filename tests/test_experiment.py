@@ -1,19 +1,27 @@
-"""The Hydra experiment app: a real multirun from the repository's conf/, resumable, with clear errors."""
+"""The Hydra experiment app: real multiruns over the installed (or source-tree) conf/, exact resume by the job's
+full configuration, structured-config checks before anything runs, configs found from any directory."""
 
 from __future__ import annotations
 
+import json
+import os
+import re
 import subprocess
 import sys
 
 import pandas as pd
+import pytest
 
+import mlcbs
 from conftest import REPO
+from mlcbs import runs
+from mlcbs.runs import Job
 
 
-def experiment(*overrides, tmp_path):
+def experiment(*overrides, tmp_path, cwd=REPO, env=None):
     return subprocess.run([sys.executable, "-m", "mlcbs.experiment", *overrides,
                            f"hydra.sweep.dir={tmp_path / 'multirun'}", f"hydra.run.dir={tmp_path / 'run'}"],
-                          cwd=REPO, capture_output=True, text=True)
+                          cwd=cwd, capture_output=True, text=True, env=env)
 
 
 def test_a_multirun_sweep_writes_one_row_per_run_and_resumes(tmp_path):
@@ -25,10 +33,42 @@ def test_a_multirun_sweep_writes_one_row_per_run_and_resumes(tmp_path):
     df = pd.read_csv(results)
     assert len(df) == 24 and df["status"].eq("optimal").all()
     assert set(df["solver"]) == {"CBSH2-WDG", "ICBS", "ML"}
+    assert df["job_key"].is_unique
     assert df.groupby(["map", "scen", "k"])["cost"].nunique().eq(1).all()  # every solver finds the optimum
+    assert df["model"].notna().sum() == 8 and df[df["solver"] == "ML"]["model_sha256"].str.len().eq(64).all()
     again = experiment(*sweep, tmp_path=tmp_path)
-    assert again.returncode == 0 and again.stdout.count("already in") == 24
+    assert again.returncode == 0, again.stderr[-3000:]
+    assert "24 jobs, checked in" in again.stdout and "24 already done, 0 to run" in again.stdout
     assert len(pd.read_csv(results)) == 24
+    # a single run of a done job is skipped by the job itself
+    one = experiment("map=empty-16-16", "solver=icbs", "k=8", "scen=2", f"results={results}", tmp_path=tmp_path)
+    assert one.returncode == 0 and "already in" in one.stdout + one.stderr
+    assert len(pd.read_csv(results)) == 24
+
+
+def test_two_runs_that_differ_only_in_a_solver_option_are_both_run_and_kept(tmp_path):
+    results = tmp_path / "runs.csv"
+    sweep = ["-m", "map=random-20-20-25-v1", "solver=cbsh2", "solver.selector=o0,o1", "k=10", "scen=1",
+             f"results={results}"]
+    done = experiment(*sweep, tmp_path=tmp_path)
+    assert done.returncode == 0, done.stderr[-3000:]
+    df = pd.read_csv(results)
+    assert len(df) == 2 and set(df["solver"]) == {"CBSH2-WDG"} and df["job_key"].nunique() == 2
+    assert sorted(json.loads(j)["options"]["selector"] for j in df["job"]) == ["o0", "o1"]
+    assert df["cost"].nunique() == 1
+    # one more option (the pair budget) is a third run; the rerun of the first two is not
+    more = experiment(*sweep[:-2], "solver.selector=o0", "solver.pair_node_budget=4", "k=10", "scen=1",
+                      f"results={results}", tmp_path=tmp_path)
+    assert more.returncode == 0, more.stderr[-3000:]
+    assert len(pd.read_csv(results)) == 3
+    again = experiment(*sweep, tmp_path=tmp_path)
+    assert again.returncode == 0 and "2 already done, 0 to run" in again.stdout
+    # the report tells the configurations apart
+    from mlcbs import report
+    df = report.load([results])
+    assert sorted(df["label"]) == ["CBSH2-WDG[pair_node_budget=16,selector=o0]",
+                                   "CBSH2-WDG[pair_node_budget=16,selector=o1]",
+                                   "CBSH2-WDG[pair_node_budget=4,selector=o0]"]
 
 
 def test_seeded_random_instances_and_errors(tmp_path):
@@ -36,7 +76,89 @@ def test_seeded_random_instances_and_errors(tmp_path):
     done = experiment("map=warehouse-31x79", "instance_seed=3", "k=10", f"results={results}", tmp_path=tmp_path)
     assert done.returncode == 0, done.stderr[-3000:]
     assert pd.read_csv(results)["scen"].tolist() == ["random:3"]
+    protocol_set = experiment("map=warehouse-31x79", "instance=2", "k=10", f"results={results}", tmp_path=tmp_path)
+    assert protocol_set.returncode == 0, protocol_set.stderr[-3000:]
+    assert pd.read_csv(results)["scen"].tolist() == ["random:3", "random:3003"]  # evaluation seeds 3001, 3002, 3003
     no_scen = experiment("map=warehouse-31x79", "k=10", f"results={results}", tmp_path=tmp_path)
-    assert no_scen.returncode != 0 and "set instance_seed" in no_scen.stderr
+    assert no_scen.returncode != 0 and "set instance_seed or instance" in no_scen.stderr
     bad_model = experiment("solver=ml", "solver.model=nowhere.json", f"results={results}", tmp_path=tmp_path)
     assert bad_model.returncode != 0 and "nowhere.json" in bad_model.stderr
+    assert len(pd.read_csv(results)) == 2
+
+
+@pytest.mark.parametrize("override, message", [
+    ("k=abc", "abc"), ("solver.heuristic=fast", "solver.heuristic=fast"), ("time_limit=-1", "time_limit=-1.0"),
+    ("solver.selector=linear", "selector=linear needs a model"), ("+solver.colour=red", "colour")])
+def test_a_sweep_with_a_bad_job_config_fails_before_anything_runs(tmp_path, override, message):
+    results = tmp_path / "runs.csv"
+    done = experiment("-m", "map=empty-16-16", "k=8", "scen=1,2", override, f"results={results}", tmp_path=tmp_path)
+    assert done.returncode != 0
+    assert message in done.stderr, done.stderr[-2000:]
+    assert not results.exists()  # the good jobs did not run either
+
+
+def test_a_missing_shipped_model_stops_the_sweep_at_once_naming_it(tmp_path):
+    results = tmp_path / "runs.csv"
+    done = experiment("-m", "experiment=main", "map=random-20-20-25-v1", "solver=cbsh2,ml-o", "instances=2",
+                      f"results={results}", tmp_path=tmp_path)
+    assert done.returncode != 0
+    assert "no shipped model random-20-20-25-v1-ml-o for map random-20-20-25-v1" in done.stderr, done.stderr[-2000:]
+    assert not results.exists()
+
+
+def test_configs_are_found_from_any_directory_and_config_dir_adds_presets(tmp_path):
+    env = {**os.environ, "MLCBS_ROOT": str(REPO)}  # where the maps are when the package is installed
+    results = tmp_path / "runs.csv"
+    done = experiment("map=empty-16-16", "k=8", f"results={results}", tmp_path=tmp_path, cwd=tmp_path, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert len(pd.read_csv(results)) == 1
+    mine = tmp_path / "myconf"
+    (mine / "experiment").mkdir(parents=True)
+    (mine / "experiment" / "tiny.yaml").write_text(
+        "# @package _global_\ndefaults:\n  - override /map: empty-16-16\n  - override /solver: icbs\nk: 6\n")
+    added = experiment("--config-dir", str(mine), "experiment=tiny", f"results={results}", tmp_path=tmp_path,
+                       cwd=tmp_path, env=env)
+    assert added.returncode == 0, added.stderr[-3000:]
+    df = pd.read_csv(results)
+    assert df.iloc[-1][["map", "k", "solver"]].tolist() == ["empty-16-16.map", 6, "ICBS"]
+
+
+def test_a_sweep_preset_without_multirun_is_refused(tmp_path):
+    done = experiment("experiment=main", f"results={tmp_path / 'r.csv'}", tmp_path=tmp_path)
+    assert done.returncode != 0 and "is a sweep: run it with --multirun" in done.stderr
+
+
+def test_the_job_key_covers_every_solve_option_and_the_model_content(tmp_path):
+    # runs.SOLVE_DEFAULTS is every keyword of mlcbs.solve (but the recorder) with the binding's default
+    signature = mlcbs.solve.__doc__.splitlines()[0]
+    found = dict(re.findall(r"(\w+): [\w.:]+ = (\(\)|[^,)]+)", signature))
+    found.pop("recorder")
+    assert set(found) == set(runs.SOLVE_DEFAULTS)
+    for name, text in found.items():
+        value = runs.SOLVE_DEFAULTS[name]
+        assert (text.strip("'") if isinstance(value, str) else eval(text)) == value, name
+    m = str(REPO / "maps" / "movingai" / "empty-16-16.map")
+    scen = str(REPO / "maps" / "movingai" / "empty-16-16-random-1.scen")
+    base = Job(m, scen, 8, "X", {})
+    assert Job(m, scen, 8, "X", dict(runs.SOLVE_DEFAULTS)).key() == base.key()  # defaults written out: same job
+    changed = {"time_limit": 5.0, "node_limit": 7, "seed": 1, "selector": "o1", "heuristic": "dg", "bypass": False,
+               "pair_node_budget": 3, "memory_limit_mb": 100.0, "o0_when_cardinals": True, "reuse_lookahead": False,
+               "threads": 2}
+    assert set(changed) == set(runs.SOLVE_DEFAULTS) - {"linear_weights"}
+    keys = {Job(m, scen, 8, "X", {name: value}).key() for name, value in changed.items()}
+    assert len(keys) == len(changed) and base.key() not in keys
+    assert Job(m, scen, 9, "X", {}).key() != base.key() and Job(m, scen, 8, "Y", {}).key() != base.key()
+    weights = [0.0] * len(mlcbs.feature_names())
+    model = tmp_path / "m.json"
+    mlcbs.save_model(model, weights, {}, {})
+    linear = {"selector": "linear"}
+    first = Job(m, scen, 8, "ML", linear, model=str(model)).key()
+    text = model.read_text()
+    model.write_text(text.replace('"training": {}', '"training": {"C": 1}'))
+    assert Job(m, scen, 8, "ML", linear, model=str(model)).key() != first  # the file's content is in the key
+    assert Job(m, scen, 8, "ML", {**linear, "linear_weights": weights}).key() != \
+        Job(m, scen, 8, "ML", {**linear, "linear_weights": [1.0] + weights[1:]}).key()
+    with pytest.raises(mlcbs.InputError, match="unknown solve options"):
+        Job(m, scen, 8, "X", {"time_limt": 5}).key()
+    identity = base.identity()
+    assert identity["version"] == mlcbs.__version__ and len(identity["map_sha256"]) == 64

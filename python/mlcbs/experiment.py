@@ -280,8 +280,15 @@ def _protocol(name: str, field_name: Optional[str] = None):
     return getattr(protocol.get(name), field_name)
 
 
-if not OmegaConf.has_resolver("protocol"):
-    OmegaConf.register_new_resolver("protocol", _protocol)
+def _job_minutes(time_limit, by_map=None) -> int:
+    """${job_minutes:${time_limit},${time_limit_by_map}}: a cluster job's time for the longest solve, in minutes."""
+    limits = [float(time_limit), *(float(v) for v in (by_map or {}).values())]
+    return int(math.ceil(max(limits) / 60)) + 10
+
+
+for _name, _resolver in (("protocol", _protocol), ("job_minutes", _job_minutes)):
+    if not OmegaConf.has_resolver(_name):
+        OmegaConf.register_new_resolver(_name, _resolver)
 
 
 # ---- the Hydra app ------------------------------------------------------------------------------------------------

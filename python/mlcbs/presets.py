@@ -87,8 +87,12 @@ def quickstart(settings) -> str:
     nodes = collect.merge([folder], merged, max_nodes=max_nodes, max_per_instance=per_instance,
                           seed=protocol.MERGE_SEED)
     log.info(f"2. training on {nodes} nodes ({merged}.svmrank), C={c.C}")
-    data = ranker.load_svmrank(Path(f"{merged}.svmrank"))
-    weights, training = ranker.train(data, c=c.C)
+    try:
+        data = ranker.load_svmrank(Path(f"{merged}.svmrank"))
+        weights, training = ranker.train(data, c=c.C)
+    except ValueError as e:
+        raise InputError(f"{merged}.svmrank: no ranker can be trained on {nodes} nodes ({e}): collect more "
+                         "(collect.instances, collect.max_nodes_per_instance, or a larger k)") from None
     found = {"train": ranker.metrics(data, weights)}
     model = out / "model.json"
     provenance = Provenance(maps=[Path(map_path).stem], k=k, seeds=train_seeds, oracle=c.selector,

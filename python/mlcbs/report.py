@@ -381,9 +381,12 @@ def plot_runtime_scatter(df: pd.DataFrame, baseline: str, path: Path) -> bool:
         both = base.index.intersection(mine.index)
         x = base.loc[both, "runtime_s"].where(base.loc[both, "solved"], base.loc[both, "limit"]).clip(lower=1e-4)
         y = mine.loc[both, "runtime_s"].where(mine.loc[both, "solved"], mine.loc[both, "limit"]).clip(lower=1e-4)
-        for fam in sorted(set(mine.loc[both, "family"])):
+        solved_both = base.loc[both, "solved"] & mine.loc[both, "solved"]
+        for c, fam in enumerate(sorted(set(mine.loc[both, "family"]))):
             sel = mine.loc[both, "family"] == fam
-            ax.scatter(x[sel], y[sel], s=10, alpha=0.6, label=fam)
+            ax.scatter(x[sel & solved_both], y[sel & solved_both], s=10, alpha=0.6, color=f"C{c}", label=fam)
+            ax.scatter(x[sel & ~solved_both], y[sel & ~solved_both], s=18, alpha=0.8, color=f"C{c}", marker="x",
+                       label=f"{fam}: unsolved by one (at its limit)" if (sel & ~solved_both).any() else None)
         if len(both):
             lo, hi = float(min(x.min(), y.min())), float(max(x.max(), y.max()))
             ax.plot([lo, hi], [lo, hi], color="grey", linewidth=0.8)

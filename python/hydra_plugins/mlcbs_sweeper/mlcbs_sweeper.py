@@ -1,3 +1,5 @@
+# No `from __future__ import annotations` here: Hydra's plugin scan loads this module outside sys.modules, where
+# dataclasses cannot resolve string annotations.
 """Hydra sweeper of the mlcbs experiment app (`hydra/sweeper=mlcbs`): the basic sweeper plus grid blocks,
 up-front checks of every job, skipping the jobs already in their results files, a progress bar over the sweep and
 the report at the end. The logic is in mlcbs.sweep (imported only when a sweep runs, so that Hydra's plugin
@@ -28,6 +30,7 @@ class MlcbsSweeperConf:
     grid: Any = None          # a list of blocks {key: values}, or {scale: list of blocks} (mlcbs.sweep)
     skip_done: bool = True    # do not launch the jobs already in their results files
     progress: bool = True     # a progress bar over the sweep's jobs
+    dry_run: bool = False     # list the jobs to run (after the checks) instead of running them
 
 
 ConfigStore.instance().store(group="hydra/sweeper", name="mlcbs", node=MlcbsSweeperConf, provider="mlcbs")
@@ -35,11 +38,12 @@ ConfigStore.instance().store(group="hydra/sweeper", name="mlcbs", node=MlcbsSwee
 
 class MlcbsSweeper(BasicSweeper):
     def __init__(self, max_batch_size: Optional[int] = None, params: Optional[Dict[str, str]] = None,
-                 grid: Any = None, skip_done: bool = True, progress: bool = True) -> None:
+                 grid: Any = None, skip_done: bool = True, progress: bool = True, dry_run: bool = False) -> None:
         super().__init__(max_batch_size=max_batch_size, params=params)
         self.grid = grid
         self.skip_done = skip_done
         self.progress = progress
+        self.dry_run = dry_run
 
     def sweep(self, arguments: List[str]) -> Any:
         from mlcbs import sweep
@@ -56,6 +60,11 @@ class MlcbsSweeper(BasicSweeper):
             raise HydraException(str(e)) from None
         log.info(f"{len(jobs)} jobs, checked in {time.perf_counter() - tic:.1f} s: {skipped} already done, "
                  f"{len(todo)} to run")
+        if self.dry_run:
+            for overrides in todo:
+                print(" ".join(overrides))
+            print(f"dry run: {len(jobs)} jobs, {skipped} already done, {len(todo)} to run", flush=True)
+            return []
         sweep_dir = Path(self.config.hydra.sweep.dir)
         sweep_dir.mkdir(parents=True, exist_ok=True)
         OmegaConf.save(self.config, sweep_dir / "multirun.yaml")

@@ -1,0 +1,152 @@
+"""The presets: the quickstart end to end at a tiny size (seconds), and the sweeps' job lists (a dry run: the
+sweeper composes and checks every job without running it) against the paper's protocol and the benchmark
+scripts they replace."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+
+import pandas as pd
+from hydra import compose, initialize_config_dir
+
+from conftest import REPO
+from mlcbs import experiment as app
+from mlcbs import protocol
+from mlcbs.benchmarks import cbsh2_suite, oracles
+
+
+def run(*overrides, tmp_path):
+    return subprocess.run([sys.executable, "-m", "mlcbs.experiment", *overrides,
+                           f"hydra.sweep.dir={tmp_path / 'multirun'}", f"hydra.run.dir={tmp_path / 'run'}"],
+                          cwd=REPO, capture_output=True, text=True, timeout=900)
+
+
+def dry_run(*overrides, tmp_path) -> list[dict]:
+    done = run("-m", *overrides, "hydra.sweeper.dry_run=true", f"results={tmp_path / 'none.csv'}", tmp_path=tmp_path)
+    assert done.returncode == 0, done.stderr[-3000:]
+    jobs = [dict(o.split("=", 1) for o in line.split()) for line in done.stdout.splitlines()
+            if line and not line.startswith(("[", "dry run"))]
+    assert f"dry run: {len(jobs)} jobs, 0 already done, {len(jobs)} to run" in done.stdout
+    assert not (tmp_path / "none.csv").exists()
+    return jobs
+
+
+def job_config(*overrides):
+    with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
+        return app.settings_of(compose("config", overrides=list(overrides)))
+
+
+def test_the_quickstart_runs_end_to_end_at_a_tiny_size(tmp_path):
+    out = tmp_path / "quick"
+    tiny = ["experiment=quickstart", f"report.out={out}", "collect.instances=2", "collect.max_nodes_per_instance=30",
+            "collect.time_limit=20", "instances=3", "workers=2"]
+    done = run(*tiny, tmp_path=tmp_path)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "| 18 | CBSH2-WDG | 3 |" in done.stdout and "| 18 | ML-S | 3 |" in done.stdout  # the printed table
+    for name in ("model.json", "runs.csv", "table.md", "table.csv", "ratios.md", "success_vs_k.png",
+                 "success_vs_time.png", "runtime_scatter.png", "data/train/manifest.csv", "data/ml-s.svmrank"):
+        assert (out / name).is_file(), name
+    assert (out / "success_vs_time.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    df = pd.read_csv(out / "runs.csv")
+    assert sorted(df["solver"]) == ["CBSH2-WDG"] * 3 + ["ML-S"] * 3
+    assert set(df["scen"]) == {f"random:{s}" for s in protocol.seeds("evaluation")[:3]}
+    assert df["model"].dropna().str.endswith("model.json").sum() == 3
+    assert len(list((tmp_path / "run" / "jobs").glob("*.log"))) == 6  # one log per solve
+    model = (out / "model.json").read_bytes()
+    again = run(*tiny, tmp_path=tmp_path)  # resumes: same data, same model, no new solve
+    assert again.returncode == 0, again.stderr[-3000:]
+    assert (out / "model.json").read_bytes() == model
+    assert len(pd.read_csv(out / "runs.csv")) == 6
+
+
+def test_main_sweeps_the_stated_k_per_map_on_the_protocol_s_evaluation_instances(tmp_path):
+    jobs = dry_run("experiment=main", "solver=cbsh2", "instances=2", tmp_path=tmp_path)
+    grid = {}
+    for j in jobs:
+        grid.setdefault(j["map"], set()).add(int(j["k"]))
+    assert grid == {"warehouse-31x79": {30, 40, 48}, "room-32-32-4": {22, 26, 30}, "maze-128-128-2": {30, 36, 44},
+                    "random-20-20-25-v1": {18, 22, 26}, "Paris_1_256": {170, 200, 230}, "lak503d": {95, 105, 115}}
+    assert len(jobs) == 6 * 3 * 2 and {j["instance"] for j in jobs} == {"0", "1"}
+    # the maps are the protocol's six
+    paths = {job_config(f"map={m}").map.path for m in grid}
+    assert paths == {m.path for m in protocol.MAPS}
+    # a command-line value for a grid key picks from the grid: room's block only, at k = 26
+    picked = dry_run("experiment=main", "solver=cbsh2,ml-s", "map=room-32-32-4", "k=26", "instances=3",
+                     tmp_path=tmp_path)
+    assert sorted((j["map"], j["k"], j["solver"], j["instance"]) for j in picked) == \
+        sorted(("room-32-32-4", "26", s, str(i)) for s in ("cbsh2", "ml-s") for i in range(3))
+
+
+def test_main_at_the_paper_s_scale(tmp_path):
+    jobs = dry_run("experiment=main", "scale=paper", "solver=cbsh2", "instances=1", tmp_path=tmp_path)
+    assert len(jobs) == 60  # the paper's 60 (map, k) points: 6,000 instances at 100 each
+    ks = {}
+    for j in jobs:
+        ks.setdefault(j["map"], []).append(int(j["k"]))
+    assert ks["random-20-20-25-v1"] == list(range(17, 30)) and ks["lak503d"] == list(range(95, 131, 5))
+    paper = job_config("experiment=main", "scale=paper", "map=Paris_1_256", "k=200")
+    assert (paper.instances, app.time_limit_of(paper)) == (100, 3600.0)
+    assert app.time_limit_of(job_config("experiment=main", "scale=paper", "map=room-32-32-4", "k=20")) == 600.0
+    small = job_config("experiment=main", "map=Paris_1_256", "k=200")
+    assert (small.instances, app.time_limit_of(small)) == (20, 60.0)
+    # beyond the protocol's 25 evaluation seeds, the following ones (disjoint from every other set)
+    last = job_config("experiment=main", "scale=paper", "map=room-32-32-4", "k=20", "instance=99")
+    assert app.scen_of(last) == f"random:{protocol.seeds('evaluation')[0] + 99}"
+
+
+def test_oracles_is_table_1_of_the_benchmark_script(tmp_path):
+    jobs = dry_run("experiment=oracles", "solver=cbsh2,cbsh2-o1,cbsh2-o2,cbsh2-o1o2", tmp_path=tmp_path)
+    assert len(jobs) == 4 * 100
+    maps = {m: job_config(f"map={m}").map for m in {j["map"] for j in jobs}}
+    instances = {(int(j["k"]), re.sub(r".*/", "", maps[j["map"]].path),
+                  re.sub(r".*/", "", maps[j["map"]].scen_pattern.format(scen=j["scen"]))) for j in jobs}
+    expected = {(k, m, s) for k, pairs in oracles.SETS.values() for m, s in pairs}
+    assert instances == expected
+    assert {int(j["k"]) for j in jobs} == {protocol.get("random").k, protocol.get("game").k}
+    selectors = {job_config(f"solver={s}").solver.selector for s in {j["solver"] for j in jobs}}
+    assert selectors == set(oracles.SELECTORS)
+    # ML-S on the random maps is the random map's model; lak503d has none yet: a clear error naming it
+    ml = job_config("experiment=oracles", "solver=ml-s", "map=random-20-20-25-v3", "k=18", "scen=1")
+    assert app.model_of(ml) == "random-20-20-25-v1-ml-s"
+    done = run("-m", "experiment=oracles", "solver=ml-s", "map=lak503d", "hydra.sweeper.dry_run=true",
+               f"results={tmp_path / 'none.csv'}", tmp_path=tmp_path)
+    assert done.returncode != 0 and "no shipped model lak503d-ml-s" in done.stderr
+
+
+def test_suite_is_the_cbsh2_suite_of_the_benchmark_script(tmp_path):
+    jobs = dry_run("experiment=suite", "solver=cbsh2", tmp_path=tmp_path)
+    found = {(j["map"], int(j["k"]), int(j["scen"])) for j in jobs}
+    expected = {(m, k, i) for m, scens, ks in cbsh2_suite.SUITE for k in ks for i in scens}
+    assert found == expected and len(jobs) == len(expected)
+    with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
+        solvers = compose("config", overrides=["experiment=suite"], return_hydra_config=True).hydra.sweeper.params.solver
+    names = {"cbs": "CBS", "icbs": "ICBS", "cbsh-cg": "CBSH-CG", "cbsh-dg": "CBSH-DG", "cbsh2": "CBSH2-WDG"}
+    assert sorted(solvers.split(",")) == sorted(names)
+    for name, config in names.items():
+        solver = job_config(f"solver={name}").solver
+        options = {"heuristic": solver.heuristic, "selector": solver.selector, "bypass": solver.bypass}
+        assert (solver.name, options) == (config, cbsh2_suite.CONFIGS[config])
+
+
+def test_accuracy_writes_table_2(tmp_path):
+    out = tmp_path / "acc"
+    done = run("experiment=accuracy", f"accuracy.data={tmp_path / 'nodata'}", "accuracy.maps=[random,game]",
+               f"report.out={out}", tmp_path=tmp_path)
+    assert done.returncode == 0, done.stderr[-3000:]
+    table = (out / "table2.md").read_text()
+    assert "| random | ML-S | no test set" in table and "| game | ML-S | no model lak503d-ml-s" in table
+    assert "| random | ML-S |" in done.stdout
+
+
+def test_the_slurm_launcher_preset_takes_its_time_from_the_limits():
+    with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
+        cfg = compose("config", overrides=["experiment=main", "scale=paper", "hydra/launcher=slurm",
+                                           "hydra.launcher.partition=cpu", "hydra.launcher.array_parallelism=64"],
+                      return_hydra_config=True)
+        launcher = cfg.hydra.launcher
+        assert launcher._target_.endswith("SlurmLauncher")
+        assert (launcher.timeout_min, launcher.partition, launcher.array_parallelism) == (70, "cpu", 64)
+        assert json.loads(json.dumps(launcher.mem_gb)) == 8
