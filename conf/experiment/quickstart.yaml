@@ -8,7 +8,7 @@
 # 3. compare ML-S (the solver below with the learned model) with that solver (CBSH2) on `instances` evaluation
 #    instances (the protocol's evaluation seeds), appending to `results` (resumable);
 # 4. print the table and write the tables and plots into report.out (mlcbs.report).
-# The default size takes a few minutes on 2 cores; the CI test runs it tiny (tests/test_experiment_presets.py).
+# The default size takes about two minutes on 2 cores; the CI test runs it tiny (tests/test_experiment_presets.py).
 defaults:
   - override /map: random-20-20-25-v1
   - override /solver: cbsh2
@@ -20,11 +20,11 @@ instances: 25             # evaluation instances (the protocol's evaluation seed
 time_limit: 60
 results: ${report.out}/runs.csv
 collect:
-  instances: 8            # training instances (the protocol's train seeds 1..8)
-  time_limit: 20          # per training instance
-  max_nodes_per_instance: 300
-  max_nodes: 2000         # nodes in the training set
-  max_per_instance: 300
+  instances: null         # training instances: the protocol's 30 train seeds
+  time_limit: 20          # per training instance (the protocol's: 60 s)
+  max_nodes_per_instance: 500   # (the protocol's: 2,000)
+  max_nodes: null         # the training set: the protocol's ML-S sample, 5,000 nodes, 500 per instance at most
+  max_per_instance: null
   data: ${report.out}/data
 report:
   out: results/quickstart
