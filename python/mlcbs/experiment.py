@@ -181,12 +181,13 @@ def resolve_path(path: str, root: Optional[str] = None) -> Path:
         if not p.exists():
             raise InputError(f"{p}: no such file")
         return p
-    bases = [Path.cwd(), *([Path(root)] if root else []), _SOURCE_ROOT]
+    source = [_SOURCE_ROOT] if (_SOURCE_ROOT / "conf" / "config.yaml").is_file() else []
+    bases = [Path.cwd(), *([Path(root)] if root else []), *source]
     for base in bases:
         if (base / p).exists():
             return base / p
     raise InputError(f"{path}: not found under {', '.join(str(b) for b in dict.fromkeys(bases))} (run from the "
-                     "repository root, or set root=FOLDER)")
+                     "repository root, or set root=FOLDER or MLCBS_ROOT to the folder holding maps/)")
 
 
 def instance_seeds(which: str, n: int) -> list[int]:
@@ -329,7 +330,15 @@ def run_one(cfg: DictConfig) -> str:
 
 @hydra.main(version_base=None, config_path=str(config_dir()), config_name="config")
 def run(cfg: DictConfig) -> Any:
-    return run_one(cfg)
+    try:
+        return run_one(cfg)
+    except InputError as e:
+        from hydra.core.hydra_config import HydraConfig
+        from hydra.types import RunMode
+        if HydraConfig.initialized() and HydraConfig.get().mode == RunMode.RUN:
+            print(f"error: {e}", file=sys.stderr)  # one line and status 2, as the project's other commands
+            sys.exit(2)
+        raise  # in a sweep the launcher reports it (the sweeper's checks catch most before anything runs)
 
 
 def main() -> None:

@@ -7,6 +7,7 @@ discovery in other apps stays cheap)."""
 
 
 import logging
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,7 +17,6 @@ from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 from hydra.core.config_store import ConfigStore
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.utils import JobStatus
-from hydra.errors import HydraException
 from omegaconf import OmegaConf
 
 log = logging.getLogger(__name__)
@@ -56,8 +56,9 @@ class MlcbsSweeper(BasicSweeper):
             tic = time.perf_counter()
             todo, pending, skipped = sweep.check_jobs(self.hydra_context.config_loader, self.config, jobs,
                                                       self.skip_done)
-        except ValueError as e:
-            raise HydraException(str(e)) from None
+        except ValueError as e:  # a bad job config (InputError is a ValueError): one line, status 2, nothing ran
+            print(f"error: {e}", file=sys.stderr)
+            sys.exit(2)
         log.info(f"{len(jobs)} jobs, checked in {time.perf_counter() - tic:.1f} s: {skipped} already done, "
                  f"{len(todo)} to run")
         if self.dry_run:
@@ -87,6 +88,7 @@ class MlcbsSweeper(BasicSweeper):
         sweep.write_report(self.config, list(pending) or [Path(str(OmegaConf.select(self.config, "results")))])
         if failed:
             overrides, first = failed[0]
-            raise HydraException(f"{len(failed)} of {initial_job_idx} jobs failed (logs under {sweep_dir}); the first, "
-                                 f"{' '.join(overrides)}: {first._return_value!r}")
+            print(f"error: {len(failed)} of {initial_job_idx} jobs failed (logs under {sweep_dir}); the first, "
+                  f"{' '.join(overrides)}: {first._return_value!r}", file=sys.stderr)
+            sys.exit(1)
         return returns
