@@ -156,6 +156,10 @@ def test_the_job_key_covers_every_solve_option_and_the_model_content(tmp_path):
     text = model.read_text()
     model.write_text(text.replace('"training": {}', '"training": {"C": 1}'))
     assert Job(m, scen, 8, "ML", linear, model=str(model)).key() != first  # the file's content is in the key
+    copy = tmp_path / "copy" / "m.json"
+    copy.parent.mkdir()
+    copy.write_bytes(model.read_bytes())
+    assert Job(m, scen, 8, "ML", linear, model=str(copy)).key() == Job(m, scen, 8, "ML", linear, model=str(model)).key()
     assert Job(m, scen, 8, "ML", {**linear, "linear_weights": weights}).key() != \
         Job(m, scen, 8, "ML", {**linear, "linear_weights": [1.0] + weights[1:]}).key()
     with pytest.raises(mlcbs.InputError, match="unknown solve options"):

@@ -10,9 +10,9 @@ result, and a results file is a CSV of rows appended whole, so that nothing is l
 
 A job's identity is everything that decides its result: the map and scenario files (names and SHA-256 of their
 bytes), k, the solver's name, every option of mlcbs.solve (the defaults written out, so that leaving an option
-out and giving its default are the same job), the model (its reference and the SHA-256 of the file's bytes, or
-of the weights when they are given inline), the time limit and the package version. The key is a hash of the
-identity; the `job_key` column holds it and the `job` column the identity itself (JSON), so the report can tell
+out and giving its default are the same job), the model (the SHA-256 of the file's bytes, or of the weights
+when they are given inline; its name or path is recorded, not keyed), the time limit and the package version.
+The key is a hash of the identity; the `job_key` column holds it and the `job` column the identity itself (JSON), so the report can tell
 apart two runs that differ only in one option. Two jobs with the same key are the same run: a rerun skips it.
 
 Rows are appended by mlcbs.files.append_row (one write under flock, fsync, a torn last line cut off first), and
@@ -153,7 +153,8 @@ def identity_json(identity: dict) -> str:
 
 
 def key_of(identity: dict) -> str:
-    return sha256_bytes(identity_json(identity).encode())[:20]
+    """The hash of an identity; the model's reference (a name or a path) is left out: its content hash is in."""
+    return sha256_bytes(identity_json({k: v for k, v in identity.items() if k != "model"}).encode())[:20]
 
 
 def run_job(job: Job, log_dir: Optional[Path] = None) -> dict:
