@@ -121,6 +121,14 @@ def test_configs_are_found_from_any_directory_and_config_dir_adds_presets(tmp_pa
     assert added.returncode == 0, added.stderr[-3000:]
     df = pd.read_csv(results)
     assert df.iloc[-1][["map", "k", "solver"]].tolist() == ["empty-16-16.map", 6, "ICBS"]
+    # a file of the package's replaced by the folder's
+    (mine / "solver").mkdir()
+    (mine / "solver" / "icbs.yaml").write_text("defaults:\n  - base_solver\n  - _self_\nname: MY-ICBS\n"
+                                                "heuristic: none\n")
+    replaced = experiment("-cd", str(mine), "experiment=tiny", f"results={results}", tmp_path=tmp_path, cwd=tmp_path,
+                          env=env)
+    assert replaced.returncode == 0, replaced.stderr[-3000:]
+    assert pd.read_csv(results).iloc[-1]["solver"] == "MY-ICBS"
 
 
 def test_a_sweep_preset_without_multirun_is_refused(tmp_path):

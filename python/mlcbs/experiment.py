@@ -341,7 +341,23 @@ def run(cfg: DictConfig) -> Any:
         raise  # in a sweep the launcher reports it (the sweeper's checks catch most before anything runs)
 
 
+APP_CONFIG_DIR: Optional[str] = None  # set while the app runs: hydra_plugins.mlcbs_hydra.search_path reads it
+
+
 def main() -> None:
+    """The console script. `--config-dir DIR` (`-cd DIR`) makes DIR the main config folder, with the package's
+    configs after it (hydra_plugins.mlcbs_hydra.search_path), so that DIR's files add to or override them."""
+    global APP_CONFIG_DIR
+    APP_CONFIG_DIR = str(config_dir())
+    args = sys.argv[1:]
+    for i, arg in enumerate(args):
+        if arg in ("--config-dir", "-cd") and i + 1 < len(args):
+            args[i:i + 2] = ["--config-path", str(Path(args[i + 1]).resolve())]
+            break
+        if arg.startswith("--config-dir="):
+            args[i] = f"--config-path={Path(arg.split('=', 1)[1]).resolve()}"
+            break
+    sys.argv[1:] = args
     run()
 
 

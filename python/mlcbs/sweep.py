@@ -1,5 +1,5 @@
 """The sweep logic of the experiment app's sweeper (`hydra/sweeper=mlcbs`, the default in conf/config.yaml; the
-Hydra plugin class is hydra_plugins.mlcbs_sweeper, which calls this module).
+Hydra plugin class is hydra_plugins.mlcbs_hydra.sweeper, which calls this module).
 
 It does what Hydra's basic sweeper does (the cartesian product of `hydra.sweeper.params` and the command line's
 overrides, `a=1,2 b=range(3)`), and:

@@ -24,7 +24,7 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class MlcbsSweeperConf:
-    _target_: str = "hydra_plugins.mlcbs_sweeper.mlcbs_sweeper.MlcbsSweeper"
+    _target_: str = "hydra_plugins.mlcbs_hydra.sweeper.MlcbsSweeper"
     max_batch_size: Optional[int] = None
     params: Optional[Dict[str, str]] = None   # swept for every job, as the basic sweeper's
     grid: Any = None          # a list of blocks {key: values}, or {scale: list of blocks} (mlcbs.sweep)
