@@ -22,6 +22,7 @@ configuration); a run whose key is there already is skipped, so rerunning a swee
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 import sys
@@ -153,13 +154,18 @@ class ExperimentConfig:
             raise InputError(f"instance_set={self.instance_set}: one of {', '.join(protocol.SEEDS)}")
 
 
+@functools.lru_cache(maxsize=1)
+def _schema() -> DictConfig:
+    return OmegaConf.structured(ExperimentConfig)  # merge() copies it: one is enough
+
+
 def settings_of(cfg: DictConfig) -> ExperimentConfig:
     """The job's config checked against ExperimentConfig (types, unknown keys, values); InputError naming the
     problem."""
     try:
         job_keys = [k for k in cfg.keys() if k != "hydra"]  # a sweeper's composed config has the hydra node
         plain = OmegaConf.to_container(OmegaConf.masked_copy(cfg, job_keys), resolve=True)
-        merged = OmegaConf.merge(OmegaConf.structured(ExperimentConfig), plain)
+        merged = OmegaConf.merge(_schema(), plain)
         return OmegaConf.to_object(merged)
     except OmegaConfBaseException as e:
         raise InputError(f"config: {str(e).splitlines()[0]} ({getattr(e, 'full_key', '') or 'top level'})") from None
