@@ -7,10 +7,11 @@
 # Shipped models today: random-20-20-25-v1, 31x79-w5 and room-32-32-4 (ML-S); a map without its model stops the
 # sweep at once, naming it (solver=cbsh2,ml-s, or map=..., to run a part).
 #
-# The small grid: values of k from the paper's range on each map, lower than the paper's because the limit is
-# 10x shorter, meant to take CBSH2's success from about 90% down to about 20%. They are a first pick from the
-# ML-S evaluation figures (README) and the paper's table, NOT YET CALIBRATED by measurement: rerun CBSH2 at
-# the small scale and move the values so that its success spans 90%..20% at the smallest..largest k.
+# The small grid: three values of k from the paper's range on each map, meant to take CBSH2's success from about
+# 90% down to about 20% at 60 s. The first two are the protocol's collection k and its larger evaluation k
+# (mlcbs.protocol on main: k, larger_k), the third a larger one. A first pick from the ML-S evaluation figures
+# (README) and the paper's table, NOT YET CALIBRATED by measurement: run CBSH2 at the small scale and move the
+# values so that its success spans 90%..20% from the smallest to the largest k.
 defaults:
   - override /solver: cbsh2
 
@@ -31,10 +32,10 @@ hydra:
       small:
         - {map: warehouse-31x79, k: "30,40,48"}     # paper's range 30..54
         - {map: room-32-32-4, k: "22,26,30"}        # 20..34
-        - {map: maze-128-128-2, k: "30,36,44"}      # 30..46
+        - {map: maze-128-128-2, k: "30,34,40"}      # 30..46
         - {map: random-20-20-25-v1, k: "18,22,26"}  # 17..29
-        - {map: Paris_1_256, k: "170,200,230"}      # 170..290
-        - {map: lak503d, k: "95,105,115"}           # 95..130
+        - {map: Paris_1_256, k: "180,220,260"}      # 170..290
+        - {map: lak503d, k: "100,120,130"}          # 95..130
       paper:                                        # the k of the paper's full table
         - {map: warehouse-31x79, k: "range(30,55,3)"}
         - {map: room-32-32-4, k: "range(20,35,2)"}
