@@ -18,7 +18,7 @@ from pathlib import Path
 from .. import protocol
 from ..errors import reports_input_errors
 from . import learned
-from .runner import default_workers
+from ..runs import default_workers
 
 
 @reports_input_errors

@@ -1,0 +1,51 @@
+"""mlcbs.protocol_models: a protocol model trained from collected folders, its provenance read from them."""
+
+from __future__ import annotations
+
+import pytest
+
+import mlcbs
+from conftest import REPO, SAFETY_TIME_LIMIT
+from mlcbs import protocol
+from mlcbs.collect import CollectJob, collect
+from mlcbs.protocol_models import main
+
+MAP = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+
+
+def collect_into(folder, seeds, **options):
+    rows = list(collect([CollectJob(MAP, 18, s) for s in seeds], folder,
+                        **{"time_limit": SAFETY_TIME_LIMIT, "max_nodes_per_instance": 30, **options}))
+    assert all(r["status"] in ("optimal", "node_limit") for r in rows)
+
+
+def test_ml_s_from_collected_folders(tmp_path, capsys):
+    data, out = tmp_path / "data", tmp_path / "models"
+    out.mkdir()
+    collect_into(data / "random-train", [1, 5])   # 41 and 23 CT nodes following O1; at most 30 written each
+    collect_into(data / "random-test", [29])
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out)]) == 0
+    assert "swapped pairs" in capsys.readouterr().out
+    model = mlcbs.read_model(out / "random-20-20-25-v1-ml-s.json")
+    p = model.provenance
+    assert (p.maps, p.k, p.oracle, p.label_fraction, p.C) == (["random-20-20-25-v1"], 18, "o1", 0.2, 0.01)
+    assert (p.time_limit_s, p.node_limit) == (SAFETY_TIME_LIMIT, 30)   # what the manifests say, not the protocol's
+    assert p.sampling["max_nodes"] == protocol.ML_S_NODES
+    assert p.train.instances == 2 and p.test.instances == 1 and p.train.nodes <= 60
+    assert (data / "random-20-20-25-v1-ml-s.svmrank").is_file() and (data / "random-20-20-25-v1-test.svmrank").is_file()
+    # Never overwritten.
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out)]) == 2
+    assert "already exists" in capsys.readouterr().err
+
+
+def test_folders_collected_with_other_settings_are_refused(tmp_path, capsys):
+    data = tmp_path / "data"
+    collect_into(data / "random-train", [1])
+    collect_into(data / "warehouse-train", [5], max_nodes_per_instance=20)  # a stand-in collected with another cap
+    for other in protocol.others("room"):   # ML-O of room reads the five others' manifests: all but
+        if other.short not in ("random", "warehouse"):   # warehouse's agree with random's
+            (data / f"{other.short}-train").mkdir(parents=True)
+            (data / f"{other.short}-train" / "manifest.csv").write_bytes((data / "random-train" / "manifest.csv").read_bytes())
+    assert main(["--protocol", "room", "--kinds", "ml-o", "--data", str(data), "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "different settings" in err and "max_nodes_per_instance" in err
