@@ -57,7 +57,6 @@ class ProtocolMap:
     path: str    # the map file, relative to the repository root
     k: int       # agents in the collected (training and test) instances, the paper's Table 2
     larger_k: int  # the second k of the ML-S / ML-O evaluation (the first is k), from the paper's Table 3 range
-    eval_time_limit: float = 60.0  # seconds per solve in that evaluation (300 on the two large maps)
 
     @property
     def stem(self) -> str:
@@ -97,8 +96,8 @@ MAPS: tuple[ProtocolMap, ...] = (
     ProtocolMap("room", "maps/movingai/room-32-32-4.map", 22, 26),
     ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 30, 34),
     ProtocolMap("random", "maps/paper/random-20-20-25-v1.map", 18, 22),
-    ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180, 220, 300.0),
-    ProtocolMap("game", "maps/paper/lak503d.map", 100, 120, 300.0),
+    ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180, 220),
+    ProtocolMap("game", "maps/paper/lak503d.map", 100, 120),
 )
 SHORT_NAMES = tuple(m.short for m in MAPS)
 
