@@ -20,3 +20,18 @@ def test_table2_reports_node_and_instance_means_and_names_what_is_missing(tmp_pa
     assert next(r for r in rows if r["map"] == "room" and r["model"] == "ML-S")["missing"].startswith("no ")
     text = accuracy.markdown(rows)
     assert "| random | ML-S |" in text and "10.89" in text
+
+
+def test_references_by_hand(tmp_path):
+    # Node 1: O0's order picks the cardinal conflict 1 (labelled 0); 1 of 3 labelled. Node 2: two semis, the
+    # earliest (t = 2, conflict 1) is picked and labelled 1; 1 of 2 labelled.
+    (tmp_path / "t.csv").write_text(
+        "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen\n"
+        "1,x,0,0,0,0,1,vertex,5,-1,3,semi,10,1,0\n"
+        "1,x,0,0,1,0,2,vertex,6,-1,4,cardinal,9,0,1\n"
+        "1,x,0,0,2,1,2,edge,7,8,1,non,9,0,0\n"
+        "2,x,1,1,0,0,1,vertex,5,-1,5,semi,11,0,0\n"
+        "2,x,1,1,1,0,2,vertex,6,-1,2,semi,12,1,1\n")
+    refs = accuracy.references(tmp_path / "t.svmrank")
+    assert refs["labelled_share"] == (1 / 3 + 1 / 2) / 2
+    assert refs["o0_top_pick"] == 0.5

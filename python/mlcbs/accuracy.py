@@ -7,8 +7,10 @@ For every protocol map (mlcbs.protocol) whose test set has been collected and me
 visits on the map's 20 test instances, as in the paper) and for each of its models (`<map>-ml-s`,
 `<map>-ml-o`, shipped or in --models), prints the fraction of swapped pairs (a tie counts as swapped, as in
 the paper and SVMrank) and the top-pick accuracy, each as the mean over test nodes (the paper's) and the mean
-over instances (each instance's node mean counted once), with the paper's values beside them. A map without
-a test set or a model is listed as such.
+over instances (each instance's node mean counted once), with the paper's values beside them. Two references
+come from the test set alone: the mean share of a node's conflicts labelled 1 (what a random pick's top-pick
+accuracy would be) and the top-pick accuracy of O0's order (cardinal first, then semi-cardinal, then the
+earliest). A map without a test set or a model is listed as such.
 """
 
 from __future__ import annotations
@@ -27,14 +29,34 @@ PAPER_SWAPPED = {"game": 4.40, "random": 10.89, "maze": 4.50, "room": 12.58, "wa
 PAPER_TOP_PICK = {"game": 60.16, "random": 69.03, "maze": 87.69, "room": 67.56, "warehouse": 84.93, "city": 83.05}
 
 
+_CARDINALITY_ORDER = {"cardinal": 0, "semi": 1, "non": 2}
+
+
+def references(test: Path) -> dict:
+    """What a ranking gets without learning, on a test set (its sidecar CSV): the mean share of a node's conflicts
+    labelled 1 (a random pick's top-pick accuracy) and the top-pick accuracy of O0's order (cardinal, then
+    semi-cardinal, then the earliest, then the first listed)."""
+    import pandas as pd
+
+    sidecar = test.with_suffix(".csv")
+    if not sidecar.is_file():
+        return {}
+    df = pd.read_csv(sidecar, usecols=["qid", "conflict", "cardinality", "t", "label"])
+    df["order"] = df["cardinality"].map(_CARDINALITY_ORDER)
+    o0_pick = df.sort_values(["qid", "order", "t", "conflict"]).groupby("qid").head(1)
+    return {"labelled_share": float(df.groupby("qid")["label"].mean().mean()),
+            "o0_top_pick": float(o0_pick["label"].mean())}
+
+
 def table(data: Path, maps: list[str], models_dir: Path | None) -> list[dict]:
     rows = []
     for short in maps:
         m = protocol.get(short)
         test = data / f"{m.stem}-test.svmrank"
+        refs = references(test) if test.is_file() else {}
         for kind, name in (("ML-S", m.ml_s), ("ML-O", m.ml_o)):
             row = {"map": short, "model": kind, "paper_swapped": PAPER_SWAPPED[short],
-                   "paper_top_pick": PAPER_TOP_PICK[short]}
+                   "paper_top_pick": PAPER_TOP_PICK[short], **refs}
             ref = models_dir / f"{name}.json" if models_dir is not None else name
             try:
                 model_path(ref)
@@ -51,17 +73,19 @@ def table(data: Path, maps: list[str], models_dir: Path | None) -> list[dict]:
 
 def markdown(rows: list[dict]) -> str:
     lines = ["| map | model | test nodes | instances | swapped % (nodes) | swapped % (instances) | paper swapped % "
-             "| top pick % (nodes) | top pick % (instances) | paper top pick % |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| top pick % (nodes) | top pick % (instances) | paper top pick % | labelled % | O0 top pick % |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    pct = lambda r, key: f"{100 * r[key]:.2f}" if key in r else ""  # noqa: E731
     for r in rows:
         if "missing" in r:
             lines.append(f"| {r['map']} | {r['model']} | {r['missing']} | | | | {r['paper_swapped']:.2f} | | | "
-                         f"{r['paper_top_pick']:.2f} |")
+                         f"{r['paper_top_pick']:.2f} | {pct(r, 'labelled_share')} | {pct(r, 'o0_top_pick')} |")
             continue
         lines.append(f"| {r['map']} | {r['model']} | {r['queries']} | {r.get('instances', '')} | "
                      f"{100 * r['swapped_pairs']:.2f} | {100 * r.get('swapped_pairs_per_instance', float('nan')):.2f} | "
                      f"{r['paper_swapped']:.2f} | {100 * r['top_pick_accuracy']:.2f} | "
-                     f"{100 * r.get('top_pick_accuracy_per_instance', float('nan')):.2f} | {r['paper_top_pick']:.2f} |")
+                     f"{100 * r.get('top_pick_accuracy_per_instance', float('nan')):.2f} | {r['paper_top_pick']:.2f} | "
+                     f"{pct(r, 'labelled_share')} | {pct(r, 'o0_top_pick')} |")
     return "\n".join(lines)
 
 
