@@ -32,6 +32,7 @@ std::string solver_name(const SolverOptions& o) {
                      : h == HeuristicKind::CG   ? "CBSH-CG"
                      : h == HeuristicKind::DG   ? "CBSH-DG"
                                                 : "CBSH2-WDG";
+  if (o.target) name += "+T";
   if (!plain && o.selector != "o0") name += "+" + o.selector;
   if (plain && o.selector != "earliest") name += "+" + o.selector;
   if (plain && o.bypass) name += "+bypass";

@@ -15,7 +15,10 @@ std::uint64_t mix(std::uint64_t z) {  // splitmix64 finaliser
 }
 
 std::uint64_t constraint_hash(const Constraint& c) {
-  std::uint64_t h = mix(static_cast<std::uint64_t>(c.t) * 4 + static_cast<std::uint64_t>(c.kind));
+  const auto kind = static_cast<std::uint64_t>(c.kind);
+  // Vertex and edge constraints hash as they always have; the later kinds get a salt of their own.
+  std::uint64_t h = kind < 2 ? mix(static_cast<std::uint64_t>(c.t) * 4 + kind)
+                             : mix((static_cast<std::uint64_t>(c.t) * 8 + kind) ^ 0xD6E8FEB86659FD93ULL);
   h = mix(h ^ static_cast<std::uint32_t>(c.loc));
   return mix(h ^ static_cast<std::uint32_t>(c.loc2 + 1));
 }

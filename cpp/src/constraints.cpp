@@ -2,7 +2,23 @@
 
 #include <algorithm>
 
+#include "mlcbs/solution.hpp"
+
 namespace mlcbs {
+
+bool satisfies(const std::vector<int>& path, const Constraint& c) {
+  switch (c.kind) {
+    case ConstraintKind::Vertex: return cell_at(path, c.t) != c.loc;
+    case ConstraintKind::Edge: return c.t < 1 || !(cell_at(path, c.t - 1) == c.loc && cell_at(path, c.t) == c.loc2);
+    case ConstraintKind::LengthAtMost: return path_cost(path) <= c.t;
+    case ConstraintKind::LengthMoreThan: return path_cost(path) > c.t;
+    case ConstraintKind::VertexFrom:
+      for (int t = c.t; t <= std::max(c.t, static_cast<int>(path.size()) - 1); ++t)
+        if (cell_at(path, t) == c.loc) return false;
+      return true;
+  }
+  return false;
+}
 
 void ConstraintTable::mark_time(std::vector<std::uint64_t>& bits, int t) {
   const auto word = static_cast<std::size_t>(t) >> 6;
@@ -10,15 +26,35 @@ void ConstraintTable::mark_time(std::vector<std::uint64_t>& bits, int t) {
   bits[word] |= std::uint64_t(1) << (t & 63);
 }
 
+int ConstraintTable::goal_holding_time() const {
+  return goal_blocked_ ? kNever : std::max(last_goal_constraint_ + 1, earliest_arrival_);
+}
+
 void ConstraintTable::add(const Constraint& c) {
   latest_ = std::max(latest_, c.t);
-  if (c.kind == ConstraintKind::Vertex) {
-    vertex_.insert(vertex_key(c.loc, c.t), 1);
-    mark_time(vertex_times_, c.t);
-    if (c.loc == goal_) last_goal_constraint_ = std::max(last_goal_constraint_, c.t);
-  } else {
-    move_.insert(move_key(c.loc, c.loc2, c.t, width_), 1);
-    mark_time(move_times_, c.t);
+  switch (c.kind) {
+    case ConstraintKind::Vertex:
+      vertex_.insert(vertex_key(c.loc, c.t), 1);
+      mark_time(vertex_times_, c.t);
+      if (c.loc == goal_) last_goal_constraint_ = std::max(last_goal_constraint_, c.t);
+      break;
+    case ConstraintKind::Edge:
+      move_.insert(move_key(c.loc, c.loc2, c.t, width_), 1);
+      mark_time(move_times_, c.t);
+      break;
+    case ConstraintKind::LengthAtMost:
+      latest_arrival_ = std::min(latest_arrival_, c.t);
+      break;
+    case ConstraintKind::LengthMoreThan:
+      earliest_arrival_ = std::max(earliest_arrival_, c.t + 1);
+      arrival_by_move_ = true;
+      break;
+    case ConstraintKind::VertexFrom: {
+      const auto key = static_cast<std::uint64_t>(c.loc);
+      if (c.t < blocked_from_.get(key, kNever)) blocked_from_.set(key, c.t);
+      if (c.loc == goal_) goal_blocked_ = true;  // it would rest there forever
+      break;
+    }
   }
 }
 

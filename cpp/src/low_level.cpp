@@ -20,12 +20,21 @@ struct Worse {
 Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
   const std::vector<int>& h = *r.distance_to_goal;
   const ConstraintTable& ct = *r.constraints;
-  if (h[r.start] >= Grid::kUnreachable || ct.blocks_vertex(r.start, 0)) return {};
+  if (h[r.start] >= Grid::kUnreachable || ct.blocks_vertex(r.start, 0) || ct.infeasible()) return {};
   const int holding = ct.goal_holding_time();
+  const int latest_arrival = ct.latest_arrival();  // LengthAtMost: nothing that cannot arrive by then is generated
+  if (h[r.start] > latest_arrival) return {};
+  // LengthMoreThan: the path must end with a move into the goal (see ConstraintTable::arrival_by_move). Whether a
+  // node at the goal was reached by waiting there is then part of its state (bit 63 of its closed-list key).
+  const bool by_move = ct.arrival_by_move();
   // Beyond this time no constraint and no other agent's move remains, so (cell, t) and (cell, t + 1) have the
   // same future: the closed list keys on min(t, cap), which makes the search finite.
   const int cap = std::max(ct.latest_time(), r.avoid != nullptr ? r.avoid->horizon() : 0) + 1;
   auto key = [cap](int loc, int t) { return vertex_key(loc, std::min(t, cap)); };
+  constexpr std::uint64_t kWaitedAtGoal = std::uint64_t(1) << 63;
+  auto state_key = [&](int loc, int t, int from) {
+    return by_move && loc == r.goal && from == r.goal ? key(loc, t) | kWaitedAtGoal : key(loc, t);
+  };
   auto heuristic = [&](int loc, int t) { return std::max(h[loc], holding - t); };
 
   nodes_.clear();
@@ -49,15 +58,17 @@ Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
       for (int i = e.node; i >= 0; i = nodes_[i].parent) path[nodes_[i].t] = nodes_[i].loc;
       return path;
     }
-    if (!closed_.insert(key(n.loc, n.t), 1)) continue;
+    const int from = by_move && n.parent >= 0 ? nodes_[n.parent].loc : -1;  // read only when it matters
+    if (!closed_.insert(state_key(n.loc, n.t, from), 1)) continue;
     if ((++expanded_ & 1023) == 0) deadline.check();
-    if (n.loc == r.goal && n.t >= holding) {
+    if (n.loc == r.goal && n.t >= holding && !(by_move && from == r.goal)) {
       const int rest = r.avoid != nullptr ? r.avoid->resting_conflicts(n.loc, n.t, r.own_old_path) : 0;
       push(n.loc, n.t, n.conflicts + rest, e.node, true);
     }
     const int t = n.t + 1;
     auto expand_to = [&](int to) {
-      if (ct.blocks_vertex(to, t) || ct.blocks_move(n.loc, to, t) || closed_.contains(key(to, t))) return;
+      if (ct.blocks_vertex(to, t) || ct.blocks_move(n.loc, to, t) || closed_.contains(state_key(to, t, n.loc))) return;
+      if (t + h[to] > latest_arrival) return;
       const int c = r.avoid != nullptr ? r.avoid->step_conflicts(n.loc, to, t, r.own_old_path) : 0;
       push(to, t, n.conflicts + c, e.node, false);
     };

@@ -17,7 +17,10 @@ Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, 
   auto can_be_at = [&](int v, int t) {
     return std::max(h[v], holding - t) <= cost - t && !constraints.blocks_vertex(v, t) && (t < cost || v == goal);
   };
-  if (cost < 0 || !can_be_at(start, 0)) return Mdd{};
+  if (cost < 0 || cost > constraints.latest_arrival() || constraints.infeasible() || !can_be_at(start, 0)) return Mdd{};
+  // With a LengthMoreThan constraint the path must end by a move into the goal (constraints.hpp): the wait at
+  // the goal into the last level is left out.
+  const bool by_move = constraints.arrival_by_move();
   // Forward: the cells reachable at each level without exceeding the cost, all levels back to back in cells_
   // (level t is [level_start_[t], level_start_[t + 1])), and the edges as (parent, child) indices into cells_.
   // Flat scratch arrays kept by the builder: building MDDs is hot in lookaheads, and per-level vectors made it
@@ -32,6 +35,7 @@ Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, 
       const int u = cells_[i];
       auto visit = [&](int v) {
         if (!can_be_at(v, t + 1) || constraints.blocks_move(u, v, t + 1)) return;
+        if (by_move && u == goal && v == goal && t + 1 == cost) return;
         if (index_[v] < 0) {
           index_[v] = static_cast<int>(cells_.size());
           cells_.push_back(v);
@@ -81,6 +85,26 @@ Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, 
     std::sort(mdd.child_.begin() + mdd.child_offset_[i], mdd.child_.begin() + mdd.child_offset_[i + 1]);
   mdd.child_.back() = -1;  // keeps children_end() of the last node addressable
   return mdd;
+}
+
+bool mdd_visits_from(const Mdd& m, int v, int t) {
+  if (m.empty()) return false;
+  const int cost = m.cost();
+  if (m.loc(m.level_begin(cost)) == v) return true;  // its goal: it rests there forever
+  if (t > cost) return false;                         // after its cost it is only at its goal
+  // Forward through the nodes that avoid v from level t on: does any path reach the last level?
+  auto avoids = [&](int node, int level) { return level < t || m.loc(node) != v; };
+  std::vector<char> reached(m.num_nodes(), 0);
+  const int root = m.level_begin(0);
+  if (!avoids(root, 0)) return true;
+  reached[root] = 1;
+  for (int level = 0; level < cost; ++level)
+    for (int node = m.level_begin(level); node < m.level_end(level); ++node) {
+      if (!reached[node]) continue;
+      for (const int* c = m.children_begin(node); c != m.children_end(node); ++c)
+        if (avoids(*c, level + 1)) reached[*c] = 1;
+    }
+  return !reached[m.level_begin(cost)];
 }
 
 bool mdds_dependent(const Mdd& a, const Mdd& b) {

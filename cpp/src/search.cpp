@@ -14,6 +14,7 @@
 #include "mlcbs/error.hpp"
 #include "mlcbs/memory.hpp"
 #include "mlcbs/oracle.hpp"
+#include "mlcbs/target_reasoning.hpp"
 
 namespace mlcbs {
 
@@ -49,6 +50,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       avoid_(scratch_.avoid),
       observer_(observer),
       classify_all_(heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer != nullptr),
+      target_(options.target),
       resolved_(static_cast<int>(problem.starts.size())),
       threads_(options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
       memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
@@ -142,6 +144,7 @@ CTNode* Search::make_root() {
       deadline_.check();
       for (int b = a + 1; b < k; ++b) find_conflicts(a, root->changed[a].path, b, root->changed[b].path, root->conflicts);
     }
+    if (target_) apply_target_reasoning(root->conflicts);
   }
   root->num_conflicts = static_cast<int>(root->conflicts.size());
   nodes_.push_back(std::move(root));
@@ -366,19 +369,31 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
     }
     // Bypass: adopt the child's equally cheap path with fewer conflicts, keep this node's constraints, and
     // choose again. The child's path is cost-minimal under a superset of this node's constraints.
+    // A child may have replanned several agents (and given others only new constraints): every agent whose
+    // path changed is adopted. Their own constraint sets are read before node.changed (which `view` points
+    // into) is modified.
     ++stats_.bypasses;
-    const AgentState& adopted = bypass->changed.front();
-    ConstraintSetPtr own_constraints = view[adopted.agent]->constraints;
+    struct Adoption {
+      int agent;
+      const Path* path;
+      ConstraintSetPtr own_constraints;
+    };
+    std::vector<Adoption> adoptions;
+    for (const AgentState& s : bypass->changed)
+      if (s.path != view[s.agent]->path) adoptions.push_back({s.agent, &s.path, view[s.agent]->constraints});
     for (const AgentState& s : node.changed) avoid_.clear_path(s.agent);  // their memory is about to change
-    auto mine = std::find_if(node.changed.begin(), node.changed.end(),
-                             [&](const AgentState& s) { return s.agent == adopted.agent; });
-    if (mine != node.changed.end()) mine->path = adopted.path, mine->version = next_version_++;
-    else node.changed.push_back({adopted.agent, adopted.path, std::move(own_constraints), next_version_++});
+    for (Adoption& adopted : adoptions) {
+      auto mine = std::find_if(node.changed.begin(), node.changed.end(),
+                               [&](const AgentState& s) { return s.agent == adopted.agent; });
+      if (mine != node.changed.end()) mine->path = *adopted.path, mine->version = next_version_++;
+      else node.changed.push_back({adopted.agent, *adopted.path, std::move(adopted.own_constraints), next_version_++});
+    }
     node.conflicts = bypass->conflicts;
-    // A lookahead may have classified the adopted agent's conflicts with its MDD under the child's extra
-    // constraint; under this node's constraints its MDD can be wider, so they are classified afresh.
+    // A lookahead may have classified the child's conflicts with its agents' MDDs under the child's extra
+    // constraints; under this node's constraints their MDDs can be wider, so they are classified afresh.
     for (Conflict& c : node.conflicts)
-      if (c.a1 == adopted.agent || c.a2 == adopted.agent) c.cardinality = Cardinality::Unknown;
+      for (const AgentState& s : bypass->changed)
+        if (c.a1 == s.agent || c.a2 == s.agent) c.cardinality = Cardinality::Unknown;
     node.num_conflicts = bypass->num_conflicts;
     view = collect_view(node, static_cast<int>(view.size()));
     if (node.conflicts.empty()) {  // the bypass solved it: back to the open list for the goal test
@@ -400,47 +415,82 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
 std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,
                                            const Conflict& conflict, int side, const LowLevelMemo::Versions* versions) {
   if ((++children_built_ & 31) == 0 && resident_mb() > memory_limit_mb_) throw MemoryLimitReached{};
-  const Constraint constraint = resolving_constraint(conflict, side);
-  const int agent = constraint.agent;
-  ConstraintSetPtr constraints = view[agent]->constraints->with(constraint);
-  const bool reusable = memo_ != nullptr && versions != nullptr;
-  // The low level's closed-list cap (low_level.cpp), part of what makes a stored search repeat itself.
-  const int cap = std::max(constraints->constraints().back().t, avoid_.horizon()) + 1;  // sorted by t
-  std::optional<Path> reused = reusable ? memo_->find(*view[agent], constraint, view, *versions, cap) : std::nullopt;
-  Path path = reused ? std::move(*reused) : plan(w, agent, *constraints, &avoid_, &view[agent]->path);
-  if (path.empty()) return nullptr;
-  if (reusable && !reused) memo_->store(*view[agent], constraint, view, *versions, cap, path);
+  const ConstraintList added = split(conflict, side, view);
   auto child = std::make_unique<CTNode>();
   child->parent = &parent;
   child->depth = parent.depth + 1;
-  child->g = parent.g - view[agent]->cost() + path_cost(path);
+  child->g = parent.g;
+  const int k = static_cast<int>(view.size());
+  std::vector<char> replanned(k, 0), constrained(k, 0);
+  const bool reusable = memo_ != nullptr && versions != nullptr;
+  for (const Constraint& constraint : added) {  // at most one per agent
+    const int agent = constraint.agent;
+    ConstraintSetPtr constraints = view[agent]->constraints->with(constraint);
+    constrained[agent] = 1;
+    Path path;
+    if (satisfies(view[agent]->path, constraint)) {
+      // Cost-minimal under fewer constraints and obeys the new one: still cost-minimal (never so for the
+      // constraint a conflict's agent is split by, only for the length constraint of a target split's side 1).
+      path = view[agent]->path;
+    } else {
+      // The low level's closed-list cap (low_level.cpp), part of what makes a stored search repeat itself.
+      const int cap = std::max(constraints->constraints().back().t, avoid_.horizon()) + 1;  // sorted by t
+      std::optional<Path> reused = reusable ? memo_->find(*view[agent], constraint, view, *versions, cap) : std::nullopt;
+      path = reused ? std::move(*reused) : plan(w, agent, *constraints, &avoid_, &view[agent]->path);
+      if (path.empty()) return nullptr;
+      if (reusable && !reused) memo_->store(*view[agent], constraint, view, *versions, cap, path);
+      replanned[agent] = 1;
+    }
+    child->g += path_cost(path) - view[agent]->cost();
+    child->changed.push_back({agent, std::move(path), std::move(constraints), 0});
+  }
   child->h = std::max(0, parent.f() - child->g);  // pathmax until its own heuristic is computed
   {
     ScopedTimer timer(w.stats.conflicts_s);
-    // Conflicts between other agents are unchanged, classification included (their MDDs are the same).
+    // Conflicts between agents not replanned are unchanged, and so is their classification unless an agent got
+    // a new constraint (its MDD may be narrower).
     for (const Conflict& c : parent.conflicts)
-      if (c.a1 != agent && c.a2 != agent) child->conflicts.push_back(c);
-    find_agent_conflicts(agent, path, view, child->conflicts);
+      if (!replanned[c.a1] && !replanned[c.a2]) {
+        child->conflicts.push_back(c);
+        if (constrained[c.a1] || constrained[c.a2]) child->conflicts.back().cardinality = Cardinality::Unknown;
+      }
+    std::vector<const Path*> paths(k);
+    for (int a = 0; a < k; ++a) paths[a] = &view[a]->path;
+    for (const AgentState& s : child->changed) paths[s.agent] = &s.path;
+    find_replanned_conflicts(replanned, paths, child->conflicts);
   }
   child->num_conflicts = static_cast<int>(child->conflicts.size());
-  child->changed.push_back({agent, std::move(path), std::move(constraints), next_version_++});
+  for (AgentState& s : child->changed) s.version = next_version_++;
   return child;
 }
 
-void Search::find_agent_conflicts(int agent, const Path& path, const std::vector<const AgentState*>& view,
-                                  std::vector<Conflict>& out) const {
-  for (int other = 0; other < static_cast<int>(view.size()); ++other) {
-    if (other == agent) continue;
-    if (other < agent) find_conflicts(other, view[other]->path, agent, path, out);
-    else find_conflicts(agent, path, other, view[other]->path, out);
+ConstraintList Search::split(const Conflict& conflict, int side, const std::vector<const AgentState*>& view) const {
+  if (conflict.reasoning == Reasoning::Target) return target_split(conflict, side, view);
+  return {resolving_constraint(conflict, side)};
+}
+
+void Search::find_replanned_conflicts(const std::vector<char>& replanned, const std::vector<const Path*>& paths,
+                                      std::vector<Conflict>& out) const {
+  const std::size_t first = out.size();
+  const int k = static_cast<int>(paths.size());
+  for (int agent = 0; agent < k; ++agent) {
+    if (!replanned[agent]) continue;
+    for (int other = 0; other < k; ++other) {
+      if (other == agent || (replanned[other] && other < agent)) continue;  // a replanned pair once
+      if (other < agent) find_conflicts(other, *paths[other], agent, *paths[agent], out);
+      else find_conflicts(agent, *paths[agent], other, *paths[other], out);
+    }
   }
+  if (target_) apply_target_reasoning(out, first);
 }
 
 void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
   ScopedTimer timer(w.stats.conflicts_s);
-  for (Conflict& c : node.conflicts)
-    if (c.cardinality == Cardinality::Unknown)
-      c.cardinality = mlcbs::classify(c, *mdd_of(*view[c.a1]), *mdd_of(*view[c.a2]));
+  for (Conflict& c : node.conflicts) {
+    if (c.cardinality != Cardinality::Unknown) continue;
+    c.cardinality = c.reasoning == Reasoning::Target ? classify_target(c, *mdd_of(*view[c.a2]))
+                                                     : mlcbs::classify(c, *mdd_of(*view[c.a1]), *mdd_of(*view[c.a2]));
+  }
 }
 
 int Search::evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {

@@ -85,8 +85,12 @@ class Search {
   std::unique_ptr<CTNode> make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,
                                      const Conflict& conflict, int side,
                                      const LowLevelMemo::Versions* versions = nullptr);
-  void find_agent_conflicts(int agent, const Path& path, const std::vector<const AgentState*>& view,
-                            std::vector<Conflict>& out) const;
+  // The constraints child `side` of `conflict` adds, by the conflict's reasoning.
+  ConstraintList split(const Conflict& conflict, int side, const std::vector<const AgentState*>& view) const;
+  // Appends the conflicts of every agent with replanned[agent] set against all others (pairs of two replanned
+  // agents once), `paths` being the child's; marks them for the reasoning modules that are on.
+  void find_replanned_conflicts(const std::vector<char>& replanned, const std::vector<const Path*>& paths,
+                                std::vector<Conflict>& out) const;
   void classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
   int evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
   int solve_pair(Worker& w, const std::vector<const AgentState*>& view, int a, int b);
@@ -116,6 +120,7 @@ class Search {
   ConflictAvoidanceTable& avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
   bool classify_all_;             // every conflict needs its cardinality (heuristic, selector or recorder)
+  bool target_;                   // target reasoning (target_reasoning.hpp)
   ResolutionCounts resolved_;     // conflicts split on so far (features 6-11)
   std::vector<int> individual_costs_;
   std::vector<std::unique_ptr<CTNode>> nodes_;

@@ -17,13 +17,24 @@ enum class ConflictKind : std::uint8_t {
 // Whether resolving the conflict raises the cost of both children, one, or neither (Boyarski et al. 2015).
 enum class Cardinality : std::uint8_t { Unknown, Cardinal, SemiCardinal, NonCardinal };
 
+// How a conflict is split, i.e. which module says what its children's constraints are:
+//   None:   by one vertex or edge constraint per child (resolving_constraint below);
+//   Target: a Target conflict split by length constraints (target_reasoning.hpp).
+enum class Reasoning : std::uint8_t { None, Target };
+
 struct Conflict {
   int a1, a2;
   ConflictKind kind;
   int loc1, loc2;  // loc2 = -1 unless Edge
   int t;
   Cardinality cardinality = Cardinality::Unknown;
+  Reasoning reasoning = Reasoning::None;
 };
+
+// What one child of a conflict adds: one or more constraints, on one or several agents (at most one per
+// agent). Side 0 is the child in which a1 gives way, side 1 the one in which a2 does (and possibly others).
+// A split is sound when every solution of the parent satisfies the constraints of at least one child.
+using ConstraintList = std::vector<Constraint>;
 
 class Mdd;
 // Classifies by the MDDs of a1 and a2 at their current costs: a side's cost must rise iff its MDD has a single
@@ -34,7 +45,8 @@ Cardinality classify(const Conflict& c, const Mdd& mdd1, const Mdd& mdd2);
 // Appends every conflict between agents a1 and a2 in time order (for Target, a1 is the resting agent).
 void find_conflicts(int a1, const Path& p1, int a2, const Path& p2, std::vector<Conflict>& out);
 
-// The constraint that forbids side `side` (0: a1, 1: a2) its part in the conflict.
+// The constraint that forbids side `side` (0: a1, 1: a2) its part in the conflict: the split of a conflict
+// without reasoning (Reasoning::None). A Target conflict is then split as the vertex conflict it is.
 Constraint resolving_constraint(const Conflict& c, int side);
 
 }  // namespace mlcbs

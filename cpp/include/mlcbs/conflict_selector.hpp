@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -55,8 +56,8 @@ class ConflictSelector {
   virtual bool needs_features() const { return false; }
 };
 
-// "o0": cardinal, then semi-cardinal, then non-cardinal; ties to the smallest time step, then uniformly at
-// random (oracle O0 of the paper). "earliest": smallest time step, ties at random. "random": uniformly at random.
+// "o0": cardinal, then semi-cardinal, then non-cardinal (target-reasoned conflicts first within a class); ties
+// to the smallest time step, then uniformly at random (oracle O0 of the paper). "earliest": smallest time step, ties at random. "random": uniformly at random.
 // "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
 // "linear": the highest score features . weights (a learned ranker; `weights` must have one entry per feature),
 // ties by the O0 key, then at random; with o0_when_cardinals, nodes with two or more cardinal conflicts are
@@ -78,7 +79,11 @@ std::size_t random_among_smallest(std::size_t count, Rng& rng, Key key) {
   return best[rng.below(best.size())];
 }
 
-// The O0 key of a conflict: cardinality class (cardinal first), then time step.
-inline std::pair<int, int> o0_key(const Conflict& c) { return {static_cast<int>(c.cardinality), c.t}; }
+// The O0 key of a conflict: cardinality class (cardinal first), then target-reasoned conflicts before the others
+// of the class (target_reasoning.hpp), then time step. Without target reasoning the middle part is the same for
+// every conflict, and the order is the paper's: class, then time.
+inline std::tuple<int, int, int> o0_key(const Conflict& c) {
+  return {static_cast<int>(c.cardinality), c.reasoning == Reasoning::Target ? 0 : 1, c.t};
+}
 
 }  // namespace mlcbs

@@ -1,5 +1,5 @@
 #pragma once
-// Vertex and edge constraints, and the per-agent table the low level queries.
+// Constraints on one agent's path, and the per-agent table the low level queries.
 #include <cstdint>
 #include <vector>
 
@@ -7,18 +7,32 @@
 
 namespace mlcbs {
 
-enum class ConstraintKind : std::uint8_t { Vertex, Edge };
+// What a constraint forbids. A path is a cell per time step from 0 to its cost (its final arrival at its
+// goal, path_cost(): trailing waits at the goal are not counted), after which the agent rests at its goal
+// forever. satisfies() below is the definition of each kind, checked directly on a path.
+enum class ConstraintKind : std::uint8_t {
+  Vertex,          // not at `loc` at time t
+  Edge,            // not moving `loc` -> `loc2` arriving at time t
+  LengthAtMost,    // the path ends at or before t: cost <= t, so the agent is at its goal `loc` at every time >= t
+  LengthMoreThan,  // the path ends after t: cost > t, i.e. the agent is away from its goal `loc` at some time
+                   // >= t (its final arrival, by a move, is at t + 1 or later)
+  VertexFrom,      // not at `loc` at any time >= t (another agent's goal that agent holds from t on)
+};
 
 struct Constraint {
   int agent;
   ConstraintKind kind;
-  int loc;   // Vertex: the forbidden cell. Edge: the cell the agent may not leave ...
-  int loc2;  // Edge: ... towards this cell, arriving at time t. Vertex: -1.
+  int loc;   // Vertex, VertexFrom: the forbidden cell. Edge: the cell the agent may not leave ... Length*: its goal.
+  int loc2;  // Edge: ... towards this cell, arriving at time t. Otherwise -1.
   int t;
   bool operator==(const Constraint& o) const {
     return agent == o.agent && kind == o.kind && loc == o.loc && loc2 == o.loc2 && t == o.t;
   }
 };
+
+// Whether `path` (cells from t = 0, ending at the agent's goal) obeys `c`: the direct definition of each kind,
+// independent of the table below (tests check the low level and the MDDs against it).
+bool satisfies(const std::vector<int>& path, const Constraint& c);
 
 // Keys that pack a (cell, time) or a (move, time) into one integer. A move is encoded by its origin and its
 // direction, derived from the cell difference (width first, so that width-1 maps stay unambiguous).
@@ -34,15 +48,30 @@ inline std::uint64_t move_key(int from, int to, int t, int width) {
 // The constraints of one agent, in a form the space-time search can query in O(1).
 class ConstraintTable {
  public:
+  static constexpr int kUnbounded = 1 << 29;  // latest_arrival() without a LengthAtMost constraint
+  static constexpr int kNever = kUnbounded + 1;  // goal_holding_time() when the agent may never rest at its goal
+
   ConstraintTable(int width, int goal) : width_(width), goal_(goal) {}
   void add(const Constraint& c);
 
-  bool blocks_vertex(int loc, int t) const { return at_time(vertex_times_, t) && vertex_.contains(vertex_key(loc, t)); }
+  bool blocks_vertex(int loc, int t) const {
+    return (at_time(vertex_times_, t) && vertex_.contains(vertex_key(loc, t))) ||
+           (!blocked_from_.empty() && blocked_from_.get(static_cast<std::uint64_t>(loc), kNever) <= t);
+  }
   bool blocks_move(int from, int to, int t) const {
     return at_time(move_times_, t) && move_.contains(move_key(from, to, t, width_));
   }
-  // The earliest time from which the agent may rest at its goal forever (after the last vertex constraint there).
-  int goal_holding_time() const { return last_goal_constraint_ + 1; }
+  // The earliest time from which the agent may rest at its goal forever: after the last vertex constraint there
+  // and after every LengthMoreThan; kNever when a VertexFrom constraint forbids its goal.
+  int goal_holding_time() const;
+  // The latest time the path may end (LengthAtMost), kUnbounded when there is no such constraint.
+  int latest_arrival() const { return latest_arrival_; }
+  // With a LengthMoreThan constraint, the path must not end by waiting at the goal (a path that waits there
+  // arrived earlier): its last step moves into the goal, or the path is the start alone. Without one, a
+  // cost-minimal path never ends with a wait anyway, so the low level and the MDDs check this only when set.
+  bool arrival_by_move() const { return arrival_by_move_; }
+  // No path satisfies the constraints (the goal cannot be held in time).
+  bool infeasible() const { return goal_holding_time() > latest_arrival_; }
   // The largest time step of any constraint (-1 when there are none).
   int latest_time() const { return latest_; }
 
@@ -57,7 +86,10 @@ class ConstraintTable {
 
   int width_, goal_;
   int last_goal_constraint_ = -1, latest_ = -1;
+  int earliest_arrival_ = 0, latest_arrival_ = kUnbounded;
+  bool arrival_by_move_ = false, goal_blocked_ = false;
   FlatMap vertex_, move_;  // keys only
+  FlatMap blocked_from_{0};  // VertexFrom: cell -> the earliest time it is forbidden from (usually empty)
   std::vector<std::uint64_t> vertex_times_, move_times_;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
-// Space-time A* for one agent: 4-neighbour moves and waits, exact BFS distances as heuristic, vertex and
-// edge constraints, goal holding, ties toward fewer conflicts with the other agents' paths (FOCAL, w = 1).
+// Space-time A* for one agent: 4-neighbour moves and waits, exact BFS distances as heuristic, every constraint
+// kind of constraints.hpp (vertex, edge, length, vertex-from), goal holding, ties toward fewer conflicts with the
+// other agents' paths (FOCAL, w = 1).
 #include <cstdint>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Multi-valued decision diagrams: all cost-minimal paths of one agent at a given cost under its constraints,
-// by level (time step). Built on demand and cached by (agent, cost, constraint set).
+// Multi-valued decision diagrams: all cost-minimal paths of one agent at a given cost under its constraints
+// (every kind of constraints.hpp), by level (time step). Built on demand and cached by (agent, cost, constraint set).
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -39,11 +39,16 @@ class Mdd {
 // the product of the two MDDs, with vertex and swap conflicts removed, never reaches the last level.
 bool mdds_dependent(const Mdd& a, const Mdd& b);
 
+// Whether every path of the MDD is at cell v at some time >= t, counting the rest at the goal after its cost
+// (false for an empty MDD): then a VertexFrom(v, t) constraint raises the agent's cost.
+bool mdd_visits_from(const Mdd& mdd, int v, int t);
+
 // Builds MDDs; owns scratch arrays sized to the grid.
 class MddBuilder {
  public:
   explicit MddBuilder(const Grid& grid) : grid_(grid), index_(grid.num_cells(), -1) {}
-  // Empty when no path of exactly this cost exists.
+  // The paths of exactly `cost` steps that end at the goal and satisfy the constraints (the agent rests at its
+  // goal after them). Empty when there are none.
   Mdd build(int start, int goal, int cost, const std::vector<int>& distance_to_goal, const ConstraintTable& constraints,
             const Deadline& deadline);
 
