@@ -32,6 +32,7 @@ int ConstraintTable::goal_holding_time() const {
 
 void ConstraintTable::add(const Constraint& c) {
   latest_ = std::max(latest_, c.t);
+  if (c.kind != ConstraintKind::Vertex && c.kind != ConstraintKind::Edge) extended_ = true;
   switch (c.kind) {
     case ConstraintKind::Vertex:
       vertex_.insert(vertex_key(c.loc, c.t), 1);
@@ -50,8 +51,9 @@ void ConstraintTable::add(const Constraint& c) {
       arrival_by_move_ = true;
       break;
     case ConstraintKind::VertexFrom: {
-      const auto key = static_cast<std::uint64_t>(c.loc);
-      if (c.t < blocked_from_.get(key, kNever)) blocked_from_.set(key, c.t);
+      auto it = std::find_if(blocked_from_.begin(), blocked_from_.end(), [&](const auto& e) { return e.first == c.loc; });
+      if (it == blocked_from_.end()) blocked_from_.emplace_back(c.loc, c.t);
+      else it->second = std::min(it->second, c.t);
       if (c.loc == goal_) goal_blocked_ = true;  // it would rest there forever
       break;
     }

@@ -5,6 +5,12 @@
 namespace mlcbs {
 
 namespace {
+#if defined(__GNUC__)
+#define MLCBS_INLINE __attribute__((always_inline))  // the inner loop's lambdas, which gcc would call out of line
+#else
+#define MLCBS_INLINE
+#endif
+
 // Heap order: smallest f, then fewest conflicts, then deepest (closest to the goal).
 struct Worse {
   template <class E>
@@ -18,22 +24,30 @@ struct Worse {
 }  // namespace
 
 Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
+  // Two instances of one search: the plain one for vertex and edge constraints alone (nearly every call), and
+  // one that also honours length and vertex-from constraints, so that the plain inner loop pays nothing for them.
+  return r.constraints->extended() ? search<true>(r, deadline) : search<false>(r, deadline);
+}
+
+template <bool kExtended>
+Path SpaceTimeAStar::search(const PathRequest& r, const Deadline& deadline) {
   const std::vector<int>& h = *r.distance_to_goal;
   const ConstraintTable& ct = *r.constraints;
-  if (h[r.start] >= Grid::kUnreachable || ct.blocks_vertex(r.start, 0) || ct.infeasible()) return {};
+  auto blocks_vertex = [&ct](int loc, int t) { return kExtended ? ct.blocks_vertex(loc, t) : ct.blocks_vertex_at(loc, t); };
+  if (h[r.start] >= Grid::kUnreachable || blocks_vertex(r.start, 0)) return {};
+  if (kExtended && (ct.infeasible() || h[r.start] > ct.latest_arrival())) return {};
   const int holding = ct.goal_holding_time();
   const int latest_arrival = ct.latest_arrival();  // LengthAtMost: nothing that cannot arrive by then is generated
-  if (h[r.start] > latest_arrival) return {};
   // LengthMoreThan: the path must end with a move into the goal (see ConstraintTable::arrival_by_move). Whether a
   // node at the goal was reached by waiting there is then part of its state (bit 63 of its closed-list key).
-  const bool by_move = ct.arrival_by_move();
+  const bool by_move = kExtended && ct.arrival_by_move();
   // Beyond this time no constraint and no other agent's move remains, so (cell, t) and (cell, t + 1) have the
   // same future: the closed list keys on min(t, cap), which makes the search finite.
   const int cap = std::max(ct.latest_time(), r.avoid != nullptr ? r.avoid->horizon() : 0) + 1;
   auto key = [cap](int loc, int t) { return vertex_key(loc, std::min(t, cap)); };
   constexpr std::uint64_t kWaitedAtGoal = std::uint64_t(1) << 63;
   auto state_key = [&](int loc, int t, int from) {
-    return by_move && loc == r.goal && from == r.goal ? key(loc, t) | kWaitedAtGoal : key(loc, t);
+    return kExtended && by_move && loc == r.goal && from == r.goal ? key(loc, t) | kWaitedAtGoal : key(loc, t);
   };
   auto heuristic = [&](int loc, int t) { return std::max(h[loc], holding - t); };
 
@@ -66,9 +80,9 @@ Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
       push(n.loc, n.t, n.conflicts + rest, e.node, true);
     }
     const int t = n.t + 1;
-    auto expand_to = [&](int to) {
-      if (ct.blocks_vertex(to, t) || ct.blocks_move(n.loc, to, t) || closed_.contains(state_key(to, t, n.loc))) return;
-      if (t + h[to] > latest_arrival) return;
+    auto expand_to = [&](int to) MLCBS_INLINE {
+      if (blocks_vertex(to, t) || ct.blocks_move(n.loc, to, t) || closed_.contains(state_key(to, t, n.loc))) return;
+      if (kExtended && t + h[to] > latest_arrival) return;
       const int c = r.avoid != nullptr ? r.avoid->step_conflicts(n.loc, to, t, r.own_old_path) : 0;
       push(to, t, n.conflicts + c, e.node, false);
     };

@@ -13,14 +13,24 @@ int Mdd::width(int t) const {
 
 Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, const ConstraintTable& constraints,
                       const Deadline& deadline) {
+  // As in the low level: a plain instance for tables of vertex and edge constraints alone.
+  return constraints.extended() ? build<true>(start, goal, cost, h, constraints, deadline)
+                                : build<false>(start, goal, cost, h, constraints, deadline);
+}
+
+template <bool kExtended>
+Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, const ConstraintTable& constraints,
+                      const Deadline& deadline) {
   const int holding = constraints.goal_holding_time();
   auto can_be_at = [&](int v, int t) {
-    return std::max(h[v], holding - t) <= cost - t && !constraints.blocks_vertex(v, t) && (t < cost || v == goal);
+    const bool blocked = kExtended ? constraints.blocks_vertex(v, t) : constraints.blocks_vertex_at(v, t);
+    return std::max(h[v], holding - t) <= cost - t && !blocked && (t < cost || v == goal);
   };
-  if (cost < 0 || cost > constraints.latest_arrival() || constraints.infeasible() || !can_be_at(start, 0)) return Mdd{};
+  if (cost < 0 || !can_be_at(start, 0)) return Mdd{};
+  if (kExtended && (cost > constraints.latest_arrival() || constraints.infeasible())) return Mdd{};
   // With a LengthMoreThan constraint the path must end by a move into the goal (constraints.hpp): the wait at
   // the goal into the last level is left out.
-  const bool by_move = constraints.arrival_by_move();
+  const bool by_move = kExtended && constraints.arrival_by_move();
   // Forward: the cells reachable at each level without exceeding the cost, all levels back to back in cells_
   // (level t is [level_start_[t], level_start_[t + 1])), and the edges as (parent, child) indices into cells_.
   // Flat scratch arrays kept by the builder: building MDDs is hot in lookaheads, and per-level vectors made it

@@ -420,13 +420,12 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
   child->parent = &parent;
   child->depth = parent.depth + 1;
   child->g = parent.g;
-  const int k = static_cast<int>(view.size());
-  std::vector<char> replanned(k, 0), constrained(k, 0);
+  std::vector<char> changed(view.size(), 0);  // kConstrained, | kReplanned when its path changed
   const bool reusable = memo_ != nullptr && versions != nullptr;
   for (const Constraint& constraint : added) {  // at most one per agent
     const int agent = constraint.agent;
     ConstraintSetPtr constraints = view[agent]->constraints->with(constraint);
-    constrained[agent] = 1;
+    changed[agent] = kConstrained;
     Path path;
     if (satisfies(view[agent]->path, constraint)) {
       // Cost-minimal under fewer constraints and obeys the new one: still cost-minimal (never so for the
@@ -439,7 +438,7 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
       path = reused ? std::move(*reused) : plan(w, agent, *constraints, &avoid_, &view[agent]->path);
       if (path.empty()) return nullptr;
       if (reusable && !reused) memo_->store(*view[agent], constraint, view, *versions, cap, path);
-      replanned[agent] = 1;
+      changed[agent] |= kReplanned;
     }
     child->g += path_cost(path) - view[agent]->cost();
     child->changed.push_back({agent, std::move(path), std::move(constraints), 0});
@@ -450,14 +449,11 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
     // Conflicts between agents not replanned are unchanged, and so is their classification unless an agent got
     // a new constraint (its MDD may be narrower).
     for (const Conflict& c : parent.conflicts)
-      if (!replanned[c.a1] && !replanned[c.a2]) {
+      if (!((changed[c.a1] | changed[c.a2]) & kReplanned)) {
         child->conflicts.push_back(c);
-        if (constrained[c.a1] || constrained[c.a2]) child->conflicts.back().cardinality = Cardinality::Unknown;
+        if (changed[c.a1] || changed[c.a2]) child->conflicts.back().cardinality = Cardinality::Unknown;
       }
-    std::vector<const Path*> paths(k);
-    for (int a = 0; a < k; ++a) paths[a] = &view[a]->path;
-    for (const AgentState& s : child->changed) paths[s.agent] = &s.path;
-    find_replanned_conflicts(replanned, paths, child->conflicts);
+    find_replanned_conflicts(changed, view, child->changed, child->conflicts);
   }
   child->num_conflicts = static_cast<int>(child->conflicts.size());
   for (AgentState& s : child->changed) s.version = next_version_++;
@@ -469,16 +465,24 @@ ConstraintList Search::split(const Conflict& conflict, int side, const std::vect
   return {resolving_constraint(conflict, side)};
 }
 
-void Search::find_replanned_conflicts(const std::vector<char>& replanned, const std::vector<const Path*>& paths,
-                                      std::vector<Conflict>& out) const {
+void Search::find_replanned_conflicts(const std::vector<char>& changed, const std::vector<const AgentState*>& view,
+                                      const std::vector<AgentState>& states, std::vector<Conflict>& out) const {
   const std::size_t first = out.size();
-  const int k = static_cast<int>(paths.size());
+  auto replanned = [&](int a) { return (changed[a] & kReplanned) != 0; };
+  auto path_of = [&](int a) -> const Path& {  // the child's path
+    if (replanned(a))
+      for (const AgentState& s : states)
+        if (s.agent == a) return s.path;
+    return view[a]->path;
+  };
+  const int k = static_cast<int>(view.size());
   for (int agent = 0; agent < k; ++agent) {
-    if (!replanned[agent]) continue;
+    if (!replanned(agent)) continue;
+    const Path& path = path_of(agent);
     for (int other = 0; other < k; ++other) {
-      if (other == agent || (replanned[other] && other < agent)) continue;  // a replanned pair once
-      if (other < agent) find_conflicts(other, *paths[other], agent, *paths[agent], out);
-      else find_conflicts(agent, *paths[agent], other, *paths[other], out);
+      if (other == agent || (replanned(other) && other < agent)) continue;  // a replanned pair once
+      if (other < agent) find_conflicts(other, path_of(other), agent, path, out);
+      else find_conflicts(agent, path, other, path_of(other), out);
     }
   }
   if (target_) apply_target_reasoning(out, first);

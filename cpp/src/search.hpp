@@ -87,10 +87,12 @@ class Search {
                                      const LowLevelMemo::Versions* versions = nullptr);
   // The constraints child `side` of `conflict` adds, by the conflict's reasoning.
   ConstraintList split(const Conflict& conflict, int side, const std::vector<const AgentState*>& view) const;
-  // Appends the conflicts of every agent with replanned[agent] set against all others (pairs of two replanned
-  // agents once), `paths` being the child's; marks them for the reasoning modules that are on.
-  void find_replanned_conflicts(const std::vector<char>& replanned, const std::vector<const Path*>& paths,
-                                std::vector<Conflict>& out) const;
+  // What make_child did to an agent: gave it a new constraint, and replanned it (its path changed).
+  static constexpr char kConstrained = 1, kReplanned = 2;
+  // Appends the conflicts of every replanned agent (changed[agent] & kReplanned; its new path in `states`, the
+  // child's) against all others (a pair of two replanned agents once); marks them for the reasoning modules on.
+  void find_replanned_conflicts(const std::vector<char>& changed, const std::vector<const AgentState*>& view,
+                                const std::vector<AgentState>& states, std::vector<Conflict>& out) const;
   void classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
   int evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
   int solve_pair(Worker& w, const std::vector<const AgentState*>& view, int a, int b);

@@ -1,6 +1,7 @@
 #pragma once
 // Constraints on one agent's path, and the per-agent table the low level queries.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "mlcbs/flat_map.hpp"
@@ -55,9 +56,10 @@ class ConstraintTable {
   void add(const Constraint& c);
 
   bool blocks_vertex(int loc, int t) const {
-    return (at_time(vertex_times_, t) && vertex_.contains(vertex_key(loc, t))) ||
-           (!blocked_from_.empty() && blocked_from_.get(static_cast<std::uint64_t>(loc), kNever) <= t);
+    return blocks_vertex_at(loc, t) || (!blocked_from_.empty() && blocked_from(loc, t));
   }
+  // Vertex constraints only: blocks_vertex() of a table without VertexFrom constraints (see extended()).
+  bool blocks_vertex_at(int loc, int t) const { return at_time(vertex_times_, t) && vertex_.contains(vertex_key(loc, t)); }
   bool blocks_move(int from, int to, int t) const {
     return at_time(move_times_, t) && move_.contains(move_key(from, to, t, width_));
   }
@@ -70,6 +72,9 @@ class ConstraintTable {
   // arrived earlier): its last step moves into the goal, or the path is the start alone. Without one, a
   // cost-minimal path never ends with a wait anyway, so the low level and the MDDs check this only when set.
   bool arrival_by_move() const { return arrival_by_move_; }
+  // Whether the table has any constraint beyond vertex and edge ones (length, vertex-from). Without, the searches
+  // take their plain path, which reads nothing of what those kinds need.
+  bool extended() const { return extended_; }
   // No path satisfies the constraints (the goal cannot be held in time).
   bool infeasible() const { return goal_holding_time() > latest_arrival_; }
   // The largest time step of any constraint (-1 when there are none).
@@ -83,13 +88,20 @@ class ConstraintTable {
     return word < bits.size() && (bits[word] >> (t & 63) & 1);
   }
   static void mark_time(std::vector<std::uint64_t>& bits, int t);
+  bool blocked_from(int loc, int t) const {
+    for (const auto& [cell, from] : blocked_from_)
+      if (cell == loc) return from <= t;
+    return false;
+  }
 
   int width_, goal_;
   int last_goal_constraint_ = -1, latest_ = -1;
   int earliest_arrival_ = 0, latest_arrival_ = kUnbounded;
-  bool arrival_by_move_ = false, goal_blocked_ = false;
+  bool arrival_by_move_ = false, goal_blocked_ = false, extended_ = false;
   FlatMap vertex_, move_;  // keys only
-  FlatMap blocked_from_{0};  // VertexFrom: cell -> the earliest time it is forbidden from (usually empty)
+  // VertexFrom: (cell, the earliest time it is forbidden from), one entry per cell. Few (one per target conflict
+  // the agent had to give way in) and usually none: a vector that allocates nothing until it is needed.
+  std::vector<std::pair<int, int>> blocked_from_;
   std::vector<std::uint64_t> vertex_times_, move_times_;
 };
 

@@ -40,6 +40,8 @@ class SpaceTimeAStar {
   struct Entry {
     int f, conflicts, t, node;
   };
+  template <bool kExtended>
+  Path search(const PathRequest& request, const Deadline& deadline);
 
   const Grid& grid_;
   std::uint64_t expanded_ = 0, generated_ = 0;

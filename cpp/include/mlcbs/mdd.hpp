@@ -53,6 +53,10 @@ class MddBuilder {
             const Deadline& deadline);
 
  private:
+  template <bool kExtended>
+  Mdd build(int start, int goal, int cost, const std::vector<int>& distance_to_goal, const ConstraintTable& constraints,
+            const Deadline& deadline);
+
   const Grid& grid_;
   std::vector<int> index_;  // cell -> node index in the level being built, -1 when absent
   // Scratch of build(), kept to avoid reallocation (see there).
