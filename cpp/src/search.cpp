@@ -422,22 +422,35 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
   child->g = parent.g;
   std::vector<char> changed(view.size(), 0);  // kConstrained, | kReplanned when its path changed
   const bool reusable = memo_ != nullptr && versions != nullptr;
-  for (const Constraint& constraint : added) {  // at most one per agent
-    const int agent = constraint.agent;
-    ConstraintSetPtr constraints = view[agent]->constraints->with(constraint);
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    const int agent = added[i].agent;
+    if (changed[agent] != 0) continue;  // its constraints were all added with its first one
+    // Every constraint the child gives this agent (one, for every split so far).
+    ConstraintSetPtr constraints = view[agent]->constraints;
+    int count = 0;
+    bool obeyed = true;
+    for (std::size_t j = i; j < added.size(); ++j)
+      if (added[j].agent == agent) {
+        constraints = constraints->with(added[j]);
+        obeyed = obeyed && satisfies(view[agent]->path, added[j]);
+        ++count;
+      }
     changed[agent] = kConstrained;
     Path path;
-    if (satisfies(view[agent]->path, constraint)) {
-      // Cost-minimal under fewer constraints and obeys the new one: still cost-minimal (never so for the
+    if (obeyed) {
+      // Cost-minimal under fewer constraints and obeys the new ones: still cost-minimal (never so for the
       // constraint a conflict's agent is split by, only for the length constraint of a target split's side 1).
       path = view[agent]->path;
     } else {
+      // Reuse is keyed by one added constraint (low_level_memo.hpp).
+      const Constraint& constraint = added[i];
+      const bool reuse = reusable && count == 1;
       // The low level's closed-list cap (low_level.cpp), part of what makes a stored search repeat itself.
       const int cap = std::max(constraints->constraints().back().t, avoid_.horizon()) + 1;  // sorted by t
-      std::optional<Path> reused = reusable ? memo_->find(*view[agent], constraint, view, *versions, cap) : std::nullopt;
+      std::optional<Path> reused = reuse ? memo_->find(*view[agent], constraint, view, *versions, cap) : std::nullopt;
       path = reused ? std::move(*reused) : plan(w, agent, *constraints, &avoid_, &view[agent]->path);
       if (path.empty()) return nullptr;
-      if (reusable && !reused) memo_->store(*view[agent], constraint, view, *versions, cap, path);
+      if (reuse && !reused) memo_->store(*view[agent], constraint, view, *versions, cap, path);
       changed[agent] |= kReplanned;
     }
     child->g += path_cost(path) - view[agent]->cost();

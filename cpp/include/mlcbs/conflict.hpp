@@ -31,9 +31,10 @@ struct Conflict {
   Reasoning reasoning = Reasoning::None;
 };
 
-// What one child of a conflict adds: one or more constraints, on one or several agents (at most one per
-// agent). Side 0 is the child in which a1 gives way, side 1 the one in which a2 does (and possibly others).
-// A split is sound when every solution of the parent satisfies the constraints of at least one child.
+// What one child of a conflict adds: one or more constraints, on one or several agents. Side 0 is the child in
+// which a1 gives way, side 1 the one in which a2 does (and possibly others). A split is sound when every
+// solution of the parent satisfies the constraints of at least one child. The child replans every agent whose
+// path breaks one of its new constraints; the others keep their paths (still cost-minimal).
 using ConstraintList = std::vector<Constraint>;
 
 class Mdd;

@@ -12,7 +12,7 @@
 // Sound: in any solution a1's cost c is either > t (side 0 holds) or <= t; then a1 is at g at every time >= c,
 // so at every time >= t, and no other agent may be at g then: every constraint of side 1 holds. (The sides are
 // even disjoint: they disagree on a1's cost.) Both exclude the node's paths: c1 <= t violates side 0, a2 at g at
-// t violates side 1, so the conflict does not come back in either child.
+// t violates side 1. (In side 0, a1 may still pass g at t on its way; that is a vertex conflict, split as one.)
 //
 // Only the agents whose paths break "not at g from t on" get that constraint (and are replanned). The others obey
 // it already; giving it to them too would change their constraint sets, hence their MDDs and pair weights, for
