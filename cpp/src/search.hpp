@@ -85,8 +85,14 @@ class Search {
   std::unique_ptr<CTNode> make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,
                                      const Conflict& conflict, int side,
                                      const LowLevelMemo::Versions* versions = nullptr);
-  void find_agent_conflicts(int agent, const Path& path, const std::vector<const AgentState*>& view,
-                            std::vector<Conflict>& out) const;
+  // The constraints child `side` of `conflict` adds, by the conflict's reasoning.
+  ConstraintList split(const Conflict& conflict, int side, const std::vector<const AgentState*>& view) const;
+  // What make_child did to an agent: gave it a new constraint, and replanned it (its path changed).
+  static constexpr char kConstrained = 1, kReplanned = 2;
+  // Appends the conflicts of every replanned agent (changed[agent] & kReplanned; its new path in `states`, the
+  // child's) against all others (a pair of two replanned agents once); marks them for the reasoning modules on.
+  void find_replanned_conflicts(const std::vector<char>& changed, const std::vector<const AgentState*>& view,
+                                const std::vector<AgentState>& states, std::vector<Conflict>& out) const;
   void classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
   int evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
   int solve_pair(Worker& w, const std::vector<const AgentState*>& view, int a, int b);
@@ -116,6 +122,7 @@ class Search {
   ConflictAvoidanceTable& avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
   bool classify_all_;             // every conflict needs its cardinality (heuristic, selector or recorder)
+  bool target_;                   // target reasoning (target_reasoning.hpp)
   ResolutionCounts resolved_;     // conflicts split on so far (features 6-11)
   std::vector<int> individual_costs_;
   std::vector<std::unique_ptr<CTNode>> nodes_;
