@@ -173,4 +173,6 @@ def test_the_job_key_covers_every_solve_option_and_the_model_content(tmp_path):
     with pytest.raises(mlcbs.InputError, match="unknown solve options"):
         Job(m, scen, 8, "X", {"time_limt": 5}).key()
     identity = base.identity()
+    # Options added later are keyed only when set, so that results keyed before them stay valid.
+    assert all(name not in identity["options"] for name in runs.LATER_OPTIONS)
     assert identity["version"] == mlcbs.__version__ and len(identity["map_sha256"]) == 64

@@ -52,6 +52,9 @@ EXTRA_COLUMNS = ["time_limit", "model", "model_sha256", "version", "job_key", "j
 SOLVE_DEFAULTS = {"time_limit": 60.0, "node_limit": 0, "seed": 0, "selector": "o0", "heuristic": "wdg",
                   "bypass": True, "pair_node_budget": 16, "memory_limit_mb": 0.0, "linear_weights": (),
                   "o0_when_cardinals": False, "reuse_lookahead": True, "threads": 0, "target": False}
+# Options added after results were first keyed: left out of a job's identity while at their default, so that the
+# keys of earlier runs (which could not set them, and ran as the default does) stay valid. A new option goes here.
+LATER_OPTIONS = ("target",)
 
 
 def sha256_bytes(data: bytes) -> str:
@@ -121,7 +124,8 @@ class Job:
 
     def identity(self) -> dict:
         """The full resolved configuration of the run: what its key is made of."""
-        options = self.solve_options()
+        options = {k: v for k, v in self.solve_options().items()
+                   if not (k in LATER_OPTIONS and v == SOLVE_DEFAULTS[k])}
         weights = options.pop("linear_weights")
         if self.model is not None and len(weights):
             raise InputError(f"job {self.config}: both a model and inline linear_weights")
