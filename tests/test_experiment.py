@@ -99,10 +99,11 @@ def test_a_sweep_with_a_bad_job_config_fails_before_anything_runs(tmp_path, over
 
 def test_a_missing_shipped_model_stops_the_sweep_at_once_naming_it(tmp_path):
     results = tmp_path / "runs.csv"
-    done = experiment("-m", "experiment=main", "map=random-20-20-25-v1", "solver=cbsh2,ml-o", "instances=2",
-                      f"results={results}", tmp_path=tmp_path)
+    # The six protocol maps have their models; random-32-32-20 has none.
+    done = experiment("-m", "map=random-32-32-20", "k=10", "scen=1,2", "solver=cbsh2,ml-o", f"results={results}",
+                      tmp_path=tmp_path)
     assert done.returncode != 0
-    assert "no shipped model random-20-20-25-v1-ml-o for map random-20-20-25-v1" in done.stderr, done.stderr[-2000:]
+    assert "no shipped model random-32-32-20-ml-o for map random-32-32-20" in done.stderr, done.stderr[-2000:]
     assert not results.exists()
 
 
