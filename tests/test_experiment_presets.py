@@ -110,12 +110,11 @@ def test_oracles_is_table_1_of_the_benchmark_script(tmp_path):
     assert {int(j["k"]) for j in jobs} == {protocol.get("random").k, protocol.get("game").k}
     selectors = {job_config(f"solver={s}").solver.selector for s in {j["solver"] for j in jobs}}
     assert selectors == set(oracles.SELECTORS)
-    # ML-S on the random maps is the random map's model; lak503d has none yet: a clear error naming it
+    # ML-S on the random maps is the random map's model, on lak503d its own
     ml = job_config("experiment=oracles", "solver=ml-s", "map=random-20-20-25-v3", "k=18", "scen=1")
     assert app.model_of(ml) == "random-20-20-25-v1-ml-s"
-    done = run("-m", "experiment=oracles", "solver=ml-s", "map=lak503d", "hydra.sweeper.dry_run=true",
-               f"results={tmp_path / 'none.csv'}", tmp_path=tmp_path)
-    assert done.returncode != 0 and "no shipped model lak503d-ml-s" in done.stderr
+    assert app.model_of(job_config("experiment=oracles", "solver=ml-s", "map=lak503d", "k=100", "scen=0")) == \
+        "lak503d-ml-s"
 
 
 def test_suite_is_the_cbsh2_suite_of_the_benchmark_script(tmp_path):
@@ -139,7 +138,7 @@ def test_accuracy_writes_table_2(tmp_path):
                f"report.out={out}", tmp_path=tmp_path)
     assert done.returncode == 0, done.stderr[-3000:]
     table = (out / "table2.md").read_text()
-    assert "| random | ML-S | no test set" in table and "| game | ML-S | no model lak503d-ml-s" in table
+    assert "| random | ML-S | no test set" in table and "| game | ML-O | no test set" in table
     assert "| random | ML-S |" in done.stdout
 
 
