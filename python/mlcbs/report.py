@@ -22,7 +22,7 @@ writes, in DIR (the files are derived, so they are replaced):
   baseline's on the same instances; unsolved runs sit at their limit).
 
 Maps that differ only in a `-vN` suffix (random-20-20-25-v1..v5) are one map here, as in the paper. An
-instance is (map, scenario, k, solver seed). A solver is a row's `solver` name; when rows of one name differ in
+instance is (map, scenario, k, solver seed). A solver is a row's `solver` name; when rows of one name on one map differ in
 their configuration (the `job` column: an option, the model, the time limit; the seed aside), each
 configuration is its own solver, named with what differs, e.g. `CBSH2-WDG[selector=o1]`. Rows with the same
 job key count once. Files from before the `job` columns are read too (PAR10 then needs --time-limit).
@@ -120,7 +120,8 @@ def load(paths: list[Path], time_limit: Optional[float] = None) -> pd.DataFrame:
         df["time_oracle_s"] = np.nan
     df["signature"] = df["job"].fillna("").map(_signature) if "job" in df.columns else ""
     df["label"] = df["solver"]
-    for name, group in df.groupby("solver"):
+    # Told apart within a map only: ML-S is one configuration per map, even though its model differs by map.
+    for (_, name), group in df.groupby([df["map"].map(family), "solver"]):
         signatures = sorted(set(group["signature"]))
         if len(signatures) > 1:
             known = [s for s in signatures if s]
