@@ -476,13 +476,15 @@ TEST(rectangle_split_is_sound_against_every_pair_of_conflict_free_paths) {
         pairs_checked > 100000);
 }
 
-TEST(o0_places_rectangle_conflicts_after_target_ones_within_a_class) {
+TEST(o0_places_rectangle_conflicts_by_their_class_after_target_ones) {
   Conflict target{0, 1, ConflictKind::Target, 0, -1, 5}, rect{0, 1, ConflictKind::Vertex, 0, -1, 4},
       plain{0, 1, ConflictKind::Vertex, 0, -1, 1};
   target.reasoning = Reasoning::Target;
   rect.reasoning = Reasoning::Rectangle;
   target.cardinality = rect.cardinality = plain.cardinality = Cardinality::SemiCardinal;
-  CHECK(o0_key(target) < o0_key(rect) && o0_key(rect) < o0_key(plain));
-  plain.cardinality = Cardinality::Cardinal;
-  CHECK(o0_key(plain) < o0_key(target));  // the class comes first
+  CHECK(o0_key(target) < o0_key(plain) && o0_key(plain) < o0_key(rect));  // with the plain ones, by time
+  rect.t = 0;
+  CHECK(o0_key(rect) < o0_key(plain) && o0_key(target) < o0_key(rect));
+  rect.cardinality = Cardinality::Cardinal;
+  CHECK(o0_key(rect) < o0_key(target));  // the class comes first
 }

@@ -87,14 +87,14 @@ std::size_t random_among_smallest(std::size_t count, Rng& rng, Key key) {
 }
 
 // The O0 key of a conflict: cardinality class (cardinal first), then by reasoning within the class: target
-// conflicts (target_reasoning.hpp), then corridor conflicts (corridor_reasoning.hpp), then rectangle conflicts
-// (rectangle_reasoning.hpp), then the plain ones; then time step. A symmetric split settles at once what plain
+// conflicts (target_reasoning.hpp), then corridor conflicts (corridor_reasoning.hpp), then the others, rectangle
+// conflicts (rectangle_reasoning.hpp) among them; then time step. A symmetric split settles at once what plain
 // splits settle one time step at a time; target before corridor as in the public CBSH2-RTC (a target split is a
-// single split on a length, a corridor split may be repeated as the agents' earliest arrival times grow).
+// single split on a length, a corridor split may be repeated as the agents' earliest arrival times grow). A
+// rectangle's place comes from its class, which the rectangle raises where it matters: a rank of its own within
+// the class cost 5-10% more CT nodes on the frontier suite (rectangle_reasoning.hpp).
 // Without reasoning the middle part is the same for every conflict, and the order is the paper's: class, then time.
-inline int reasoning_rank(Reasoning r) {
-  return r == Reasoning::Target ? 0 : r == Reasoning::Corridor ? 1 : r == Reasoning::Rectangle ? 2 : 3;
-}
+inline int reasoning_rank(Reasoning r) { return r == Reasoning::Target ? 0 : r == Reasoning::Corridor ? 1 : 2; }
 inline std::tuple<int, int, int> o0_key(const Conflict& c) {
   return {static_cast<int>(c.cardinality), reasoning_rank(c.reasoning), c.t};
 }

@@ -43,9 +43,13 @@
 // test_solver_small.py with CBSH2-WDG), and restricting the reasoning to cardinal and semi-cardinal vertex conflicts
 // gained nothing on the crossings (378 CT nodes against 375 without reasoning; 291 with the semi and non-cardinal ones).
 //
-// O0 order (o0_key in conflict_selector.hpp): by class first, then target conflicts, then rectangle conflicts, then
-// the others, then by time. A rectangle split settles a whole area of collisions between the pair, where a vertex
-// split settles one; a target split settles a goal for all later times, and comes first.
+// O0 order (o0_key in conflict_selector.hpp): by class first, then target and corridor conflicts, then the others --
+// rectangle conflicts among them, by time. A rectangle's place comes from its class, which it raises where it matters
+// (a non-cardinal vertex conflict whose rectangle is cardinal joins the cardinal ones). Measured against two
+// alternatives on 36 instances of the frontier suite (30 s, before corridor reasoning; CT nodes summed over the
+// instances all three solve, 22 without target reasoning and 28 with): rectangle conflicts after target ones and
+// before the others of their class, 351,116 and 156,738 nodes; before target ones, 351,116 and 155,242; with the
+// others (this order), 317,356 and 149,105.
 #include <array>
 #include <cstdlib>
 #include <memory>
