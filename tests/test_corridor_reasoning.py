@@ -218,15 +218,17 @@ def test_same_seed_same_search_with_corridor_reasoning(maps):
 
 
 def test_recording_with_corridor_reasoning_writes_the_same_schema(tmp_path):
-    # The lookahead that labels the data builds every child with the corridor splits; the data keep schema v1
-    # (a corridor conflict is the vertex or edge conflict it is).
+    # The lookahead that labels the data builds every child with the corridor splits; the data are of this build's
+    # schema, whose corridor features (69 is_corridor, 71 corridor_length) mark the corridor conflicts.
     inst = corridor_rooms()
     svm, side = tmp_path / "c.svmrank", tmp_path / "c.csv"
     with mlcbs.DatasetWriter(str(svm), str(side), "c") as writer:
         r = solve_optimal(inst, 100, selector="o1", recorder=writer, corridor=True, threads=1)
     assert writer.nodes_written > 0 and r.solver == "CBSH2-WDG+C+o1" and r.cost == 96
     lines = svm.read_text().splitlines()
-    assert lines and all([p.split(":")[0] for p in line.split()[2:]] == [str(i) for i in range(1, 68)] for line in lines)
+    n = len(mlcbs.feature_names())
+    assert lines and all([p.split(":")[0] for p in line.split()[2:]] == [str(i) for i in range(1, n + 1)] for line in lines)
+    assert any(float(line.split()[2 + 68].split(":")[1]) != 0 for line in lines)  # a corridor conflict beside others
     # The same data on two threads.
     svm2, side2 = tmp_path / "d.svmrank", tmp_path / "d.csv"
     with mlcbs.DatasetWriter(str(svm2), str(side2), "c") as writer:

@@ -24,7 +24,7 @@ def read_svmrank(path):
         labels.append(int(head))
         qids.append(int(qid.removeprefix("qid:")))
         indices = [int(p.split(":")[0]) for p in pairs]
-        assert indices == list(range(1, 68))
+        assert indices == list(range(1, len(mlcbs.feature_names()) + 1))
         rows.append([float(p.split(":")[1]) for p in pairs])
     return np.array(labels), np.array(qids), np.array(rows)
 

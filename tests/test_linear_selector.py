@@ -21,8 +21,10 @@ def weights(**by_name) -> list[float]:
 
 def test_feature_names_follow_the_paper_indices():
     names = mlcbs.feature_names()
-    assert len(names) == 67 == len(set(names)) and mlcbs.FEATURE_SCHEMA_VERSION >= 1
+    assert len(names) == 72 == len(set(names)) and mlcbs.FEATURE_SCHEMA_VERSION == 2
     assert names[0] == "is_edge" and names[2] == "is_cardinal" and names[66] == "dependency_weight"
+    # Schema 2 adds the symmetry-reasoning features after the paper's 67 (schema 1 is its prefix).
+    assert names[67:] == ["is_target_reasoning", "is_corridor", "is_rectangle", "corridor_length", "rectangle_area"]
 
 
 @pytest.mark.parametrize("scen,k", [(1, 40), (2, 35)])
@@ -46,10 +48,10 @@ def test_a_different_ranking_changes_the_search_but_not_the_optimum(maps):
     assert late.stats["hl_expanded"] != o0.stats["hl_expanded"]
 
 
-@pytest.mark.parametrize("bad", [[], [1.0] * 66, [1.0] * 68])
+@pytest.mark.parametrize("bad", [[], [1.0] * 67, [1.0] * 73])
 def test_weights_of_the_wrong_size_are_refused(bad, maps):
     inst = mlcbs.Instance.load(str(maps / "empty-16-16.map"), str(maps / "empty-16-16-random-1.scen"), 4)
-    with pytest.raises(ValueError, match="67 weights"):
+    with pytest.raises(ValueError, match="72 weights"):
         mlcbs.solve(inst, selector="linear", linear_weights=bad)
 
 

@@ -120,11 +120,12 @@ def test_the_models_folder_can_be_overridden(tmp_path, monkeypatch):
 def bad_model_files(tmp_path: Path) -> dict[str, tuple[Path, str]]:
     """name -> (file, a pattern of the message, the same in Python and in the executable)."""
     good = json.loads(Path(mlcbs.read_model(SHIPPED).path).read_text())
+    nf = len(good["weights"])  # the file's schema's count (the shipped models are of schema 1: 67)
     cases = {
         "other_schema": ({**good, "schema_version": 99}, "feature schema 99"),
         "other_names": ({**good, "feature_names": good["feature_names"][::-1]}, "features differ"),
-        "short": ({**good, "weights": good["weights"][:-1]}, f"{NF - 1} weights for {NF} features"),
-        "not_a_list": ({**good, "weights": 3}, f"no list of weights for {NF} features"),
+        "short": ({**good, "weights": good["weights"][:-1]}, f"{nf - 1} weights for {nf} features"),
+        "not_a_list": ({**good, "weights": 3}, f"no list of weights for {nf} features"),
         "nan": ({**good, "weights": [float("nan")] + good["weights"][1:]}, r"weights \[1\] are not finite"),
         "infinite": ({**good, "weights": good["weights"][:4] + [float("inf")] + good["weights"][5:]},
                      r"weights \[5\] are not finite"),

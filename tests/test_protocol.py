@@ -16,6 +16,7 @@ from mlcbs.collect import (CollectJob, Share, build_training_set, collect, colle
                            protocol_jobs, select)
 
 RANDOM_MAP = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+ROOM_MAP = str(REPO / "maps" / "movingai" / "room-32-32-4.map")
 SIDECAR = "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen"
 
 
@@ -183,6 +184,39 @@ def test_ml_s_and_ml_o_are_built_from_the_protocol(tmp_path, monkeypatch):
     assert main(["--protocol", "random", "--training-set", "ml-s", "--data", str(data),
                  "--into", str(tmp_path / "cli")]) == 0
     assert (tmp_path / "cli.svmrank").read_bytes() == (data / "random-20-20-25-v1-ml-s.svmrank").read_bytes()
+
+
+def test_the_sets_with_reasoning_are_their_own_folders_and_names(tmp_path):
+    m = protocol.get("random")
+    assert m.folder("train", tmp_path, reasoning=True) == tmp_path / "random-train-tcr"
+    assert [m.model(k, True) for k in ("ml-s", "ml-o", "test")] == [
+        "random-20-20-25-v1-ml-s-tcr", "random-20-20-25-v1-ml-o-tcr", "random-20-20-25-v1-test-tcr"]
+    assert m.model("ml-s") == m.ml_s and protocol.REASONING == {"target": True, "corridor": True, "rectangle": True}
+    fake_folder(tmp_path / "random-train-tcr", {"r1": 4, "r2": 5})
+    into, n = build_training_set("random", "ml-s", tmp_path, reasoning=True, log=io.StringIO())
+    assert into == tmp_path / "random-20-20-25-v1-ml-s-tcr" and n == 9
+    with pytest.raises(mlcbs.InputError, match="random-train"):  # the plain folder is not there
+        build_training_set("random", "ml-s", tmp_path, log=io.StringIO())
+
+
+def test_collection_with_reasoning_records_it_and_is_not_mixed_with_plain(tmp_path):
+    job = CollectJob(ROOM_MAP, 22, 1)
+    rows = list(collect([job], tmp_path, workers=1, time_limit=30, max_nodes_per_instance=20, reasoning=True))
+    assert rows[0]["reasoning"] is True and pd.read_csv(tmp_path / "manifest.csv").loc[0, "reasoning"]
+    lines = (tmp_path / f"{job.name}.svmrank").read_text().splitlines()
+    reasoned = [l for l in lines if any(t.startswith(("68:", "69:", "70:")) and float(t.split(":")[1]) != 0
+                                        for t in l.split())]
+    assert len(lines) > 0 and reasoned, "no target, corridor or rectangle conflict recorded"
+    with pytest.raises(mlcbs.InputError, match="reasoning=True"):
+        list(collect([CollectJob(ROOM_MAP, 22, 2)], tmp_path, workers=1, time_limit=30, max_nodes_per_instance=20))
+    # A manifest written before the setting existed was collected without reasoning.
+    old = tmp_path / "old"
+    list(collect([job], old, workers=1, time_limit=30, max_nodes_per_instance=3))
+    manifest = pd.read_csv(old / "manifest.csv").drop(columns=["reasoning"])
+    manifest.to_csv(old / "manifest.csv", index=False)
+    with pytest.raises(mlcbs.InputError, match="reasoning=False"):
+        list(collect([CollectJob(ROOM_MAP, 22, 2)], old, workers=1, time_limit=30, reasoning=True,
+                     max_nodes_per_instance=3))
 
 
 # --- the node cap per instance in collection (a real, tiny collection; node counts, not wall clock) -----------

@@ -49,3 +49,21 @@ def test_folders_collected_with_other_settings_are_refused(tmp_path, capsys):
     assert main(["--protocol", "room", "--kinds", "ml-o", "--data", str(data), "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert "different settings" in err and "max_nodes_per_instance" in err
+
+
+def test_ml_s_with_reasoning_from_the_tcr_folders(tmp_path, capsys):
+    data, out = tmp_path / "data", tmp_path / "models"
+    out.mkdir()
+    collect_into(data / "random-train-tcr", [1, 5], reasoning=True)
+    collect_into(data / "random-test-tcr", [29], reasoning=True)
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out), "--reasoning"]) == 0
+    model = mlcbs.read_model(out / "random-20-20-25-v1-ml-s-tcr.json")
+    assert model.schema_version == mlcbs.FEATURE_SCHEMA_VERSION == 2
+    assert model.provenance.reasoning == protocol.REASONING and model.provenance.train.instances == 2
+    assert (data / "random-20-20-25-v1-ml-s-tcr.svmrank").is_file() and (data / "random-20-20-25-v1-test-tcr.svmrank").is_file()
+    # Folders collected without reasoning do not make a -tcr model.
+    collect_into(data / "random-train", [1])
+    (data / "random-train-tcr" / "manifest.csv").write_bytes((data / "random-train" / "manifest.csv").read_bytes())
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(tmp_path),
+                 "--reasoning"]) == 2
+    assert "reasoning=False" in capsys.readouterr().err

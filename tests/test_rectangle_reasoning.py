@@ -207,7 +207,10 @@ def test_recording_with_rectangle_reasoning_writes_the_same_schema(tmp_path):
         r = solve_optimal(inst, 100, selector="o1", recorder=writer, rectangle=True, threads=2)
     assert writer.nodes_written > 0 and r.solver == "CBSH2-WDG+R+o1" and r.cost == 175
     lines = svm.read_text().splitlines()
-    assert all([p.split(":")[0] for p in line.split()[2:]] == [str(i) for i in range(1, 68)] for line in lines)
+    n = len(mlcbs.feature_names())
+    assert all([p.split(":")[0] for p in line.split()[2:]] == [str(i) for i in range(1, n + 1)] for line in lines)
+    # (Here 70-72 come out 0 after the per-node normalisation, which zeroes a column constant over a node;
+    # tests/test_feature_schema.py checks them on an instance where rectangle conflicts sit beside others.)
 
 
 def test_the_rectangle_option_is_checked_strictly():

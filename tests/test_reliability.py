@@ -99,7 +99,7 @@ for option in ["time_limit", "node_limit", "seed", "selector", "heuristic", "byp
                "memory_limit_mb", "linear_weights", "o0_when_cardinals", "recorder"]:
     calls["solve(" + option + ")"] = lambda v, o=option: mlcbs.solve(inst, **{o: v})
 calls["solve(instance)"] = lambda v: mlcbs.solve(v)
-calls["solve(weights)"] = lambda v: mlcbs.solve(inst, selector="linear", linear_weights=[v] * 67)
+calls["solve(weights)"] = lambda v: mlcbs.solve(inst, selector="linear", linear_weights=[v] * 72)
 outcomes = 0
 for name, call in calls.items():
     for value in bad:
@@ -122,7 +122,7 @@ def test_no_argument_of_any_type_crashes_python(tmp_path):
 @pytest.mark.parametrize("options", [
     {"bypass": 2}, {"bypass": 0}, {"seed": -1}, {"seed": 2**64}, {"memory_limit_mb": -1},
     {"memory_limit_mb": math.nan}, {"memory_limit_mb": math.inf}, {"time_limit": math.nan}, {"time_limit": 0},
-    {"selector": "linear", "linear_weights": [math.nan] * 67}, {"selector": "linear", "linear_weights": [math.inf] * 67},
+    {"selector": "linear", "linear_weights": [math.nan] * 72}, {"selector": "linear", "linear_weights": [math.inf] * 72},
     {"node_limit": -1}, {"pair_node_budget": 0}, {"o0_when_cardinals": 1}, {"clock": "CPU"}, {"clock": 1},
 ], ids=str)
 def test_bad_option_values_are_input_errors_not_reinterpreted(options):
@@ -303,7 +303,7 @@ def test_one_dataset_writer_shared_by_threads_writes_whole_nodes(tmp_path):
             t.join()
         written = writer.nodes_written
     lines = (tmp_path / "d.svmrank").read_text().splitlines()
-    assert written > 0 and all(len(line.split()) == 2 + 67 for line in lines)
+    assert written > 0 and all(len(line.split()) == 2 + len(mlcbs.feature_names()) for line in lines)
     qids = [int(line.split()[1][4:]) for line in lines]
     assert sorted(set(qids)) == list(range(1, written + 1))
     assert all(a <= b for a, b in zip(qids, qids[1:])), "nodes of different threads were interleaved"

@@ -17,7 +17,7 @@ CONFIGS = {**mlcbs.configs.CONFIGS, "CBSH2-WDG+random": dict(heuristic="wdg", se
            "CBSH2-WDG+o1": dict(heuristic="wdg", selector="o1"), "CBSH2-WDG+o2": dict(heuristic="wdg", selector="o2"),
            "CBSH2-WDG+o1o2": dict(heuristic="wdg", selector="o1o2"), "ICBS+o1": dict(heuristic="none", selector="o1")}
 # A linear ranker with the paper's five largest ML-O weights (features 67, 5, 23, 3, 12).
-PAPER_TOP_WEIGHTS = [0.0] * 67
+PAPER_TOP_WEIGHTS = [0.0] * len(mlcbs.feature_names())
 for index, weight in [(67, 0.858), (5, -0.833), (23, 0.776), (3, 0.540), (12, -0.539)]:
     PAPER_TOP_WEIGHTS[index - 1] = weight
 CONFIGS["CBSH2-WDG+linear"] = dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS)

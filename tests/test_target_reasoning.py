@@ -150,9 +150,11 @@ def test_recording_with_target_reasoning_writes_the_same_schema(tmp_path):
         r = solve_optimal(inst, 1_000, selector="o1", recorder=writer, target=True, threads=1)
     assert writer.nodes_written > 0 and r.solver == "CBSH2-WDG+T+o1"
     lines = svm.read_text().splitlines()
-    assert all([p.split(":")[0] for p in line.split()[2:]] == [str(i) for i in range(1, 68)] for line in lines)
+    n = len(mlcbs.feature_names())
+    assert all([p.split(":")[0] for p in line.split()[2:]] == [str(i) for i in range(1, n + 1)] for line in lines)
+    assert any(float(line.split()[2 + 67].split(":")[1]) != 0 for line in lines)  # 68 is_target_reasoning marks some
     sidecar = side.read_text()
-    assert "target" in sidecar  # target conflicts keep their kind (feature schema v1 treats them as vertex ones)
+    assert "target" in sidecar  # target conflicts keep their kind (the paper's features treat them as vertex ones)
 
 
 def test_the_target_option_is_checked_strictly():

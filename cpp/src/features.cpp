@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "mlcbs/rectangle_reasoning.hpp"
+
 namespace mlcbs {
 
 namespace {
@@ -29,6 +31,8 @@ std::array<std::string, kNumFeatures> make_names() {
                (level != 0 ? std::to_string(std::abs(level)) : "") + "_" + stat;
   for (int w = 1; w <= kRadius; ++w) n[i++] = "cells_at_distance_" + std::to_string(w);
   n[i++] = "dependency_weight";
+  for (const char* s : {"is_target_reasoning", "is_corridor", "is_rectangle", "corridor_length", "rectangle_area"})
+    n[i++] = s;
   return n;
 }
 
@@ -78,6 +82,8 @@ int cells_of(const Conflict& c, int out[2]) {
 int location_at(const Path& p, int t) { return p[std::min<std::size_t>(t, p.size() - 1)]; }
 
 }  // namespace
+
+int num_features_of_schema(int version) { return version == 1 ? 67 : version == 2 ? kNumFeatures : 0; }
 
 const std::array<std::string, kNumFeatures>& feature_names() {
   static const std::array<std::string, kNumFeatures> names = make_names();
@@ -166,6 +172,12 @@ Eigen::MatrixXd conflict_features(const FeatureInput& in) {
 
     for (const PairWeight& w : *in.pair_weights)
       if (w.a == std::min(i, j) && w.b == std::max(i, j)) row(66) = w.weight;
+
+    row(67) = c.reasoning == Reasoning::Target;
+    row(68) = c.reasoning == Reasoning::Corridor;
+    row(69) = c.reasoning == Reasoning::Rectangle;
+    if (c.reasoning == Reasoning::Corridor) row(70) = c.corridor_length;
+    if (c.reasoning == Reasoning::Rectangle) row(71) = c.rectangle->area();
   }
   return f;
 }

@@ -376,8 +376,13 @@ std::vector<double> parse_model_weights(const std::string& text, const std::stri
   if (!missing.empty()) throw InputError(path, 0, "not a model file (no " + missing + ")");
   const Json& version = *model.find("schema_version");
   const Json& names = *model.find("feature_names");
-  bool same = version.kind == Json::Kind::Number && version.number == kFeatureSchemaVersion &&
-              names.kind == Json::Kind::Array && names.items.size() == feature_names().size();
+  // Schema 1's features are the first 67 of this build's: such a model reads with zero weights for the others.
+  const int schema = version.kind == Json::Kind::Number && version.number == std::floor(version.number) &&
+                             std::abs(version.number) < 1e9
+                         ? static_cast<int>(version.number)
+                         : 0;
+  const std::size_t count = static_cast<std::size_t>(num_features_of_schema(schema));
+  bool same = count > 0 && names.kind == Json::Kind::Array && names.items.size() == count;
   for (std::size_t i = 0; same && i < names.items.size(); ++i)
     same = names.items[i].kind == Json::Kind::String && names.items[i].text == feature_names()[i];
   if (!same) {
@@ -389,9 +394,9 @@ std::vector<double> parse_model_weights(const std::string& text, const std::stri
                                   std::to_string(kFeatureSchemaVersion) + " (features differ)");
   }
   const Json& weights = *model.find("weights");
-  if (weights.kind != Json::Kind::Array || weights.items.size() != static_cast<std::size_t>(kNumFeatures))
+  if (weights.kind != Json::Kind::Array || weights.items.size() != count)
     throw InputError(path, 0, (weights.kind == Json::Kind::Array ? std::to_string(weights.items.size()) : "no list of") +
-                                  std::string(" weights for ") + std::to_string(kNumFeatures) + " features");
+                                  std::string(" weights for ") + std::to_string(count) + " features");
   std::vector<double> out;
   std::string bad;
   int bad_count = 0;
@@ -404,6 +409,7 @@ std::vector<double> parse_model_weights(const std::string& text, const std::stri
     out.push_back(w.number);
   }
   if (bad_count > 0) throw InputError(path, 0, "weights [" + bad + "] are not finite numbers");
+  out.resize(kNumFeatures, 0.0);
   return out;
 }
 

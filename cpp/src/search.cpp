@@ -559,6 +559,7 @@ void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentStat
     if (c.reasoning == Reasoning::Corridor) {
       if (const auto s = corridor_memo_.resolve(*corridors_, c, *view[c.a1], *view[c.a2], deadline_)) {
         c.cardinality = classify_corridor(*s, *mdd_of(*view[c.a1]), *mdd_of(*view[c.a2]));
+        c.corridor_length = s->segment.length;
         continue;
       }
       c.reasoning = Reasoning::None;  // split as a plain conflict here (corridor_reasoning.hpp: usefulness)

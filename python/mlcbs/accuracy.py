@@ -1,6 +1,7 @@
 """The paper's Table 2: how well ML-S and ML-O rank the conflicts of each map's test set, beside the paper.
 
     python -m mlcbs.accuracy [--data data] [--maps random room ...] [--models DIR] [--out results/table2.md]
+                             [--reasoning]
 
 For every protocol map (mlcbs.protocol) whose test set has been collected and merged
 (`python -m mlcbs.collect --protocol MAP --set test`, then `--training-set test`: the CT nodes that O1
@@ -10,7 +11,8 @@ the paper and SVMrank) and the top-pick accuracy, each as the mean over test nod
 over instances (each instance's node mean counted once), with the paper's values beside them. Two references
 come from the test set alone: the mean share of a node's conflicts labelled 1 (what a random pick's top-pick
 accuracy would be) and the top-pick accuracy of O0's order (cardinal first, then semi-cardinal, then the
-earliest). A map without a test set or a model is listed as such.
+earliest). A map without a test set or a model is listed as such. With --reasoning, the models and test sets
+collected with symmetry reasoning (`<map>-ml-s-tcr`, `<map>-test-tcr`; mlcbs.protocol).
 """
 
 from __future__ import annotations
@@ -48,13 +50,13 @@ def references(test: Path) -> dict:
             "o0_top_pick": float(o0_pick["label"].mean())}
 
 
-def table(data: Path, maps: list[str], models_dir: Path | None) -> list[dict]:
+def table(data: Path, maps: list[str], models_dir: Path | None, reasoning: bool = False) -> list[dict]:
     rows = []
     for short in maps:
         m = protocol.get(short)
-        test = data / f"{m.stem}-test.svmrank"
+        test = data / f"{m.model('test', reasoning)}.svmrank"
         refs = references(test) if test.is_file() else {}
-        for kind, name in (("ML-S", m.ml_s), ("ML-O", m.ml_o)):
+        for kind, name in (("ML-S", m.model("ml-s", reasoning)), ("ML-O", m.model("ml-o", reasoning))):
             row = {"map": short, "model": kind, "paper_swapped": PAPER_SWAPPED[short],
                    "paper_top_pick": PAPER_TOP_PICK[short], **refs}
             ref = models_dir / f"{name}.json" if models_dir is not None else name
@@ -96,8 +98,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--maps", nargs="+", default=list(protocol.SHORT_NAMES), choices=list(protocol.SHORT_NAMES))
     p.add_argument("--models", type=Path, help="a folder of <map>-ml-s.json / -ml-o.json (default: the shipped)")
     p.add_argument("--out", type=Path, help="also write the table (Markdown) here; refuses an existing file")
+    p.add_argument("--reasoning", action="store_true", help="the models and test sets with symmetry reasoning (-tcr)")
     a = p.parse_args(argv)
-    text = markdown(table(a.data, a.maps, a.models))
+    text = markdown(table(a.data, a.maps, a.models, a.reasoning))
     print(text)
     if a.out is not None:
         a.out.parent.mkdir(parents=True, exist_ok=True)

@@ -14,6 +14,7 @@ The paper's protocol (mlcbs.protocol: maps, k, seeds, caps and quotas in one pla
     python -m mlcbs.collect --protocol random --training-set ml-s [--data data]   # data/<stem>-ml-s
     python -m mlcbs.collect --protocol random --training-set ml-o                 # the five other maps
     python -m mlcbs.collect --protocol random --training-set test                 # data/<stem>-test
+    python -m mlcbs.collect --protocol random --set train --reasoning             # data/random-train-tcr
 
 Instances are the paper's: k start/goal pairs drawn at random in the map's largest connected component,
 one per seed. Each instance writes `<name>.svmrank` and `<name>.csv` in the output folder; they appear
@@ -21,7 +22,7 @@ only when the instance is finished (written under a `.partial` name first), and 
 row per finished instance, so an interrupted collection resumes with the instances not yet done. The row
 records the caps and the label rule used; resuming a folder with other settings is refused.
 
-Caps per instance: `time_limit` (wall clock, the whole solve) and `max_nodes_per_instance`, counted in
+Caps per instance: `time_limit` (wall clock, the whole solve; `--clock cpu`: CPU seconds) and `max_nodes_per_instance`, counted in
 written nodes (informative CT nodes, the queries of the .svmrank file): the writer writes exactly that many
 at most and then stops the solve at once, whose status is then `node_limit`. Written nodes are not CT
 expansions: every expansion is observed once, plus once more per bypass, and observations whose node has
@@ -67,15 +68,22 @@ class CollectJob:
 
 
 # The settings a manifest row records; a folder is resumed only with the same ones.
-SETTINGS = ("selector", "label_rule", "label_fraction", "time_limit", "max_nodes_per_instance")
+SETTINGS = ("selector", "label_rule", "label_fraction", "time_limit", "max_nodes_per_instance", "reasoning", "clock")
+# Their values when not given, and in rows written before the setting existed.
+DEFAULTS = {"selector": "o1", "label_rule": "paper", "label_fraction": 0.2, "time_limit": 60.0,
+            "max_nodes_per_instance": 0, "reasoning": False, "clock": "wall"}
+LATER_SETTINGS = ("reasoning", "clock")  # rows written before these existed had their defaults
 
 
 def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, selector: str = "o1",
                      label_fraction: float = 0.2, label_rule: str = "paper", max_nodes_per_instance: int = 0,
-                     threads: int = 0) -> dict:
+                     threads: int = 0, reasoning: bool = False, clock: str = "wall") -> dict:
     """Solves one instance following `selector`, recording it, and returns its manifest row. With
     max_nodes_per_instance > 0, at most that many nodes are written and the solve stops once they are
-    (status node_limit). `threads` score each node's children (0: all cores); the data do not depend on it."""
+    (status node_limit). `threads` score each node's children (0: all cores); the data do not depend on it.
+    With `reasoning`, the search (and the lookahead that scores the conflicts) uses target, corridor and rectangle
+    reasoning (protocol.REASONING). `clock` is the time limit's ("cpu": the process's CPU seconds, all threads, so
+    that what an instance records does not depend on the machine's load; best with threads=1)."""
     instance = mlcbs.Instance.random(mlcbs.Grid.load(job.map_path), job.k, job.seed)
     final = {ext: out_dir / f"{job.name}.{ext}" for ext in ("svmrank", "csv")}
     unfinished = {ext: out_dir / f"{job.name}.{ext}.partial" for ext in final}
@@ -85,7 +93,7 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
                              label_fraction=label_fraction, label_rule=label_rule,
                              max_nodes=max_nodes_per_instance) as writer:
         result = mlcbs.solve(instance, time_limit=time_limit, selector=selector, recorder=writer, seed=job.seed,
-                             threads=threads)
+                             threads=threads, clock=clock, **(protocol.REASONING if reasoning else {}))
         written, skipped = writer.nodes_written, writer.nodes_skipped
     if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
         raise AssertionError(f"{job.name}: validated cost differs from the reported one")
@@ -96,7 +104,7 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
             "hl_expanded": result.stats["hl_expanded"], "runtime_s": result.stats["runtime_s"],
             "time_oracle_s": result.stats["time_oracle_s"], "selector": selector, "label_rule": label_rule,
             "label_fraction": label_fraction, "time_limit": time_limit,
-            "max_nodes_per_instance": max_nodes_per_instance}
+            "max_nodes_per_instance": max_nodes_per_instance, "reasoning": reasoning, "clock": clock}
 
 
 def done_names(out_dir: Path) -> set[str]:
@@ -112,11 +120,11 @@ def check_settings(out_dir: Path, options: dict) -> None:
     manifest = out_dir / "manifest.csv"
     if not manifest.exists():
         return
-    defaults = {"selector": "o1", "label_rule": "paper", "label_fraction": 0.2, "time_limit": 60.0,
-                "max_nodes_per_instance": 0}
-    wanted = {key: str(options.get(key, defaults[key])) for key in SETTINGS}
+    wanted = {key: str(options.get(key, DEFAULTS[key])) for key in SETTINGS}
     for row in read_rows(manifest):
         for key, value in wanted.items():
+            if key in LATER_SETTINGS and key not in row:  # written before the setting existed: its default
+                row[key] = str(DEFAULTS[key])
             if key in row and not _same_setting(row[key], value):
                 raise InputError(f"{manifest}: {row['name']} was collected with {key}={row[key]}, not {value}; "
                                  "collect into a new folder")
@@ -321,25 +329,24 @@ def protocol_options() -> dict:
 
 def build_training_set(name: str, kind: str, data: os.PathLike | str = "data", into: Path | None = None,
                        seed: int = protocol.MERGE_SEED, max_per_instance: int | None = None,
-                       log: TextIO | None = None, shares: list[Share] | None = None) -> tuple[Path, int]:
+                       log: TextIO | None = None, shares: list[Share] | None = None,
+                       reasoning: bool = False) -> tuple[Path, int]:
     """Merges a protocol data set from the collected folders under `data` (`<data>/<short>-train`, ...):
     kind 'ml-s': ML_S_NODES nodes from the map's own training set; 'ml-o': ML_O_NODES_PER_MAP from each of the
     five other maps' training sets; 'test': the map's whole test set. Each with the protocol's per-instance
     cap unless `max_per_instance` is given. Written to `into` (default `<data>/<model name>` or
-    `<data>/<stem>-test`); returns (into, nodes)."""
+    `<data>/<stem>-test`); returns (into, nodes). With `reasoning`, the folders and the set of the collections with
+    symmetry reasoning (`-tcr`, mlcbs.protocol)."""
     m = protocol.get(name)
+    default = m.model(kind, reasoning)
     if kind == "ml-s":
-        sources, quota = [m.folder("train", data)], protocol.ML_S_NODES
+        sources, quota = [m.folder("train", data, reasoning)], protocol.ML_S_NODES
         cap = max_per_instance or protocol.ML_S_MAX_PER_INSTANCE
-        default = m.ml_s
     elif kind == "ml-o":
-        sources, quota = [o.folder("train", data) for o in protocol.others(name)], protocol.ML_O_NODES_PER_MAP
-        cap = max_per_instance or protocol.ML_O_MAX_PER_INSTANCE
-        default = m.ml_o
-    elif kind == "test":
-        sources, quota, cap, default = [m.folder("test", data)], None, max_per_instance, f"{m.stem}-test"
+        sources = [o.folder("train", data, reasoning) for o in protocol.others(name)]
+        quota, cap = protocol.ML_O_NODES_PER_MAP, max_per_instance or protocol.ML_O_MAX_PER_INSTANCE
     else:
-        raise InputError(f"unknown training set '{kind}': ml-s, ml-o or test")
+        sources, quota, cap = [m.folder("test", data, reasoning)], None, max_per_instance
     into = Path(into) if into is not None else Path(data) / default
     n = merge(sources, into, seed=seed, max_per_instance=cap, quota=quota, log=log, shares=shares)
     return into, n
@@ -398,10 +405,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--max-per-instance", type=_positive, help="merge: at most this many nodes from any one instance")
     p.add_argument("--quota", type=_positive, help="merge: at most this many nodes from each source folder")
     p.add_argument("--sample-seed", type=int, default=protocol.MERGE_SEED, help="merge: the sampling seed")
+    p.add_argument("--clock", choices=["wall", "cpu"], default="wall",
+                   help="the time limit's clock (cpu: the process's CPU seconds, independent of the machine's load)")
+    p.add_argument("--reasoning", action="store_true",
+                   help="collect with target, corridor and rectangle reasoning on (feature schema 2's reasoning "
+                        "features); with --protocol, the folders and sets named with -tcr")
     a = p.parse_args(argv)
     if a.protocol is not None and a.training_set is not None:
         into, n = build_training_set(a.protocol, a.training_set, a.data, a.into, a.sample_seed, a.max_per_instance,
-                                     log=sys.stdout)
+                                     log=sys.stdout, reasoning=a.reasoning)
         print(f"{into}.svmrank, {into}.csv: {n} nodes")
         return 0
     if a.merge:
@@ -410,14 +422,15 @@ def main(argv: list[str] | None = None) -> int:
         n = merge(a.merge, a.into, a.max_nodes, a.sample_seed, a.max_per_instance, a.quota, log=sys.stdout)
         print(f"{a.into}.svmrank, {a.into}.csv: {n} nodes")
         return 0
-    options = {"selector": a.selector, "label_fraction": a.label_fraction, "label_rule": a.label_rule}
+    options = {"selector": a.selector, "label_fraction": a.label_fraction, "label_rule": a.label_rule,
+               "reasoning": a.reasoning, "clock": a.clock}
     if a.protocol is not None:
         if a.set is None:
             p.error("--protocol needs --set (to collect) or --training-set (to merge)")
         if a.map is not None or a.k is not None or a.seeds is not None:
             p.error("--protocol sets the map, --k and --seeds itself")
         jobs = protocol_jobs(a.protocol, a.set)
-        out = a.out or protocol.get(a.protocol).folder(a.set, a.data)
+        out = a.out or protocol.get(a.protocol).folder(a.set, a.data, a.reasoning)
         options.update(protocol_options())
     else:
         if a.map is None or a.k is None or a.out is None:

@@ -19,6 +19,11 @@ the agents' own paths with the conflict's neighbourhood, so it is split here, gi
     surroundings  34-51, 62-66 conflicts, agents and cells near the conflict (time-expanded and graph
                                distances 0-5)
     mdd_wdg       52-61, 67    MDD widths at t-2..t+2 and the pair's dependency-graph edge weight
+    reasoning     68-72        feature schema 2: how symmetry reasoning splits the conflict (target,
+                               corridor, rectangle) and the corridor's length or the rectangle's area
+
+A category with no nonzero weight (reasoning, for a model trained without reasoning or a schema-1 model) is
+left out of the plot.
 
 Features that are equal after the per-node normalisation are merged (their weights summed, since the
 model's score is w . x): 15 = 16 (t / makespan is t times a per-node constant), 17 = 26 and 18 = 27 (the
@@ -46,12 +51,13 @@ CATEGORIES: dict[str, tuple[str, list[int]]] = {
     "agents": ("The conflicting agents and their paths", [12, 13, 14] + list(range(17, 34))),
     "surroundings": ("The conflict's surroundings", list(range(34, 52)) + list(range(62, 67))),
     "mdd_wdg": ("MDDs and the dependency graph", list(range(52, 62)) + [67]),
+    "reasoning": ("Symmetry reasoning (schema 2)", list(range(68, 73))),
 }
 # Equal after per-node min-max normalisation (1-based): the second is dropped into the first.
 MERGED = {16: 15, 26: 17, 27: 18}
 
 COLOURS = {"conflict": "#4c72b0", "resolved": "#dd8452", "agents": "#55a868", "surroundings": "#c44e52",
-           "mdd_wdg": "#8172b3"}
+           "mdd_wdg": "#8172b3", "reasoning": "#937860"}
 
 
 @dataclass
@@ -82,6 +88,8 @@ def bars(weights) -> list[Bar]:
     for key in CATEGORIES:
         members = [Bar(key, idx, " = ".join(f"{i} {names[i - 1]}" for i in idx), float(sum(weights[i - 1] for i in idx)))
                    for first, idx in groups.items() if category_of(first) == key]
+        if not any(b.weight != 0 for b in members):
+            continue  # e.g. the reasoning features of a model trained without reasoning
         out.extend(sorted(members, key=lambda b: (-abs(b.weight), b.indices[0])))
     return out
 
@@ -109,7 +117,8 @@ def plot_importance(models, out: os.PathLike, top: int | None = None, title: str
     ax.axvline(0, color="black", linewidth=0.6)
     ax.set_xlabel("weight" if len(read) == 1 else f"mean weight over {len(read)} models")
     ax.set_title(title or ", ".join(m.name for m in read), fontsize=10)
-    ax.legend(handles=[Patch(color=COLOURS[k], label=text) for k, (text, _) in CATEGORIES.items()],
+    shown = {b.category for b in drawn}
+    ax.legend(handles=[Patch(color=COLOURS[k], label=text) for k, (text, _) in CATEGORIES.items() if k in shown],
               fontsize=7, loc="lower right")
     fig.tight_layout()
     out = Path(out)

@@ -3,12 +3,15 @@ and the models shipped inside the package.
 
 A model file is JSON:
 
-    {"schema_version": 1, "feature_names": [... 67 names ...], "weights": [... 67 numbers ...],
+    {"schema_version": 2, "feature_names": [... 72 names ...], "weights": [... 72 numbers ...],
      "training": {...}, "metrics": {"train": {...}, "test": {...}}, "provenance": {...}}
 
 `provenance` (optional: older files have none) says where the model came from: the maps, agents and seeds
 of the training instances, the oracle followed and the collection limits, the label fraction, C, how nodes
 were sampled, the package version, and the train and test sets (path, nodes, instances, metrics).
+
+Files of feature schema 1 (the paper's 67 features, before symmetry reasoning) still load: their weights are
+padded with zeros for the features schema 2 added (SCHEMA_FEATURES).
 
 Shipped models live in the package (`mlcbs/shipped_models/<name>.json`), named `<map>-ml-s` (trained on the
 map's own data, the paper's ML-S) and `<map>-ml-o` (trained on the five other maps, ML-O), where <map> is
@@ -42,6 +45,11 @@ __all__ = ["DataSet", "Model", "Provenance", "is_model_name", "load_model", "mod
 
 ModelRef = Union[str, "os.PathLike[str]"]
 
+# Features of each schema version. Schema 1 (the paper's 67) is a prefix of schema 2 (with the symmetry-reasoning
+# features 68-72): a schema-1 model reads with zero weights for those, and then scores exactly as it did without
+# reasoning (features.hpp).
+SCHEMA_FEATURES = {1: 67, 2: 72}
+
 
 def package_version() -> str:
     try:
@@ -67,10 +75,13 @@ class Provenance:
     seeds: Any = None                      # instance seeds: a list, or {map: [seeds]}
     oracle: Optional[str] = None           # the selector followed while collecting (o1, o1o2, ...)
     time_limit_s: Optional[float] = None   # collection time limit per instance
+    clock: Optional[str] = None            # the time limit's clock, wall or cpu (None: not recorded; wall)
     node_limit: Optional[int] = None       # collection CT-node cap per instance (None: none)
     label_fraction: Optional[float] = None
     C: Optional[float] = None              # SVMrank's C
     sampling: Optional[dict] = None        # how training nodes were drawn: max_nodes, per_map, seed, pairs_per_query
+    reasoning: Optional[dict] = None       # the symmetry reasoning the collection's search used ({"target": True,
+                                           # ...}; None: none), which the model is for
     train: Optional[DataSet] = None
     test: Optional[DataSet] = None
     package_version: Optional[str] = field(default_factory=package_version)
@@ -102,14 +113,15 @@ class Provenance:
 
 @dataclass
 class Model:
-    """A model file as read: its weights (checked against this build's feature schema) and what it records."""
+    """A model file as read: its weights (checked against its feature schema, one per feature of this build) and what
+    it records."""
     name: str                  # the shipped name, or the file's stem
     path: str
-    weights: list
+    weights: list              # a schema-1 file's 67 followed by zeros
     training: dict
     metrics: dict
     provenance: Optional[Provenance]
-    schema_version: int = FEATURE_SCHEMA_VERSION
+    schema_version: int = FEATURE_SCHEMA_VERSION  # of the file
 
 
 def shipped_models_dir() -> Path:
@@ -162,7 +174,8 @@ def read_model(ref: ModelRef) -> Model:
     if missing:
         raise InputError(f"{shown}: not a model file (no {', '.join(missing)})")
     version, names, weights = model["schema_version"], model["feature_names"], model["weights"]
-    if isinstance(version, bool) or version != FEATURE_SCHEMA_VERSION or names != feature_names():
+    count = SCHEMA_FEATURES.get(version) if isinstance(version, int) and not isinstance(version, bool) else None
+    if count is None or names != feature_names()[:count]:
         raise InputError(f"{shown}: made for feature schema {version!r}, this build uses "
                          f"{FEATURE_SCHEMA_VERSION} (features differ)")
     if not isinstance(weights, list) or len(weights) != len(names):
@@ -176,9 +189,11 @@ def read_model(ref: ModelRef) -> Model:
     for key in ("training", "metrics"):
         if not isinstance(model.get(key, {}), dict):
             raise InputError(f"{shown}: {key} is not an object")
-    return Model(name=ref if is_model_name(ref) else path.stem, path=shown, weights=[float(v) for v in weights],
+    padded = [float(v) for v in weights] + [0.0] * (len(feature_names()) - count)
+    return Model(name=ref if is_model_name(ref) else path.stem, path=shown, weights=padded,
                  training=model.get("training", {}), metrics=model.get("metrics", {}),
-                 provenance=None if provenance is None else Provenance.from_dict(provenance, shown))
+                 provenance=None if provenance is None else Provenance.from_dict(provenance, shown),
+                 schema_version=version)
 
 
 def load_model(ref: ModelRef) -> list:

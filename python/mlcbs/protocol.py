@@ -22,6 +22,11 @@ any one instance; ML-O takes ML_O_NODES_PER_MAP nodes from each of the five othe
 most ML_O_MAX_PER_INSTANCE from any one instance; both sampled with MERGE_SEED. Collected folders live at
 `<data>/<short>-<set>` (e.g. data/random-train) and merged sets at `<data>/<map stem>-ml-s` / `-ml-o`
 (the model names, mlcbs.model_files) and `<data>/<map stem>-test`.
+
+With symmetry reasoning (issue 9, feature schema 2): the same instances collected, merged and trained with target,
+corridor and rectangle reasoning on (REASONING), everything named with REASONING_SUFFIX: folders
+`<data>/<short>-<set>-tcr`, sets and models `<map stem>-ml-s-tcr`, `-ml-o-tcr`, `<map stem>-test-tcr`. Such a
+model is for solving with the same reasoning on.
 """
 
 from __future__ import annotations
@@ -48,6 +53,14 @@ ML_O_NODES_PER_MAP = 1000
 ML_O_MAX_PER_INSTANCE = 100      # 10% of a map's share, 2% of the ML-O set
 MERGE_SEED = 0
 
+REASONING = {"target": True, "corridor": True, "rectangle": True}  # mlcbs.solve options
+REASONING_SUFFIX = "-tcr"
+
+
+def suffix(reasoning: bool) -> str:
+    """The name suffix of the collections, sets and models with symmetry reasoning on."""
+    return REASONING_SUFFIX if reasoning else ""
+
 _SOURCE_ROOT = Path(__file__).resolve().parents[2]  # the repository when running from a source tree
 
 
@@ -71,6 +84,12 @@ class ProtocolMap:
     def ml_o(self) -> str:
         return f"{self.stem}-ml-o"
 
+    def model(self, kind: str, reasoning: bool = False) -> str:
+        """The model (and merged set) name of kind 'ml-s', 'ml-o' or 'test': `<stem>-<kind>[-tcr]`."""
+        if kind not in ("ml-s", "ml-o", "test"):
+            raise InputError(f"unknown training set '{kind}': ml-s, ml-o or test")
+        return f"{self.stem}-{kind}{suffix(reasoning)}"
+
     def seeds(self, which: str) -> list[int]:
         return seeds(which)
 
@@ -84,10 +103,10 @@ class ProtocolMap:
         raise InputError(f"{self.path}: the {self.short} map is not under {' or '.join(str(r) for r in roots)} "
                          "(run from the repository root or pass its path)")
 
-    def folder(self, which: str, data: os.PathLike | str = "data") -> Path:
-        """Where the collection of set `which` lives: `<data>/<short>-<which>`."""
+    def folder(self, which: str, data: os.PathLike | str = "data", reasoning: bool = False) -> Path:
+        """Where the collection of set `which` lives: `<data>/<short>-<which>[-tcr]`."""
         seeds(which)
-        return Path(data) / f"{self.short}-{which}"
+        return Path(data) / f"{self.short}-{which}{suffix(reasoning)}"
 
 
 # In the paper's order (Section 6): warehouse, room, maze, random, city, game.

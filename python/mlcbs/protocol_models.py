@@ -2,6 +2,7 @@
 
     python -m mlcbs.protocol_models --protocol random [--kinds ml-s ml-o] [--data data]
                                     [--out python/mlcbs/shipped_models] [--C 0.01] [--label-fraction 0.2]
+                                    [--reasoning]
 
 For each kind it merges the training set (`<data>/<map>-ml-s` from the map's own `<data>/<map>-train`, or
 `-ml-o` from the five other maps' training folders, with the protocol's quotas and caps) and the map's test
@@ -9,7 +10,9 @@ set (`<data>/<map>-test`), unless they are there already; trains the ranker (mlc
 labels recomputed for `--label-fraction` when it is not the collected one (mlcbs.ranker.relabel); and writes
 `<out>/<model name>.json`. The provenance is read, not typed: maps, k and seeds from the protocol, and the
 collection's oracle, time limit, node cap and label fraction from the manifests of the folders the set was
-merged from (which must agree). An existing model file is never overwritten.
+merged from (which must agree). An existing model file is never overwritten. With --reasoning, from the
+collections with target, corridor and rectangle reasoning (`<data>/<map>-train-tcr`, ...), into
+`<model name>-tcr.json` (mlcbs.protocol), for solving with that reasoning on.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
-from .collect import build_training_set
+from .collect import DEFAULTS, LATER_SETTINGS, SETTINGS, build_training_set
 from .errors import reports_input_errors
 from .files import InputError, read_rows
 from .model_files import Provenance, save_model
@@ -32,15 +35,15 @@ SHIPPED = Path(__file__).resolve().parent / "shipped_models"
 
 def collection_settings(folders: list[Path]) -> dict:
     """The settings every instance of these collected folders was recorded with (their manifests)."""
-    seen: dict[str, set] = {"selector": set(), "time_limit": set(), "max_nodes_per_instance": set(),
-                            "label_fraction": set(), "label_rule": set()}
+    seen: dict[str, set] = {key: set() for key in SETTINGS}
     for folder in folders:
         manifest = folder / "manifest.csv"
         if not manifest.is_file():
             raise InputError(f"{manifest}: not found; collect it first (python -m mlcbs.collect --protocol ...)")
         for row in read_rows(manifest):
             for key, values in seen.items():
-                values.add(row[key])
+                # A row written before a later setting existed was collected at its default.
+                values.add(row[key] if key in row or key not in LATER_SETTINGS else str(DEFAULTS[key]))
     mixed = {key: sorted(values) for key, values in seen.items() if len(values) > 1}
     if mixed:
         raise InputError(f"{', '.join(map(str, folders))}: collected with different settings {mixed}")
@@ -50,19 +53,23 @@ def collection_settings(folders: list[Path]) -> dict:
     return one
 
 
-def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fraction: float | None) -> Path:
+def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fraction: float | None,
+                reasoning: bool = False) -> Path:
     m = protocol.get(name)
-    model_name = m.ml_s if kind == "ml-s" else m.ml_o
+    model_name = m.model(kind, reasoning)
     target = out / f"{model_name}.json"
     if target.exists():
         raise InputError(f"{target}: already exists; refusing to overwrite it")
     sources = [m] if kind == "ml-s" else protocol.others(name)
-    settings = collection_settings([s.folder("train", data) for s in sources])
+    settings = collection_settings([s.folder("train", data, reasoning) for s in sources])
+    if settings.get("reasoning", "False") != str(reasoning):
+        raise InputError(f"{m.folder('train', data, reasoning)}: collected with reasoning={settings['reasoning']}")
     collected_fraction = float(settings["label_fraction"])
     paths = {}
-    for which, merged in ((kind, data / f"{model_name}.svmrank"), ("test", data / f"{m.stem}-test.svmrank")):
+    for which in (kind, "test"):
+        merged = data / f"{m.model(which, reasoning)}.svmrank"
         if not merged.is_file():
-            build_training_set(name, which, data)
+            build_training_set(name, which, data, reasoning=reasoning)
         paths[which] = merged
     fraction = collected_fraction if label_fraction is None else label_fraction
     train_data, test_data = load_svmrank(paths[kind]), load_svmrank(paths["test"])
@@ -76,13 +83,14 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
         maps=[s.stem for s in sources],
         k=m.k if kind == "ml-s" else {s.stem: s.k for s in sources},
         seeds=protocol.seeds("train") if kind == "ml-s" else {s.stem: protocol.seeds("train") for s in sources},
-        oracle=settings["selector"], time_limit_s=float(settings["time_limit"]),
+        oracle=settings["selector"], time_limit_s=float(settings["time_limit"]), clock=settings["clock"],
         node_limit=int(settings["max_nodes_per_instance"]) or None, label_fraction=fraction, C=c,
         sampling={"max_nodes": protocol.ML_S_NODES if kind == "ml-s" else None,
                   "per_map": protocol.ML_O_NODES_PER_MAP if kind == "ml-o" else None,
                   "max_per_instance": protocol.ML_S_MAX_PER_INSTANCE if kind == "ml-s" else protocol.ML_O_MAX_PER_INSTANCE,
                   "pairs_per_query": training["pairs_per_query"], "seed": protocol.MERGE_SEED},
-        train=data_set(paths[kind], train_data, found["train"]), test=data_set(paths["test"], test_data, found["test"]))
+        train=data_set(paths[kind], train_data, found["train"]), test=data_set(paths["test"], test_data, found["test"]),
+        reasoning=protocol.REASONING if reasoning else None)
     save_model(target, weights, training, found, provenance=provenance)
     print(f"{target}: trained on {found['train']['queries']} nodes ({100 * float(np.mean(train_data.y)):.1f}% of the "
           f"conflicts labelled 1); test ({found['test']['queries']} nodes): swapped pairs "
@@ -99,9 +107,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=SHIPPED)
     p.add_argument("--C", type=float, default=0.01)
     p.add_argument("--label-fraction", type=float, help="default: the collected one")
+    p.add_argument("--reasoning", action="store_true", help="from the collections with symmetry reasoning (-tcr)")
     a = p.parse_args(argv)
     for kind in a.kinds:
-        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction)
+        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction, a.reasoning)
     return 0
 
 

@@ -17,7 +17,9 @@ that the data does not record are given as options:
     python -m mlcbs.ranker TRAIN.svmrank --out m.json --test TEST.svmrank --oracle o1 --collect-time-limit 60
                            --label-fraction 0.2 --max-nodes 5000 [--maps M ...] [--k 18] [--seeds 1-30]
 
-`load_model` (mlcbs.load_model) refuses a file made for another feature schema.
+`load_model` (mlcbs.load_model) refuses a file made for an unknown feature schema; schema-1 files (the paper's 67
+features) load with zero weights for the reasoning features of schema 2. Data of either schema trains: schema-1
+data (67 columns) read as schema 2 has those columns at zero, and they get zero weights.
 """
 
 from __future__ import annotations

@@ -1,7 +1,9 @@
-// The 67 features on a hand-made CT node where every value is worked out by hand (see the comments).
+// The features (schema 2: the paper's 67, then 5 of symmetry reasoning) on a hand-made CT node where every value is
+// worked out by hand (see the comments).
 #include "check.hpp"
 #include "mlcbs/constraint_set.hpp"
 #include "mlcbs/features.hpp"
+#include "mlcbs/rectangle_reasoning.hpp"
 
 using namespace mlcbs;
 
@@ -59,7 +61,8 @@ TEST(features_of_a_hand_made_node) {
       1, 0, 1, 0, 0, 0,          // 46-51: itself at 0, c2 at 2
       1, 1, 1, 2, 1, 2, 1, 1, 1, 1,  // 52-61: agent 1's MDD has width 2 at levels 1 and 2, all else 1
       4, 6, 4, 0, 0,             // 62-66: cells at distance 1..5 from (2,1)
-      2};                        // 67: the pair's weight
+      2,                         // 67: the pair's weight
+      0, 0, 0, 0, 0};            // 68-72: split without reasoning
   for (int i = 0; i < kNumFeatures; ++i)
     if (std::abs(f(0, i) - expected[i]) > 1e-12) {
       CHECK_EQ(feature_names()[i] + " = " + std::to_string(f(0, i)),
@@ -70,6 +73,32 @@ TEST(features_of_a_hand_made_node) {
   CHECK_EQ(f(1, 35), 1.0);
   CHECK_EQ(f(1, 2), 1.0);   // cardinal
   CHECK_EQ(f(1, 66), 0.0);  // no weight recorded for the pair (0, 2)
+}
+
+TEST(reasoning_features_follow_how_the_conflict_is_split) {
+  Node node;
+  node.conflicts[0].reasoning = Reasoning::Corridor;
+  node.conflicts[0].corridor_length = 4;
+  node.conflicts[1].reasoning = Reasoning::Rectangle;
+  auto rectangle = std::make_shared<RectangleConflict>();
+  rectangle->rs_x = 3, rectangle->rs_y = 0, rectangle->rg_x = 4, rectangle->rg_y = 2;  // 2 x 3 cells
+  node.conflicts[1].rectangle = rectangle;
+  Eigen::MatrixXd f = node.features();
+  const Eigen::RowVectorXd corridor = f.row(0).tail(5), rect = f.row(1).tail(5);
+  CHECK(corridor.isApprox((Eigen::RowVectorXd(5) << 0, 1, 0, 4, 0).finished()));
+  CHECK(rect.isApprox((Eigen::RowVectorXd(5) << 0, 0, 1, 0, 6).finished()));
+  // The paper's 67 do not change with the reasoning.
+  Node plain;
+  CHECK(f.leftCols(67).isApprox(plain.features().leftCols(67)));
+  // A target-reasoned conflict, and a corridor mark left on a conflict split as a plain one (its length unused).
+  node.conflicts[0].reasoning = Reasoning::Target;
+  node.conflicts[1].reasoning = Reasoning::None;
+  f = node.features();
+  CHECK(f.row(0).tail(5).isApprox((Eigen::RowVectorXd(5) << 1, 0, 0, 0, 0).finished()));
+  CHECK_EQ(f.row(1).tail(5).cwiseAbs().sum(), 0.0);
+  CHECK_EQ(num_features_of_schema(1), 67);
+  CHECK_EQ(num_features_of_schema(2), kNumFeatures);
+  CHECK_EQ(num_features_of_schema(3), 0);
 }
 
 TEST(edge_conflicts_count_both_cells) {
@@ -104,4 +133,6 @@ TEST(feature_names_are_unique_and_complete) {
   CHECK_EQ(names[0], std::string("is_edge"));
   CHECK_EQ(names[22], std::string("cost_minus_individual_max"));
   CHECK_EQ(names[66], std::string("dependency_weight"));
+  CHECK_EQ(names[67], std::string("is_target_reasoning"));
+  CHECK_EQ(names[71], std::string("rectangle_area"));
 }

@@ -45,6 +45,9 @@ struct Conflict {
   // Rectangle reasoning: the rectangle and its children's barrier constraints, found with the agents' MDDs when
   // the conflict is classified (null unless reasoning is Rectangle; found afresh whenever it is classified again).
   std::shared_ptr<const RectangleConflict> rectangle = nullptr;
+  // Corridor reasoning: the corridor's length in moves, set when the conflict is classified as a corridor conflict
+  // (a feature of schema 2; the split itself is found again from the agents' states).
+  int corridor_length = 0;
 };
 
 class Mdd;

@@ -1,7 +1,7 @@
 #pragma once
 // Training data for a conflict ranker: one SVMrank query per informative CT node (features normalised per node,
 // labels from the O1 ranking), plus a CSV sidecar with each conflict's identity and raw oracle score.
-//   SVMrank line:  label qid:Q 1:v1 2:v2 ... 67:v67
+//   SVMrank line:  label qid:Q 1:v1 2:v2 ... 72:v72 (features.hpp, schema 2)
 //   sidecar row:   qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen
 // Nodes with fewer than two conflicts or with all scores equal are skipped (they carry no ranking).
 #include <cstdio>

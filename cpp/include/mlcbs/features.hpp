@@ -1,7 +1,12 @@
 #pragma once
-// The 67 conflict features of Huang, Dilkina and Koenig (AAAI 2021, appendix table "Features with their
-// indices"), computed for every conflict of a CT node, and their per-node normalisation. Collection and
+// The conflict features, computed for every conflict of a CT node, and their per-node normalisation. Collection and
 // inference both call these functions, so their features cannot drift apart.
+//
+// Schema 2 (this build): features 1-67 are the 67 of Huang, Dilkina and Koenig (AAAI 2021, appendix table "Features
+// with their indices"), schema 1; 68-72 say how symmetry reasoning splits the conflict (target, corridor, rectangle:
+// 1 or 0) and the size of its symmetry (the corridor's length in moves, the rectangle's area in cells; 0 for the
+// others). Without reasoning 68-72 are 0 for every conflict, so they normalise to 0 and a schema-1 model, read with
+// zero weights for them (model_file.hpp), scores every conflict exactly as it did.
 //
 // Definitions the paper leaves open (feature numbers 1-based as in the paper):
 // - A Target conflict (an agent at its goal) is a vertex conflict (1-2). The conflict's cells V_c are {u} for a
@@ -16,6 +21,8 @@
 // - MDD widths (52-61) at levels t-2..t+2: levels before 0 and after an agent's cost have width 1.
 // - 67 is the pair's edge weight in the node's dependency graph as the search's heuristic computed it (WDG:
 //   the pair's extra cost; DG/CG: 0 or 1; none: 0).
+// - 68-72 follow the conflict's reasoning as it is split at the node (Conflict::reasoning after classification): a
+//   corridor conflict that is split as a plain one there is plain (0, 0).
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -33,9 +40,11 @@
 
 namespace mlcbs {
 
-constexpr int kNumFeatures = 67;
-constexpr int kFeatureSchemaVersion = 1;
-// Stable names, index i is feature i + 1 of the paper.
+constexpr int kNumFeatures = 72;
+constexpr int kFeatureSchemaVersion = 2;
+// Features of each schema version: schema 1 (the paper's 67) is a prefix of schema 2. 0 for an unknown version.
+int num_features_of_schema(int version);
+// Stable names, index i is feature i + 1 (of the paper's table for i < 67).
 const std::array<std::string, kNumFeatures>& feature_names();
 
 // Search-wide counts of the conflicts chosen for expansion so far, per agent and per cell (features 6-11).

@@ -17,7 +17,7 @@ namespace mlcbs {
 struct ModelFile {
   std::string name;             // the shipped name, or the file's stem
   std::string path;             // the file read
-  std::vector<double> weights;  // one per feature (features.hpp), finite
+  std::vector<double> weights;  // one per feature of this build (features.hpp), finite
 };
 
 // Whether `ref` names a shipped model (no '/', not ending in ".json") rather than a file.
@@ -27,8 +27,10 @@ bool is_model_name(const std::string& ref);
 std::vector<std::string> shipped_model_dirs();
 
 // Reads and checks a model given by name or path. InputError naming the file (or the unknown name and the
-// folders searched): not a regular readable file, not UTF-8, bad JSON, no object, a schema_version other than
-// kFeatureSchemaVersion, feature_names other than feature_names(), weights of the wrong number or not finite.
+// folders searched): not a regular readable file, not UTF-8, bad JSON, no object, an unknown schema_version,
+// feature_names other than that schema's (the first num_features_of_schema(version) of feature_names()), weights of
+// the wrong number or not finite. A schema-1 model (the paper's 67 features) reads with zero weights for the
+// features schema 2 added (features.hpp: without reasoning it then scores exactly as it did).
 ModelFile read_model_file(const std::string& ref);
 
 // The checks of read_model_file on text already read; `path` names the file in messages.

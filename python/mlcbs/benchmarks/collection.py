@@ -1,5 +1,6 @@
 """How fast is training-data collection? Recorded CT nodes per minute per map, baseline against fast, on
-fixed instances, with a check that both wrote byte-identical datasets.
+fixed instances, with a check that both wrote the same datasets (byte for byte, except that the features of a
+later schema, 0 without reasoning, are left out of the comparison with a build before them).
 
     python -m mlcbs.benchmarks.collection [--maps city game ...] [--nodes 40] [--threads 2]
                                           [--baseline-python OLD/bin/python] [--time-limit 600]
@@ -33,6 +34,7 @@ from pathlib import Path
 import mlcbs
 
 from .. import protocol
+from ..model_files import SCHEMA_FEATURES
 
 # What `before` runs: only the API every release has had (no threads, no reuse option).
 _RECORD_SCRIPT = """
@@ -48,6 +50,9 @@ with mlcbs.DatasetWriter(files + ".svmrank", files + ".csv", name) as writer:
     print(json.dumps({"status": result.status, "seconds": seconds, "cpu": cpu, "written": writer.nodes_written,
                       "observed": writer.nodes_written + writer.nodes_skipped, "version": mlcbs.__file__}))
 """
+
+
+SCHEMA1_FEATURES = SCHEMA_FEATURES[1]
 
 
 def record(instance: mlcbs.Instance, files: Path, name: str, nodes: int, time_limit: float, **options) -> dict:
@@ -69,6 +74,22 @@ def record_with(python: str, map_path: Path, k: int, seed: int, files: Path, nam
                           str(nodes), str(time_limit)], cwd=tempfile.gettempdir(), env=env, check=True,
                          capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def schema1_lines(svmrank: Path) -> list[str]:
+    """The SVMrank lines without the features a later schema added when they are 0 (as they are without reasoning),
+    so that data of a build before feature schema 2 compares equal to the same data written by this one."""
+    def strip(line: str) -> str:
+        return " ".join(t for t in line.split() if not (":" in t and t.split(":")[0].isdigit()
+                                                          and int(t.split(":")[0]) > SCHEMA1_FEATURES
+                                                          and float(t.split(":")[1]) == 0))
+    return [strip(line) for line in svmrank.read_text().splitlines()]
+
+
+def same_data(a: Path, b: Path) -> bool:
+    """Whether two recordings (PREFIX.svmrank and PREFIX.csv) hold the same data."""
+    return (filecmp.cmp(a.with_suffix(".csv"), b.with_suffix(".csv"), shallow=False)
+            and schema1_lines(a.with_suffix(".svmrank")) == schema1_lines(b.with_suffix(".svmrank")))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -96,8 +117,7 @@ def main(argv: list[str] | None = None) -> int:
                                       **options)
             first = next(iter(runs))
             for config, r in runs.items():
-                same = all(filecmp.cmp(Path(tmp) / f"{short}-{first}.{ext}", Path(tmp) / f"{short}-{config}.{ext}",
-                                       shallow=False) for ext in ("svmrank", "csv"))
+                same = same_data(Path(tmp) / f"{short}-{first}", Path(tmp) / f"{short}-{config}")
                 rate = 60 * r["written"] / r["seconds"]
                 speedup = runs[first]["seconds"] / r["seconds"]
                 cpu_speedup = runs[first]["cpu"] / r["cpu"]
