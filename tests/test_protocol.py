@@ -217,6 +217,12 @@ def test_collection_with_reasoning_records_it_and_is_not_mixed_with_plain(tmp_pa
     with pytest.raises(mlcbs.InputError, match="reasoning=False"):
         list(collect([CollectJob(ROOM_MAP, 22, 2)], old, workers=1, time_limit=30, reasoning=True,
                      max_nodes_per_instance=3))
+    # The time limit's clock is a setting too: a CPU-clock folder is not resumed on the wall clock.
+    cpu = tmp_path / "cpu"
+    row = next(collect([job], cpu, workers=1, time_limit=30, max_nodes_per_instance=3, clock="cpu"))
+    assert row["clock"] == "cpu" and pd.read_csv(cpu / "manifest.csv").loc[0, "clock"] == "cpu"
+    with pytest.raises(mlcbs.InputError, match="clock=cpu"):
+        list(collect([CollectJob(ROOM_MAP, 22, 2)], cpu, workers=1, time_limit=30, max_nodes_per_instance=3))
 
 
 # --- the node cap per instance in collection (a real, tiny collection; node counts, not wall clock) -----------
