@@ -311,14 +311,16 @@ def print_shares(shares: list[Share], out: TextIO, quota: int | None = None) -> 
                   "per-instance cap)", file=out)
 
 
-def protocol_jobs(name: str, which: str, root: os.PathLike | str | None = None) -> list[CollectJob]:
-    """The collection jobs of a protocol map's training or test set (mlcbs.protocol)."""
+def protocol_jobs(name: str, which: str, root: os.PathLike | str | None = None,
+                  reasoning: bool = False) -> list[CollectJob]:
+    """The collection jobs of a protocol map's training or test set (mlcbs.protocol), at the k of the collections
+    with or without symmetry reasoning."""
     if which not in protocol.COLLECTED_SETS:
         raise InputError(f"set '{which}' is not collected: one of {', '.join(protocol.COLLECTED_SETS)} "
                          "(validation and evaluation instances are for solving runs)")
     m = protocol.get(name)
     map_file = str(m.map_file(root))
-    return [CollectJob(map_file, m.k, s) for s in m.seeds(which)]
+    return [CollectJob(map_file, m.collected_k(reasoning), s) for s in m.seeds(which)]
 
 
 def protocol_options() -> dict:
@@ -429,7 +431,7 @@ def main(argv: list[str] | None = None) -> int:
             p.error("--protocol needs --set (to collect) or --training-set (to merge)")
         if a.map is not None or a.k is not None or a.seeds is not None:
             p.error("--protocol sets the map, --k and --seeds itself")
-        jobs = protocol_jobs(a.protocol, a.set)
+        jobs = protocol_jobs(a.protocol, a.set, reasoning=a.reasoning)
         out = a.out or protocol.get(a.protocol).folder(a.set, a.data, a.reasoning)
         options.update(protocol_options())
     else:

@@ -23,10 +23,13 @@ most ML_O_MAX_PER_INSTANCE from any one instance; both sampled with MERGE_SEED. 
 `<data>/<short>-<set>` (e.g. data/random-train) and merged sets at `<data>/<map stem>-ml-s` / `-ml-o`
 (the model names, mlcbs.model_files) and `<data>/<map stem>-test`.
 
-With symmetry reasoning (issue 9, feature schema 2): the same instances collected, merged and trained with target,
+With symmetry reasoning (issue 9, feature schema 2): the same seeds collected, merged and trained with target,
 corridor and rectangle reasoning on (REASONING), everything named with REASONING_SUFFIX: folders
 `<data>/<short>-<set>-tcr`, sets and models `<map stem>-ml-s-tcr`, `-ml-o-tcr`, `<map stem>-test-tcr`. Such a
-model is for solving with the same reasoning on.
+model is for solving with the same reasoning on. These collections use `reasoning_k`, the largest k of the paper's
+range for the map (its Table 3): at the collection k, reasoning leaves almost nothing to search (measured: 1,077
+recorded nodes on room's 30 training instances against 17,322 without reasoning, 104 against 6,465 on
+warehouse, 2,888 against 13,941 on random).
 """
 
 from __future__ import annotations
@@ -70,6 +73,7 @@ class ProtocolMap:
     path: str    # the map file, relative to the repository root
     k: int       # agents in the collected (training and test) instances, the paper's Table 2
     larger_k: int  # the second k of the ML-S / ML-O evaluation (the first is k), from the paper's Table 3 range
+    reasoning_k: int  # agents in the instances collected with symmetry reasoning: the top of the paper's range
 
     @property
     def stem(self) -> str:
@@ -83,6 +87,10 @@ class ProtocolMap:
     @property
     def ml_o(self) -> str:
         return f"{self.stem}-ml-o"
+
+    def collected_k(self, reasoning: bool = False) -> int:
+        """Agents in the collected (training and test) instances: k, or reasoning_k with symmetry reasoning."""
+        return self.reasoning_k if reasoning else self.k
 
     def model(self, kind: str, reasoning: bool = False) -> str:
         """The model (and merged set) name of kind 'ml-s', 'ml-o' or 'test': `<stem>-<kind>[-tcr]`."""
@@ -111,12 +119,12 @@ class ProtocolMap:
 
 # In the paper's order (Section 6): warehouse, room, maze, random, city, game.
 MAPS: tuple[ProtocolMap, ...] = (
-    ProtocolMap("warehouse", "maps/paper/31x79-w5.map", 30, 40),
-    ProtocolMap("room", "maps/movingai/room-32-32-4.map", 22, 26),
-    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 30, 34),
-    ProtocolMap("random", "maps/paper/random-20-20-25-v1.map", 18, 22),
-    ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180, 220),
-    ProtocolMap("game", "maps/paper/lak503d.map", 100, 120),
+    ProtocolMap("warehouse", "maps/paper/31x79-w5.map", 30, 40, 54),
+    ProtocolMap("room", "maps/movingai/room-32-32-4.map", 22, 26, 34),
+    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 30, 34, 46),
+    ProtocolMap("random", "maps/paper/random-20-20-25-v1.map", 18, 22, 29),
+    ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180, 220, 290),
+    ProtocolMap("game", "maps/paper/lak503d.map", 100, 120, 130),
 )
 SHORT_NAMES = tuple(m.short for m in MAPS)
 

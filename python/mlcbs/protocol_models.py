@@ -81,7 +81,7 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
     found = {"train": metrics(train_data, weights), "test": metrics(test_data, weights, instance_of_qid(paths["test"]))}
     provenance = Provenance(
         maps=[s.stem for s in sources],
-        k=m.k if kind == "ml-s" else {s.stem: s.k for s in sources},
+        k=m.collected_k(reasoning) if kind == "ml-s" else {s.stem: s.collected_k(reasoning) for s in sources},
         seeds=protocol.seeds("train") if kind == "ml-s" else {s.stem: protocol.seeds("train") for s in sources},
         oracle=settings["selector"], time_limit_s=float(settings["time_limit"]), clock=settings["clock"],
         node_limit=int(settings["max_nodes_per_instance"]) or None, label_fraction=fraction, C=c,
