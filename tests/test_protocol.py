@@ -227,6 +227,10 @@ def test_collection_with_reasoning_records_it_and_is_not_mixed_with_plain(tmp_pa
     assert row["clock"] == "cpu" and pd.read_csv(cpu / "manifest.csv").loc[0, "clock"] == "cpu"
     with pytest.raises(mlcbs.InputError, match="clock=cpu"):
         list(collect([CollectJob(ROOM_MAP, 22, 2)], cpu, workers=1, time_limit=30, max_nodes_per_instance=3))
+    # Nor are instances of another k (or map) added to a folder.
+    with pytest.raises(mlcbs.InputError, match="with k=22, not room-32-32-4.map with k=23"):
+        list(collect([CollectJob(ROOM_MAP, 23, 2)], cpu, workers=1, time_limit=30, max_nodes_per_instance=3,
+                     clock="cpu"))
 
 
 # --- the node cap per instance in collection (a real, tiny collection; node counts, not wall clock) -----------

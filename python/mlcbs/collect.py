@@ -130,6 +130,18 @@ def check_settings(out_dir: Path, options: dict) -> None:
                                  "collect into a new folder")
 
 
+def check_same_instances(out_dir: Path, jobs: list[CollectJob]) -> None:
+    """Refuses (InputError) to add instances of another map or k to a folder: one folder is one data set."""
+    manifest = out_dir / "manifest.csv"
+    if not manifest.exists() or not jobs:
+        return
+    wanted = {(Path(j.map_path).name, str(j.k)) for j in jobs}
+    for row in read_rows(manifest):
+        if (row["map"], row["k"]) not in wanted:
+            raise InputError(f"{manifest}: {row['name']} is of map {row['map']} with k={row['k']}, not "
+                             f"{' or '.join(f'{m} with k={k}' for m, k in sorted(wanted))}; collect into a new folder")
+
+
 def _same_setting(a: str, b: str) -> bool:
     try:
         return float(a) == float(b)
@@ -142,6 +154,8 @@ def collect(jobs: Iterable[CollectJob], out_dir: Path, workers: int = 1, **optio
     `options` go to collect_instance; a folder collected with other settings is refused (check_settings)."""
     out_dir.mkdir(parents=True, exist_ok=True)
     check_settings(out_dir, options)
+    jobs = list(jobs)
+    check_same_instances(out_dir, jobs)
     todo = [j for j in jobs if j.name not in done_names(out_dir)]
     yield from run_in_pool(partial(collect_instance, out_dir=out_dir, **options), todo, out_dir / "manifest.csv",
                            workers)
