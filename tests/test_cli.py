@@ -70,3 +70,28 @@ def test_refuses_to_append_to_a_foreign_csv(tmp_path, maps):
 def test_help_exits_zero():
     done = run("--help")
     assert done.returncode == 0 and "usage: mlcbs" in done.stdout
+
+
+def test_the_default_is_the_strongest_configuration_and_config_names_the_others(tmp_path, maps):
+    # Named configurations (one registry, cpp/include/mlcbs/configurations.hpp): each name is the engine's name
+    # of its options; the executable's default is CBSH2-WDG+T+C+R, the paper's baseline CBSH2-WDG.
+    configs = mlcbs.configurations()
+    assert list(configs)[:5] == ["CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"] and len(configs) == 12
+    assert mlcbs.DEFAULT_CONFIGURATION == "CBSH2-WDG+T+C+R" and mlcbs.PAPER_BASELINE == "CBSH2-WDG"
+    inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / "random-32-32-20-random-1.scen"), 30)
+    for name, options in configs.items():
+        assert mlcbs.solve(inst, node_limit=1, **options).solver == name
+    base = [EXE, "-m", str(maps / "random-32-32-20.map"), "-a", str(maps / "random-32-32-20-random-1.scen"), "-k", "30"]
+    runs = {}
+    for name, extra in [("default", []), ("baseline", ["--config", "CBSH2-WDG"]),
+                        ("override", ["--target", "0", "--config", "CBSH2-WDG+T+C"])]:  # options override --config
+        done = subprocess.run(base + extra, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        runs[name] = dict(kv.split("=") for kv in done.stdout.split()[1:])
+    assert runs["default"]["solver"] == "CBSH2-WDG+T+C+R" and runs["baseline"]["solver"] == "CBSH2-WDG"
+    assert runs["override"]["solver"] == "CBSH2-WDG+C"
+    for name, config in [("default", "CBSH2-WDG+T+C+R"), ("baseline", "CBSH2-WDG")]:
+        res = mlcbs.solve(inst, **configs[config])
+        assert int(runs[name]["hl_expanded"]) == res.stats["hl_expanded"] and int(runs[name]["cost"]) == res.cost
+    bad = subprocess.run(base + ["--config", "CBSH3"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "unknown configuration 'CBSH3': one of CBS, ICBS" in bad.stderr

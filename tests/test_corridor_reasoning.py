@@ -247,7 +247,7 @@ def test_the_executable_takes_corridor(tmp_path):
     exe = shutil.which("mlcbs")  # as the other executable tests: the one `pip install .` put on PATH
     assert exe is not None, "the mlcbs executable is not on PATH (pip install .)"
     base = ["-m", str(FIXTURES / "corridor_rooms.map"), "-a", str(FIXTURES / "corridor_rooms.scen"), "-k", "4",
-            "-t", "60", "--nodeLimit", "500"]
+            "-t", "60", "--nodeLimit", "500", "--config", "CBSH2-WDG"]
     on = subprocess.run([exe, *base, "--corridor", "1", "-o", str(tmp_path / "s.csv")], capture_output=True, text=True)
     off = subprocess.run([exe, *base, "--corridor", "0"], capture_output=True, text=True)
     both = subprocess.run([exe, *base, "--corridor", "1", "--target", "1"], capture_output=True, text=True)

@@ -112,7 +112,7 @@ def test_the_models_folder_can_be_overridden(tmp_path, monkeypatch):
     monkeypatch.setenv("MLCBS_MODELS_DIR", str(tmp_path))
     assert mlcbs.models() == ["mine-ml-o"] and len(mlcbs.load_model("mine-ml-o")) == NF
     done = run("-m", RMAP, "-a", rscen(2), "-k", 10, "--model", "mine-ml-o", env={**os.environ})
-    assert done.returncode == 0 and "solver=CBSH2-WDG+ML:mine-ml-o" in done.stdout, done.stderr
+    assert done.returncode == 0 and "solver=CBSH2-WDG+T+C+R+ML:mine-ml-o" in done.stdout, done.stderr  # the default
     done = run("-m", RMAP, "-a", rscen(2), "-k", 10, "--model", SHIPPED, env={**os.environ})
     assert done.returncode == 2 and str(tmp_path) in done.stderr and "mine-ml-o" in done.stderr
 
@@ -175,7 +175,9 @@ def test_model_in_the_executable_matches_the_python_linear_selector(tmp_path, sc
     inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
     res = mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000)
     paths = tmp_path / "paths.txt"
-    done = run("-m", RMAP, "-a", rscen(scen), "-k", k, "--model", SHIPPED, "--nodeLimit", 20000, "--outputPaths", paths)
+    # The paper's baseline with the model, as Python's solve() (whose default has no reasoning).
+    done = run("-m", RMAP, "-a", rscen(scen), "-k", k, "--model", SHIPPED, "--nodeLimit", 20000, "--outputPaths", paths,
+               "--config", "CBSH2-WDG")
     assert done.returncode == 0, done.stderr
     s = summary(done.stdout)
     assert done.stdout.startswith(res.status) and s["solver"] == f"CBSH2-WDG+ML:{SHIPPED}"
@@ -183,7 +185,8 @@ def test_model_in_the_executable_matches_the_python_linear_selector(tmp_path, sc
            (res.stats["hl_expanded"], res.stats["hl_generated"], res.stats["ll_expanded"])
     assert int(s["cost"]) == res.cost and read_paths_file(paths) == padded(res.paths)
     # a model file gives the same run, named after the file
-    done = run("-m", RMAP, "-a", rscen(scen), "-k", k, "--model", mlcbs.read_model(SHIPPED).path, "--nodeLimit", 20000)
+    done = run("-m", RMAP, "-a", rscen(scen), "-k", k, "--model", mlcbs.read_model(SHIPPED).path, "--nodeLimit", 20000,
+               "--config", "CBSH2-WDG")
     assert summary(done.stdout)["hl_expanded"] == s["hl_expanded"]
     assert summary(done.stdout)["solver"] == f"CBSH2-WDG+ML:{SHIPPED}"
 
@@ -214,11 +217,12 @@ def test_collect_writes_the_same_data_as_python(tmp_path):
         rows = list(csv.DictReader(f))
     assert len(rows) == x.shape[0] and [int(r["qid"]) for r in rows] == list(qid)
     assert {r["instance"] for r in rows} == {"random-20-20-25-v1-test1-k16"}
-    # the same collection from Python gives the same SVMrank file and search
+    # the same collection from Python, in the executable's default configuration, gives the same file and search
     inst = mlcbs.Instance.load(RMAP, rscen(1), 16)
+    default = {**mlcbs.configurations()[mlcbs.DEFAULT_CONFIGURATION], "selector": "o1"}
     with mlcbs.DatasetWriter(str(tmp_path / "py.svmrank"), str(tmp_path / "py.csv"), "x", first_qid=1,
                              label_fraction=0.2) as rec:
-        res = mlcbs.solve(inst, selector="o1", recorder=rec, node_limit=20000)
+        res = mlcbs.solve(inst, recorder=rec, node_limit=20000, **default)
     assert (tmp_path / "py.svmrank").read_bytes() == Path(str(prefix) + ".svmrank").read_bytes()
     assert int(summary(done.stdout)["hl_expanded"]) == res.stats["hl_expanded"]
 
@@ -230,7 +234,7 @@ def test_collect_follows_the_model_and_the_label_fraction(tmp_path):
                              label_fraction=0.5) as rec:
         res = mlcbs.solve(inst, selector="linear", linear_weights=weights, recorder=rec, node_limit=20000)
     done = run("-m", RMAP, "-a", rscen(7), "-k", 16, "--model", SHIPPED, "--collect", tmp_path / "cli",
-               "--labelFraction", 0.5, "--nodeLimit", 20000)
+               "--labelFraction", 0.5, "--nodeLimit", 20000, "--config", "CBSH2-WDG")
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "cli.svmrank").read_bytes() == (tmp_path / "py.svmrank").read_bytes()
     assert int(summary(done.stdout)["hl_expanded"]) == res.stats["hl_expanded"]

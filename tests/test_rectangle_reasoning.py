@@ -224,7 +224,7 @@ def test_the_executable_takes_rectangle(tmp_path):
     exe = shutil.which("mlcbs")  # as the other executable tests: the one `pip install .` put on PATH
     assert exe is not None, "the mlcbs executable is not on PATH (pip install .)"
     base = ["-m", str(FIXTURES / "empty-48-48.map"), "-a", str(FIXTURES / "empty-48-48-crossing.scen"), "-k", "2",
-            "-t", "60"]
+            "-t", "60", "--config", "CBSH2-WDG"]
     on = subprocess.run([exe, *base, "--rectangle", "1", "-o", str(tmp_path / "s.csv")], capture_output=True, text=True)
     both = subprocess.run([exe, *base, "--rectangle", "1", "--target", "1"], capture_output=True, text=True)
     off = subprocess.run([exe, *base, "--rectangle", "0"], capture_output=True, text=True)

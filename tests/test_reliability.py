@@ -364,7 +364,8 @@ def test_the_default_memory_limit_respects_the_cgroup_limit(tmp_path):
         assert probe.returncode == 0, probe.stderr
         assert float(probe.stdout) == pytest.approx(0.8 * 150, rel=0.01)
         # A hard instance grows past 120 MB: it must stop with memory_limit, not be killed by the kernel (137).
-        done = subprocess.run(["sh", "-c", enter + f"{EXE} -m {ROOM_MAP} -a {ROOM_SCEN} -k 30 -t 120"],
+        # (The paper's baseline: with the default reasoning this instance is solved in a few MB.)
+        done = subprocess.run(["sh", "-c", enter + f"{EXE} -m {ROOM_MAP} -a {ROOM_SCEN} -k 30 -t 120 --config CBSH2-WDG"],
                               capture_output=True, text=True, timeout=180)
         assert done.returncode == 0, (done.returncode, done.stderr)
         assert done.stdout.startswith("memory_limit "), done.stdout

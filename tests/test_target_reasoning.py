@@ -168,7 +168,7 @@ def test_the_executable_takes_target(tmp_path, maps):
     exe = shutil.which("mlcbs")  # as the other executable tests: the one `pip install .` put on PATH
     assert exe is not None, "the mlcbs executable is not on PATH (pip install .)"
     m, s = maps / "random-32-32-20.map", maps / "random-32-32-20-random-1.scen"
-    base = ["-m", str(m), "-a", str(s), "-k", "30", "-t", "60", "--nodeLimit", "1000"]
+    base = ["-m", str(m), "-a", str(s), "-k", "30", "-t", "60", "--nodeLimit", "1000", "--config", "CBSH2-WDG"]
     on = subprocess.run([exe, *base, "--target", "1", "-o", str(tmp_path / "s.csv")], capture_output=True, text=True)
     off = subprocess.run([exe, *base, "--target", "0"], capture_output=True, text=True)
     assert on.returncode == 0 and off.returncode == 0, on.stderr + off.stderr

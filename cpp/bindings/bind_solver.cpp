@@ -4,6 +4,7 @@
 #include "arguments.hpp"
 #include "bindings.hpp"
 #include "mlcbs/cbs.hpp"
+#include "mlcbs/configurations.hpp"
 #include "mlcbs/dataset.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/features.hpp"
@@ -197,6 +198,19 @@ void bind_solver(py::module_& m) {
   m.def("cgroup_memory_limit_mb", [](const py::object& root) { return cgroup_memory_limit_mb(path_arg(root, "root")); },
         py::arg("root") = "", "The tightest cgroup memory limit on this process in MB, None if there is none.");
 
+  m.def("configurations",
+        [] {
+          py::dict out;
+          for (const Configuration& c : configurations())
+            out[py::str(c.name)] = py::dict(py::arg("heuristic") = c.heuristic, py::arg("selector") = c.selector,
+                                            py::arg("bypass") = c.bypass, py::arg("target") = c.target,
+                                            py::arg("corridor") = c.corridor, py::arg("rectangle") = c.rectangle);
+          return out;
+        },
+        "The named solver configurations (mlcbs.solve keyword arguments by name, the paper's first); each name is "
+        "the solver name solve() gives those options.");
+  m.attr("DEFAULT_CONFIGURATION") = kDefaultConfiguration;
+  m.attr("PAPER_BASELINE") = kPaperBaseline;
   m.def("feature_names", [] { return std::vector<std::string>(feature_names().begin(), feature_names().end()); },
         "The conflict features' names; index i is feature i + 1 of the paper.");
   m.attr("FEATURE_SCHEMA_VERSION") = kFeatureSchemaVersion;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mlcbs/cbs.hpp"
+#include "mlcbs/configurations.hpp"
 #include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/dataset.hpp"
 #include "mlcbs/error.hpp"
@@ -26,13 +27,18 @@ namespace {
 
 const char* kUsage =
     "usage: mlcbs -m MAP -a SCEN -k N [-t SECONDS] [-o stats.csv] [--outputPaths paths.txt] [--seed S]\n"
-    "             [--clock wall|cpu] [--heuristic none|cg|dg|wdg] [--selector o0|earliest|random|o1|o2|o1o2]\n"
+    "             [--config NAME] [--clock wall|cpu] [--heuristic none|cg|dg|wdg]\n"
+    "             [--selector o0|earliest|random|o1|o2|o1o2]\n"
     "             [--bypass 0|1] [--target 0|1] [--corridor 0|1] [--rectangle 0|1] [--nodeLimit N]\n"
     "             [--model NAME|FILE.json] [--collect PREFIX [--labelFraction F]]\n"
     "  -m, --map          MovingAI .map file\n"
     "  -a, --agents       MovingAI .scen file; the first N rows are the agents\n"
     "  -k, --agentNum     number of agents N (>= 1)\n"
     "  -t, --cutoffTime   time limit in seconds (default 60), on --clock\n"
+    "  --config           a named configuration, applied first; the options below override it. Default\n"
+    "                     CBSH2-WDG+T+C+R (target, corridor and rectangle reasoning: the strongest); the\n"
+    "                     paper's baseline is CBSH2-WDG (none of them). Also CBS, ICBS, CBSH-CG, CBSH-DG and\n"
+    "                     CBSH2-WDG with any of +T, +C, +R (in that order)\n"
     "  --clock            what the limit counts: wall = elapsed seconds (default), cpu = the process's CPU\n"
     "                     seconds, the same budget however loaded the machine is (runtime_s is then CPU time)\n"
     "  -o, --output       append one row of statistics to this CSV (header written when new)\n"
@@ -55,18 +61,17 @@ const char* kUsage =
     "                     (default 0.2)\n"
     "  --bypass           adopt equally cheap child paths with fewer conflicts (default 1)\n"
     "  --target           target reasoning: split a conflict with an agent resting at its goal by length\n"
-    "                     constraints (default 0; the solver is then named e.g. CBSH2-WDG+T)\n"
+    "                     constraints (default 1; off, the solver is named without +T)\n"
     "  --corridor         corridor reasoning: split a conflict of two agents crossing a corridor (a chain of\n"
     "                     cells with two neighbours) in opposite directions by range constraints, one agent\n"
-    "                     kept off its exit until the other can have passed (default 0; the solver is then\n"
-    "                     named e.g. CBSH2-WDG+C, with both CBSH2-WDG+T+C)\n"
+    "                     kept off its exit until the other can have passed (default 1; +C in the name)\n"
     "  --rectangle        rectangle reasoning: split a vertex conflict of two agents crossing a rectangle of\n"
-    "                     equally short paths by barrier constraints, found with the agents' MDDs (default 0;\n"
-    "                     the solver is then named e.g. CBSH2-WDG+R, or CBSH2-WDG+T+R with --target 1)\n"
+    "                     equally short paths by barrier constraints, found with the agents' MDDs (default 1;\n"
+    "                     +R in the name)\n"
     "  --pairBudget       CT expansions per 2-agent WDG sub-search (default 16)\n"
     "  --memoryLimit      stop at this resident memory in MB (default: 80% of the smaller of physical memory\n"
     "                     and the container's cgroup limit)\n"
-    "plain CBS: --heuristic none --selector earliest --bypass 0; ICBS: --heuristic none\n";
+    "the paper's baseline: --config CBSH2-WDG; plain CBS: --config CBS; ICBS: --config ICBS\n";
 
 struct Arguments {
   std::string map, scen, stats_csv, paths_out;
@@ -137,6 +142,11 @@ Arguments parse(int argc, char** argv) {
   Arguments args;
   bool have_k = false, have_selector = false, have_label_fraction = false;
   std::string model_ref;
+  // --config applies first wherever it stands, so that the single options given beside it override it.
+  std::string config = mlcbs::kDefaultConfiguration;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--config") config = argv[i + 1];
+  mlcbs::apply(mlcbs::configuration(config), args.options);
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "-h" || flag == "--help") {
@@ -161,6 +171,7 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--nodeLimit") args.options.node_limit = parse_number<std::uint64_t>(flag, value());
     else if (flag == "--selector") args.options.selector = value(), have_selector = true;
     else if (flag == "--model") model_ref = value();
+    else if (flag == "--config") value();  // applied above
     else if (flag == "--collect") args.collect_prefix = value();
     else if (flag == "--labelFraction")
       args.label_fraction = parse_number<double>(flag, value()), have_label_fraction = true;

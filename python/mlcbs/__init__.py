@@ -10,10 +10,12 @@
 Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line and problem.
 """
 
-from ._core import (FEATURE_SCHEMA_VERSION, DatasetWriter, Grid, InputError, Instance, SolveResult, cgroup_memory_limit_mb,
-                    check_solution, default_memory_limit_mb, feature_names, o1_labels, solve, sum_of_costs)
+from ._core import (DEFAULT_CONFIGURATION, FEATURE_SCHEMA_VERSION, PAPER_BASELINE, DatasetWriter, Grid, InputError,
+                    Instance, SolveResult, cgroup_memory_limit_mb, check_solution, configurations, default_memory_limit_mb,
+                    feature_names, o1_labels, solve, sum_of_costs)
 
-__all__ = ["FEATURE_SCHEMA_VERSION", "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "cgroup_memory_limit_mb",
+__all__ = ["DEFAULT_CONFIGURATION", "FEATURE_SCHEMA_VERSION", "PAPER_BASELINE", "configurations",
+           "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "cgroup_memory_limit_mb",
            "check_solution", "default_memory_limit_mb", "feature_names", "o1_labels", "solve", "sum_of_costs", "validate",
            "DataSet", "Model", "Provenance", "load_model", "models", "read_model", "save_model", "__version__"]
 

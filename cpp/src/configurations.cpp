@@ -1,0 +1,53 @@
+#include "mlcbs/configurations.hpp"
+
+#include "mlcbs/error.hpp"
+
+namespace mlcbs {
+
+namespace {
+
+std::vector<Configuration> make_configurations() {
+  std::vector<Configuration> out = {
+      {"CBS", "none", "earliest", false, false, false, false},
+      {"ICBS", "none", "o0", true, false, false, false},
+      {"CBSH-CG", "cg", "o0", true, false, false, false},
+      {"CBSH-DG", "dg", "o0", true, false, false, false},
+      {kPaperBaseline, "wdg", "o0", true, false, false, false},
+  };
+  // CBSH2-WDG with each combination of target (T), corridor (C) and rectangle (R) reasoning, one module first.
+  for (int size = 1; size <= 3; ++size)
+    for (int mask = 1; mask < 8; ++mask) {
+      const bool t = mask & 1, c = mask & 2, r = mask & 4;
+      if (t + c + r != size) continue;
+      out.push_back({std::string(kPaperBaseline) + (t ? "+T" : "") + (c ? "+C" : "") + (r ? "+R" : ""), "wdg", "o0",
+                     true, t, c, r});
+    }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<Configuration>& configurations() {
+  static const std::vector<Configuration> all = make_configurations();
+  return all;
+}
+
+const Configuration& configuration(const std::string& name) {
+  std::string known;
+  for (const Configuration& c : configurations()) {
+    if (c.name == name) return c;
+    known += (known.empty() ? "" : ", ") + c.name;
+  }
+  throw InputError("", 0, "unknown configuration '" + name + "': one of " + known);
+}
+
+void apply(const Configuration& c, SolverOptions& o) {
+  o.heuristic = c.heuristic;
+  o.selector = c.selector;
+  o.bypass = c.bypass;
+  o.target = c.target;
+  o.corridor = c.corridor;
+  o.rectangle = c.rectangle;
+}
+
+}  // namespace mlcbs
