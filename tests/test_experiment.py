@@ -180,3 +180,29 @@ def test_the_job_key_covers_every_solve_option_and_the_model_content(tmp_path):
     # ... at the behaviour runs had before the option existed, which the defaults are today.
     assert all(runs.SOLVE_DEFAULTS[name] == before for name, before in runs.LATER_OPTIONS.items())
     assert identity["version"] == mlcbs.__version__ and len(identity["map_sha256"]) == 64
+
+
+def test_every_solver_config_is_named_as_the_engine_names_its_options():
+    # The Hydra solver group against the engine: a config's name is what solve() calls its options (the registry of
+    # named configurations, mlcbs.configurations(), is the same naming); the ML ones name their model's kind.
+    from hydra import compose, initialize_config_dir
+
+    from mlcbs import experiment as app
+    inst = mlcbs.Instance.random(mlcbs.Grid.load(REPO / "maps" / "paper" / "random-20-20-25-v1.map"), 6, 1)
+    names = sorted(p.stem for p in (app.config_dir() / "solver").glob("*.yaml"))
+    assert {"cbsh2", "cbsh2-tcr", "ml-s", "ml-s-tcr", "ml-o-tcr"} <= set(names)
+    with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
+        for name in names:
+            settings = app.settings_of(compose("config", overrides=[f"solver={name}", "map=random-20-20-25-v1"]))
+            options = {**app.solve_options(settings), "node_limit": 1}
+            if settings.solver.model is None:
+                assert mlcbs.solve(inst, **options).solver == settings.solver.name, name
+                if settings.solver.name in mlcbs.configurations():
+                    assert {k: options[k] for k in mlcbs.configurations()[settings.solver.name]} == \
+                           mlcbs.configurations()[settings.solver.name], name
+            else:
+                engine = mlcbs.solve(inst, **{**options, "linear_weights": [0.0] * 72}).solver
+                reasoning = "".join(f"+{c}" for c, o in (("T", "target"), ("C", "corridor"), ("R", "rectangle"))
+                                    if options[o])
+                assert engine == f"CBSH2-WDG{reasoning}+linear", name
+                assert settings.solver.name.endswith("+TCR") == (reasoning == "+T+C+R"), name
