@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <system_error>
@@ -148,7 +147,7 @@ CTNode* Search::make_root() {
     root->changed.push_back({a, std::move(path), std::move(constraints), next_version_++});
   }
   {
-    ScopedTimer timer(stats_.conflicts_s);
+    Profiler::Scope timed(profiler_, Section::Conflicts);
     for (int a = 0; a < k; ++a) {
       deadline_.check();
       for (int b = a + 1; b < k; ++b) find_conflicts(a, root->changed[a].path, b, root->changed[b].path, root->conflicts);
@@ -262,33 +261,6 @@ class Search::NodeLookahead : public Lookahead {
   LowLevelMemo::Versions versions_;  // of view_, made when first needed
 };
 
-namespace {
-// Charges a scope to the oracle alone: the low-level, heuristic and conflict time spent inside it is taken
-// back out of those accumulators, so that the runtime split stays a partition.
-class OracleTimer {
- public:
-  explicit OracleTimer(SolverStats& stats)
-      : stats_(stats),
-        low_level_s_(stats.low_level_s),
-        heuristic_s_(stats.heuristic_s),
-        conflicts_s_(stats.conflicts_s),
-        start_(Deadline::Clock::now()) {}
-  ~OracleTimer() {
-    stats_.oracle_s += std::chrono::duration<double>(Deadline::Clock::now() - start_).count();
-    stats_.low_level_s = low_level_s_;
-    stats_.heuristic_s = heuristic_s_;
-    stats_.conflicts_s = conflicts_s_;
-  }
-  OracleTimer(const OracleTimer&) = delete;
-  OracleTimer& operator=(const OracleTimer&) = delete;
-
- private:
-  SolverStats& stats_;
-  double low_level_s_, heuristic_s_, conflicts_s_;
-  Deadline::Clock::time_point start_;
-};
-}  // namespace
-
 // The features of the node being expanded, computed once when a selector first asks for them.
 class Search::NodeFeatures : public FeatureSource {
  public:
@@ -324,9 +296,7 @@ Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const Agen
       if (std::none_of(pw.begin(), pw.end(), [&](const PairWeight& w) {
             return w.a == std::min(c.a1, c.a2) && w.b == std::max(c.a1, c.a2);
           })) {
-        const double before = stats_.heuristic_s;
         evaluate_heuristic(main_worker_, node, view);
-        stats_.conflicts_s -= stats_.heuristic_s - before;  // runs inside selection's timer: count it once
         break;
       }
     }
@@ -346,7 +316,7 @@ Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const Agen
 
 void Search::report_selection(const CTNode& node, NodeLookahead& lookahead, NodeFeatures& features,
                               std::size_t chosen) {
-  OracleTimer timer(stats_);
+  Profiler::Scope timed(profiler_, Section::Oracle);
   const std::vector<double> scores = o1_scores(node.conflicts.size(), lookahead);
   const NodeObservation observation{node.id,           node.depth,          node.g, node.h, &node.conflicts,
                                     &features.raw(),   &features.normalized(), &scores, chosen};
@@ -355,11 +325,7 @@ void Search::report_selection(const CTNode& node, NodeLookahead& lookahead, Node
 
 std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features) {
   SelectionContext context{rng_, lookahead, features};
-  if (lookahead == nullptr) {
-    ScopedTimer timer(stats_.conflicts_s);
-    return selector_->select(node.conflicts, context);
-  }
-  OracleTimer timer(stats_);
+  Profiler::Scope timed(profiler_, lookahead == nullptr ? Section::Conflicts : Section::Oracle);
   return selector_->select(node.conflicts, context);
 }
 
@@ -382,7 +348,7 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
     if (selector_->needs_lookahead() || observer_ != nullptr) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
     // Recording scores every child: build them all at once, on several threads when there are enough.
     if (observer_ != nullptr && threads_ > 1 && node.conflicts.size() >= 4) {
-      OracleTimer timer(stats_);
+      Profiler::Scope timed(profiler_, Section::Oracle);
       lookahead->build_all(threads_);
     }
     std::unique_ptr<NodeFeatures> features;
@@ -492,7 +458,7 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
   }
   child->h = std::max(0, parent.f() - child->g);  // pathmax until its own heuristic is computed
   {
-    ScopedTimer timer(w.stats.conflicts_s);
+    Profiler::Scope timed(w.profiler, Section::Conflicts);
     // Conflicts between agents not replanned are unchanged, and so is their classification unless an agent got
     // a new constraint (its MDD may be narrower).
     for (const Conflict& c : parent.conflicts)
@@ -510,7 +476,7 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
 ConstraintList Search::split(Worker& w, const Conflict& conflict, int side, const std::vector<const AgentState*>& view) {
   if (conflict.reasoning == Reasoning::Target) return target_split(conflict, side, view);
   if (conflict.reasoning == Reasoning::Corridor) {
-    ScopedTimer timer(w.stats.conflicts_s);
+    Profiler::Scope timed(w.profiler, Section::Conflicts);
     if (const auto s = corridor_memo_.resolve(*corridors_, conflict, *view[conflict.a1], *view[conflict.a2], deadline_))
       return {s->side[side]};
   }
@@ -549,7 +515,7 @@ void Search::find_replanned_conflicts(const std::vector<char>& changed, const st
 }
 
 void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
-  ScopedTimer timer(w.stats.conflicts_s);
+  Profiler::Scope timed(w.profiler, Section::Conflicts);
   for (Conflict& c : node.conflicts) {
     if (c.cardinality != Cardinality::Unknown) continue;
     if (c.reasoning == Reasoning::Target) {
@@ -583,7 +549,7 @@ void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentStat
 }
 
 int Search::evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
-  ScopedTimer timer(w.stats.heuristic_s);
+  Profiler::Scope timed(w.profiler, Section::Heuristic);
   return heuristic_.evaluate(
       node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(w, view, a, b); },
       deadline_);
@@ -618,7 +584,7 @@ std::shared_ptr<const Mdd> Search::mdd_of(const AgentState& state) {
 
 Path Search::plan(Worker& w, int agent, const ConstraintSet& constraints, const ConflictAvoidanceTable* avoid,
                   const Path* old_path) {
-  ScopedTimer timer(w.stats.low_level_s);
+  Profiler::Scope timed(w.profiler, Section::LowLevel);
   const ConstraintTable table = constraints.table(problem_.grid->width(), problem_.goals[agent]);
   ++w.stats.ll_calls;
   const PathRequest request{problem_.starts[agent], problem_.goals[agent], problem_.distance_to_goal[agent], &table,
@@ -645,6 +611,10 @@ void Search::finish(SolveResult& result) {
   stats_.pair_parent_reuses = heuristic_.stats().parent_reuses;
   stats_.mdd_builds = mdds_->builds();
   stats_.mdd_hits = mdds_->hits();
+  stats_.low_level_s = profiler_.seconds(Section::LowLevel);
+  stats_.heuristic_s = profiler_.seconds(Section::Heuristic);
+  stats_.conflicts_s = profiler_.seconds(Section::Conflicts);
+  stats_.oracle_s = profiler_.seconds(Section::Oracle);
   stats_.runtime_s = deadline_.elapsed();
   stats_.peak_rss_mb = 0;
   if (result.status != Status::Optimal) result.paths.clear();

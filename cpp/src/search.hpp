@@ -16,6 +16,7 @@
 #include "mlcbs/low_level.hpp"
 #include "mlcbs/mdd.hpp"
 #include "mlcbs/node_observer.hpp"
+#include "mlcbs/profiler.hpp"
 #include "mlcbs/rng.hpp"
 #include "low_level_memo.hpp"
 
@@ -48,11 +49,13 @@ struct SearchScratch {
 };
 
 // What a thread needs of its own to build lookahead children: low-level buffers, a scratch for the WDG
-// sub-searches, and counters and timers. The search's own is its worker 0; build_all's threads use the others.
+// sub-searches, counters and a profiler. The search's own is its worker 0; build_all's threads use the others,
+// whose time is inside the oracle's on the search's thread.
 // (The MDD cache, the pair-weight memo and the low-level memo are shared and thread-safe.)
 struct Worker {
   SpaceTimeAStar& astar;
   SolverStats& stats;
+  Profiler& profiler;
   std::unique_ptr<SearchScratch> pair_scratch;  // made on first use
 };
 
@@ -138,12 +141,14 @@ class Search {
   std::vector<std::unique_ptr<CTNode>> nodes_;
   std::priority_queue<CTNode*, std::vector<CTNode*>, WorseNode> open_;
   SolverStats stats_;
-  Worker main_worker_{astar_, stats_, nullptr};
+  Profiler profiler_;  // the runtime split of stats_, filled in by finish()
+  Worker main_worker_{astar_, stats_, profiler_, nullptr};
   struct ExtraWorker {  // a worker that owns what it refers to
     explicit ExtraWorker(const Grid& grid) : astar(grid) {}
     SpaceTimeAStar astar;
     SolverStats stats;
-    Worker worker{astar, stats, nullptr};
+    Profiler profiler;
+    Worker worker{astar, stats, profiler, nullptr};
   };
   std::vector<std::unique_ptr<ExtraWorker>> extra_workers_;
   int threads_;                        // for lookaheads that build every child (recording)

@@ -62,10 +62,13 @@ struct SolverStats {
   std::uint64_t pair_searches = 0, pair_memo_hits = 0, pair_parent_reuses = 0;
   std::uint64_t mdd_builds = 0, mdd_hits = 0, bypasses = 0;
   double runtime_s = 0;       // total time, on the options' clock (wall unless clock = cpu)
+  // The runtime split, in wall seconds, each exclusive of the others (profiler.hpp): their sum never exceeds the
+  // run's wall time, and the rest is "other" (node bookkeeping, goal tests, bypass).
   double low_level_s = 0;     // space-time A* of the main search
   double heuristic_s = 0;     // CG/DG/WDG, including 2-agent sub-searches and the MDDs they need
-  double conflicts_s = 0;     // conflict detection, classification (with its MDDs) and selection
-  double oracle_s = 0;        // lookahead oracles: building and evaluating the children of every candidate
+  double conflicts_s = 0;     // conflict detection, classification (with its MDDs) and selection, features included
+  double oracle_s = 0;        // lookahead oracles and recording: building and evaluating the children of every
+                              // candidate, with the low-level, heuristic and conflict work that takes
   double peak_rss_mb = 0;     // of the whole process, at the end of the solve
   // Name/value pairs, in the order of the stats CSV (after the run columns).
   std::vector<std::pair<std::string, double>> named() const;

@@ -27,7 +27,7 @@ inline const char* budget_clock_name(BudgetClock clock) { return clock == Budget
 
 class Deadline {
  public:
-  using Clock = std::chrono::steady_clock;  // the wall clock, also for the runtime split (ScopedTimer)
+  using Clock = std::chrono::steady_clock;  // the wall clock, also for the runtime split (profiler.hpp)
   explicit Deadline(double seconds, BudgetClock clock = BudgetClock::Wall)
       : clock_(clock), start_(now()), end_(seconds >= 1e9 ? std::numeric_limits<double>::infinity() : start_ + seconds) {}
 
@@ -51,19 +51,6 @@ class Deadline {
 
   BudgetClock clock_;
   double start_, end_;
-};
-
-// Adds the wall time of a scope to an accumulator (the runtime split in the statistics).
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& total) : total_(total), start_(Deadline::Clock::now()) {}
-  ~ScopedTimer() { total_ += std::chrono::duration<double>(Deadline::Clock::now() - start_).count(); }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  double& total_;
-  Deadline::Clock::time_point start_;
 };
 
 }  // namespace mlcbs
