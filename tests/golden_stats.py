@@ -40,9 +40,9 @@ CONFIGS = [
     ("collect-o0-dg", ["--heuristic", "dg", "--threads", "1"], LOOKAHEAD, "collect"),
 ]
 VOLATILE = {"runtime_s", "peak_rss_mb"}
-# With two threads the recorded data are the same, but the low-level and MDD counters depend on which thread gets
-# to a shared memo first.
-THREAD_DEPENDENT = ("ll_", "mdd_")
+# With two threads the recorded data are the same, but the low-level, MDD and pair-search counters depend on which thread gets
+# to a shared memo (low-level, MDD, pair weight) first.
+THREAD_DEPENDENT = ("ll_", "mdd_", "pair_searches", "pair_memo_hits")
 
 
 def normalize(row):

@@ -95,8 +95,8 @@ void bind_solver(py::module_& m) {
           options.time_limit_s = number_arg(time_limit, "time_limit");
           options.node_limit = static_cast<std::uint64_t>(int_arg(node_limit, "node_limit", 0, INT64_MAX));
           options.seed = seed_arg(seed, "seed");
-          options.selector = str_arg(selector, "selector");
-          options.heuristic = str_arg(heuristic, "heuristic");
+          const std::string selector_name = str_arg(selector, "selector");
+          const std::string heuristic_name = str_arg(heuristic, "heuristic");
           options.bypass = bool_arg(bypass, "bypass");
           options.pair_node_budget = static_cast<int>(int_arg(pair_node_budget, "pair_node_budget", 1, INT32_MAX));
           options.memory_limit_mb = number_arg(memory_limit_mb, "memory_limit_mb");
@@ -109,7 +109,7 @@ void bind_solver(py::module_& m) {
             throw InputError("", 0, "argument clock must be 'wall' or 'cpu', got '" + str_arg(clock, "clock") + "'");
           options.corridor = bool_arg(corridor, "corridor");
           options.rectangle = bool_arg(rectangle, "rectangle");
-          validate_options(options);
+          set_named_options(options, heuristic_name, selector_name);
           PyResult r{SolveResult{}, instance->grid_ptr(), solver_name(options)};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL

@@ -136,7 +136,7 @@ void check_outputs(const Arguments& args) {
 Arguments parse(int argc, char** argv) {
   Arguments args;
   bool have_k = false, have_selector = false, have_label_fraction = false;
-  std::string model_ref;
+  std::string model_ref, heuristic = "wdg", selector = "o0";  // by name until the options are validated
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "-h" || flag == "--help") {
@@ -159,12 +159,12 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--outputPaths") args.paths_out = value();
     else if (flag == "--seed") args.options.seed = parse_number<std::uint64_t>(flag, value());
     else if (flag == "--nodeLimit") args.options.node_limit = parse_number<std::uint64_t>(flag, value());
-    else if (flag == "--selector") args.options.selector = value(), have_selector = true;
+    else if (flag == "--selector") selector = value(), have_selector = true;
     else if (flag == "--model") model_ref = value();
     else if (flag == "--collect") args.collect_prefix = value();
     else if (flag == "--labelFraction")
       args.label_fraction = parse_number<double>(flag, value()), have_label_fraction = true;
-    else if (flag == "--heuristic") args.options.heuristic = value();
+    else if (flag == "--heuristic") heuristic = value();
     else if (flag == "--bypass") args.options.bypass = parse_flag(flag, value());
     else if (flag == "--target") args.options.target = parse_flag(flag, value());
     else if (flag == "--corridor") args.options.corridor = parse_flag(flag, value());
@@ -182,14 +182,13 @@ Arguments parse(int argc, char** argv) {
   if (!(memory >= 0) || std::isinf(memory))
     throw mlcbs::InputError("", 0, "option --memoryLimit: must be a finite number of MB >= 0 (0: the default)");
   if (!model_ref.empty()) {
-    if (have_selector && args.options.selector != "linear")
-      throw mlcbs::InputError("", 0, "--model selects by the model: it cannot be combined with --selector " +
-                                         args.options.selector);
+    if (have_selector && selector != "linear")
+      throw mlcbs::InputError("", 0, "--model selects by the model: it cannot be combined with --selector " + selector);
     mlcbs::ModelFile model = mlcbs::read_model_file(model_ref);
-    args.options.selector = "linear";
+    selector = "linear";
     args.options.linear_weights = std::move(model.weights);
     args.model_name = model.name;
-  } else if (args.options.selector == "linear") {
+  } else if (selector == "linear") {
     throw mlcbs::InputError("", 0, "--selector linear needs weights: use --model NAME|FILE.json");
   }
   if (have_label_fraction && args.collect_prefix.empty())
@@ -198,7 +197,7 @@ Arguments parse(int argc, char** argv) {
     throw mlcbs::InputError("", 0, "option --labelFraction: must be in (0, 1]");
   if (args.collect_prefix.find('\0') != std::string::npos || (!args.collect_prefix.empty() && args.collect_prefix.back() == '/'))
     throw mlcbs::InputError(args.collect_prefix, 0, "--collect needs a file prefix, not a folder");
-  mlcbs::validate_options(args.options);  // before any work: bad names or weights
+  mlcbs::set_named_options(args.options, heuristic, selector);  // before any work: bad names or weights
   check_outputs(args);
   return args;
 }

@@ -25,21 +25,18 @@ const char* status_name(Status status) {
 }
 
 std::string solver_name(const SolverOptions& o) {
-  const HeuristicKind h = parse_heuristic(o.heuristic);
-  const bool plain = h == HeuristicKind::None && o.selector != "o0";
-  std::string name = plain ? "CBS"
-                     : h == HeuristicKind::None ? "ICBS"
-                     : h == HeuristicKind::CG   ? "CBSH-CG"
-                     : h == HeuristicKind::DG   ? "CBSH-DG"
-                                                : "CBSH2-WDG";
+  static const SelectorType* const earliest = &selector_type("earliest");  // plain CBS's selector
+  const SelectorType* const o0 = &default_selector();
+  const bool plain = !o.heuristic->bounds() && o.selector != o0;
+  std::string name = plain ? "CBS" : o.heuristic->solver_name;
   if (o.target) name += "+T";
   if (o.corridor) name += "+C";
   if (o.rectangle) name += "+R";
-  if (!plain && o.selector != "o0") name += "+" + o.selector;
-  if (plain && o.selector != "earliest") name += "+" + o.selector;
+  if (!plain && o.selector != o0) name += std::string("+") + o.selector->name;
+  if (plain && o.selector != earliest) name += std::string("+") + o.selector->name;
   if (plain && o.bypass) name += "+bypass";
   if (!plain && !o.bypass) name += "-nobypass";
-  if (o.selector == "linear" && o.o0_when_cardinals) name += "+o0cardinals";
+  if (o.selector->takes_weights && o.o0_when_cardinals) name += "+o0cardinals";
   return name;
 }
 
@@ -68,17 +65,40 @@ std::vector<std::pair<std::string, double>> SolverStats::named() const {
           {"time_other_s", other}};
 }
 
-void validate_options(const SolverOptions& o) {
+namespace {
+
+// What validate_options checks before the heuristic's name, when there was a name.
+void check_limits(const SolverOptions& o) {
   if (!(o.time_limit_s > 0)) throw InputError("", 0, "the time limit must be a positive number of seconds");
   if (!(o.memory_limit_mb >= 0) || std::isinf(o.memory_limit_mb))
     throw InputError("", 0, "the memory limit must be a finite number of MB >= 0 (0: the default)");
   if (o.pair_node_budget < 1) throw InputError("", 0, "the pair node budget must be at least 1");
   if (o.threads < 0) throw InputError("", 0, "the number of threads must be >= 0 (0: all cores)");
-  parse_heuristic(o.heuristic);
+}
+
+// What validate_options checks after it, before the selector's name.
+void check_weights(const SolverOptions& o) {
   for (std::size_t i = 0; i < o.linear_weights.size(); ++i)
     if (!std::isfinite(o.linear_weights[i]))
       throw InputError("", 0, "linear weight " + std::to_string(i + 1) + " is not a finite number");
-  make_selector(o.selector, o.linear_weights, o.o0_when_cardinals);  // unknown names, weight count
+}
+
+}  // namespace
+
+void validate_options(const SolverOptions& o) {
+  check_limits(o);
+  if (o.heuristic == nullptr) throw InputError("", 0, "no heuristic given");
+  check_weights(o);
+  if (o.selector == nullptr) throw InputError("", 0, "no conflict selector given");
+  make_selector(*o.selector, o.linear_weights, o.o0_when_cardinals);  // the weight count
+}
+
+void set_named_options(SolverOptions& o, const std::string& heuristic, const std::string& selector) {
+  check_limits(o);
+  o.heuristic = &heuristic_type(heuristic);
+  check_weights(o);
+  o.selector = &selector_type(selector);
+  validate_options(o);
 }
 
 namespace {
@@ -105,7 +125,7 @@ SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObse
   const int k = instance.num_agents();
   const Grid& grid = instance.grid();
   // A lookahead (oracle or recorder) reuses low-level searches, which needs distances from the starts too.
-  const bool lookahead = observer != nullptr || make_selector(options.selector, options.linear_weights)->needs_lookahead();
+  const bool lookahead = observer != nullptr || make_selector(*options.selector, options.linear_weights)->needs_lookahead();
   const int tables = lookahead ? 2 : 1;
   // Every agent's distance tables are built up front: refuse at once what cannot fit, rather than fail late.
   const double tables_mb = 4.0 * tables * k * static_cast<double>(grid.num_cells()) / (1024.0 * 1024.0);

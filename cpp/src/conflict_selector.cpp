@@ -58,28 +58,45 @@ class LinearSelector : public ConflictSelector {
 
 }  // namespace
 
-const std::vector<std::string>& selector_names() {
-  static const std::vector<std::string> names{"o0", "earliest", "random", "o1", "o2", "o1o2", "linear"};
-  return names;
+const std::vector<SelectorType>& selector_types() {
+  static const std::vector<SelectorType> types{
+      {"o0", false, [](const std::vector<double>&, bool) -> std::unique_ptr<ConflictSelector> { return std::make_unique<O0Selector>(); }},
+      {"earliest", false, [](const std::vector<double>&, bool) -> std::unique_ptr<ConflictSelector> { return std::make_unique<EarliestSelector>(); }},
+      {"random", false, [](const std::vector<double>&, bool) -> std::unique_ptr<ConflictSelector> { return std::make_unique<RandomSelector>(); }},
+      {"o1", false, [](const std::vector<double>&, bool) { return make_oracle_selector(OracleKind::O1); }},
+      {"o2", false, [](const std::vector<double>&, bool) { return make_oracle_selector(OracleKind::O2); }},
+      {"o1o2", false, [](const std::vector<double>&, bool) { return make_oracle_selector(OracleKind::O1O2); }},
+      {"linear", true, [](const std::vector<double>& weights, bool o0_when_cardinals) -> std::unique_ptr<ConflictSelector> {
+         return std::make_unique<LinearSelector>(weights, o0_when_cardinals);
+       }},
+  };
+  return types;
+}
+
+const SelectorType& selector_type(const std::string& name) {
+  for (const SelectorType& type : selector_types())
+    if (name == type.name) return type;
+  std::string known;
+  for (const SelectorType& type : selector_types()) known += (known.empty() ? "" : ", ") + std::string(type.name);
+  throw InputError("", 0, "unknown conflict selector '" + name + "' (known: " + known + ")");
+}
+
+const SelectorType& default_selector() {
+  static const SelectorType& o0 = selector_type("o0");
+  return o0;
+}
+
+std::unique_ptr<ConflictSelector> make_selector(const SelectorType& type, const std::vector<double>& weights,
+                                                bool o0_when_cardinals) {
+  if (type.takes_weights && weights.size() != static_cast<std::size_t>(kNumFeatures))
+    throw InputError("", 0, "the " + std::string(type.name) + " selector needs " + std::to_string(kNumFeatures) +
+                                " weights, got " + std::to_string(weights.size()));
+  return type.make(weights, o0_when_cardinals);
 }
 
 std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights,
                                                 bool o0_when_cardinals) {
-  if (name == "linear") {
-    if (weights.size() != static_cast<std::size_t>(kNumFeatures))
-      throw InputError("", 0, "the linear selector needs " + std::to_string(kNumFeatures) + " weights, got " +
-                                  std::to_string(weights.size()));
-    return std::make_unique<LinearSelector>(weights, o0_when_cardinals);
-  }
-  if (name == "o0") return std::make_unique<O0Selector>();
-  if (name == "earliest") return std::make_unique<EarliestSelector>();
-  if (name == "random") return std::make_unique<RandomSelector>();
-  if (name == "o1") return make_oracle_selector(OracleKind::O1);
-  if (name == "o2") return make_oracle_selector(OracleKind::O2);
-  if (name == "o1o2") return make_oracle_selector(OracleKind::O1O2);
-  std::string known;
-  for (const auto& n : selector_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("", 0, "unknown conflict selector '" + name + "' (known: " + known + ")");
+  return make_selector(selector_type(name), weights, o0_when_cardinals);
 }
 
 }  // namespace mlcbs

@@ -8,22 +8,27 @@
 
 namespace mlcbs {
 
-HeuristicKind parse_heuristic(const std::string& name) {
-  if (name == "none") return HeuristicKind::None;
-  if (name == "cg") return HeuristicKind::CG;
-  if (name == "dg") return HeuristicKind::DG;
-  if (name == "wdg") return HeuristicKind::WDG;
-  throw InputError("", 0, "unknown heuristic '" + name + "' (known: none, cg, dg, wdg)");
+const std::vector<HeuristicType>& heuristic_types() {
+  static const std::vector<HeuristicType> types{
+      {"none", "ICBS", HeuristicKind::None},
+      {"cg", "CBSH-CG", HeuristicKind::CG},
+      {"dg", "CBSH-DG", HeuristicKind::DG},
+      {"wdg", "CBSH2-WDG", HeuristicKind::WDG},
+  };
+  return types;
 }
 
-const char* heuristic_name(HeuristicKind kind) {
-  switch (kind) {
-    case HeuristicKind::None: return "none";
-    case HeuristicKind::CG: return "cg";
-    case HeuristicKind::DG: return "dg";
-    case HeuristicKind::WDG: return "wdg";
-  }
-  return "?";
+const HeuristicType& heuristic_type(const std::string& name) {
+  for (const HeuristicType& type : heuristic_types())
+    if (name == type.name) return type;
+  std::string known;
+  for (const HeuristicType& type : heuristic_types()) known += (known.empty() ? "" : ", ") + std::string(type.name);
+  throw InputError("", 0, "unknown heuristic '" + name + "' (known: " + known + ")");
+}
+
+const HeuristicType& default_heuristic() {
+  static const HeuristicType& wdg = heuristic_type("wdg");
+  return wdg;
 }
 
 int PairwiseHeuristic::evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,

@@ -36,10 +36,10 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
                NodeObserver* observer, SearchScratch* scratch, Corridors* corridors)
     : problem_(problem),
       options_(options),
-      heuristic_kind_(parse_heuristic(options.heuristic)),
+      heuristic_kind_(options.heuristic->kind),
       deadline_(deadline),
       rng_(options.seed),
-      selector_(make_selector(options.selector, options.linear_weights, options.o0_when_cardinals)),
+      selector_(make_selector(*options.selector, options.linear_weights, options.o0_when_cardinals)),
       own_scratch_(scratch == nullptr ? std::make_unique<SearchScratch>(*problem.grid, static_cast<int>(problem.starts.size()))
                                       : nullptr),
       scratch_(scratch == nullptr ? *own_scratch_ : *scratch),
@@ -565,8 +565,9 @@ int Search::solve_pair(Worker& w, const std::vector<const AgentState*>& view, in
                            {&view[a]->path, &view[b]->path},
                            {}};  // sub-searches have no lookahead: no reuse
   SolverOptions options = options_;
-  options.heuristic = "cg";
-  options.selector = "o0";
+  static const HeuristicType* const cg = &heuristic_type("cg");  // looked up once, not per pair
+  options.heuristic = cg;
+  options.selector = &default_selector();
   options.bypass = true;
   options.node_limit = static_cast<std::uint64_t>(options_.pair_node_budget);
   options.threads = 1;

@@ -6,7 +6,9 @@
 #include <utility>
 #include <vector>
 
+#include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/deadline.hpp"
+#include "mlcbs/heuristic.hpp"
 #include "mlcbs/instance.hpp"
 #include "mlcbs/solution.hpp"
 
@@ -22,11 +24,12 @@ struct SolverOptions {
                                           // stats' runtime_s is on the same clock, its split on the wall clock
   std::uint64_t node_limit = 0;   // CT nodes expanded; 0 = unlimited
   std::uint64_t seed = 0;         // the only source of randomness (tie-breaking)
-  std::string selector = "o0";    // o0 | earliest | random | o1 | o2 | o1o2 | linear
+  // Typed, never null: by name with selector_type() and heuristic_type(), or set_named_options() (below).
+  const SelectorType* selector = &default_selector();  // o0 | earliest | random | o1 | o2 | o1o2 | linear
   std::vector<double> linear_weights;  // the "linear" selector's weights, one per feature (features.hpp)
   bool o0_when_cardinals = false;      // "linear": choose by O0 at nodes with two or more cardinal conflicts
                                        // (what the authors' code did silently; off by default)
-  std::string heuristic = "wdg";  // none | cg | dg | wdg
+  const HeuristicType* heuristic = &default_heuristic();  // none | cg | dg | wdg
   bool bypass = true;
   bool target = false;            // target reasoning: Target conflicts split by length constraints
                                   // (target_reasoning.hpp); off: split by vertex constraints as in the paper
@@ -44,9 +47,13 @@ struct SolverOptions {
 };
 
 // Throws InputError naming the first bad option: a time limit that is not a positive number, a negative or
-// NaN memory limit, an unknown selector or heuristic, a pair budget below 1, linear weights of the wrong
-// length or not finite. solve() calls it first; front ends call it before reading any input.
+// NaN memory limit, a pair budget below 1, linear weights of the wrong length or not finite. solve() calls it
+// first; front ends call it before reading any input.
 void validate_options(const SolverOptions& options);
+// The front ends' way in: sets the heuristic and the selector from the names a user gives and validates the
+// options, reporting the first problem in the order the names and the other options have always been checked
+// (an unknown name lists the known ones).
+void set_named_options(SolverOptions& options, const std::string& heuristic, const std::string& selector);
 
 // A short name of the configuration: CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG, then "+T" with target reasoning, "+C"
 // with corridor reasoning, "+R" with rectangle reasoning,

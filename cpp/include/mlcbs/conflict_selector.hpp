@@ -63,16 +63,31 @@ class ConflictSelector {
   virtual bool needs_features() const { return false; }
 };
 
+// A selector by name: the option's value and how to make one. The registry (conflict_selector.cpp) has one line per
+// selector; options hold a pointer to its entry, so that the engine compares no names.
 // "o0": cardinal, then semi-cardinal, then non-cardinal (target, then corridor conflicts first within a class); ties
 // to the smallest time step, then uniformly at random (oracle O0 of the paper). "earliest": smallest time step, ties at random. "random": uniformly at random.
 // "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
 // "linear": the highest score features . weights (a learned ranker; `weights` must have one entry per feature),
 // ties by the O0 key, then at random; with o0_when_cardinals, nodes with two or more cardinal conflicts are
 // decided by O0 instead.
-// Throws InputError for an unknown name, listing the known ones, or for weights of the wrong size.
+struct SelectorType {
+  const char* name;
+  bool takes_weights;  // a learned ranker: the options' linear_weights and o0_when_cardinals apply to it
+  std::unique_ptr<ConflictSelector> (*make)(const std::vector<double>& weights, bool o0_when_cardinals);
+};
+// Every selector, in the order an unknown name's error lists them.
+const std::vector<SelectorType>& selector_types();
+// Throws InputError for an unknown name, listing the known ones.
+const SelectorType& selector_type(const std::string& name);
+const SelectorType& default_selector();  // "o0"
+
+// Throws InputError for weights of the wrong size (a selector that takes weights needs one per feature).
+std::unique_ptr<ConflictSelector> make_selector(const SelectorType& type, const std::vector<double>& weights = {},
+                                                bool o0_when_cardinals = false);
+// The same by name (tests and tools); throws InputError for an unknown name too.
 std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights = {},
                                                 bool o0_when_cardinals = false);
-const std::vector<std::string>& selector_names();
 
 // Index of a uniformly random conflict among those with the smallest key(conflict index).
 template <class Key>

@@ -17,9 +17,20 @@
 namespace mlcbs {
 
 enum class HeuristicKind { None, CG, DG, WDG };
-// "none", "cg", "dg", "wdg"; parse_heuristic throws InputError for anything else.
-HeuristicKind parse_heuristic(const std::string& name);
-const char* heuristic_name(HeuristicKind kind);
+
+// A heuristic by name: the option's value, the name of the configuration it makes (solver_name() in cbs.hpp) and
+// what computes it. Options hold a pointer to its registry entry, so that the engine compares no names.
+struct HeuristicType {
+  const char* name;         // "none", "cg", "dg", "wdg"
+  const char* solver_name;  // "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"
+  HeuristicKind kind;
+  bool bounds() const { return kind != HeuristicKind::None; }  // false: h is the pathmax bound alone
+};
+// Every heuristic, in the order an unknown name's error lists them.
+const std::vector<HeuristicType>& heuristic_types();
+// Throws InputError for an unknown name, listing the known ones.
+const HeuristicType& heuristic_type(const std::string& name);
+const HeuristicType& default_heuristic();  // "wdg"
 
 struct HeuristicStats {
   std::uint64_t pair_searches = 0;  // 2-agent sub-searches run (WDG)

@@ -1,0 +1,46 @@
+// Options by name: the registries of heuristics and selectors, and the typed options the engine works on.
+#include <string>
+
+#include "check.hpp"
+#include "mlcbs/cbs.hpp"
+#include "mlcbs/conflict_selector.hpp"
+#include "mlcbs/error.hpp"
+#include "mlcbs/heuristic.hpp"
+
+using namespace mlcbs;
+
+TEST(heuristics_are_found_by_name_and_an_unknown_one_lists_the_known) {
+  for (const char* name : {"none", "cg", "dg", "wdg"}) CHECK_EQ(std::string(heuristic_type(name).name), name);
+  CHECK_THROWS_WITH(heuristic_type("WDG"), InputError, "unknown heuristic 'WDG' (known: none, cg, dg, wdg)");
+  CHECK_THROWS_WITH(heuristic_type(""), InputError, "unknown heuristic ''");
+  CHECK(&default_heuristic() == &heuristic_type("wdg"));
+}
+
+TEST(selectors_are_found_by_name_and_an_unknown_one_lists_the_known) {
+  for (const char* name : {"o0", "earliest", "random", "o1", "o2", "o1o2", "linear"})
+    CHECK_EQ(std::string(selector_type(name).name), name);
+  CHECK_THROWS_WITH(selector_type("o3"), InputError,
+                    "unknown conflict selector 'o3' (known: o0, earliest, random, o1, o2, o1o2, linear)");
+  CHECK_THROWS_WITH(make_selector("linear", {1.0, 2.0}), InputError, "the linear selector needs 67 weights, got 2");
+  CHECK(&default_selector() == &selector_type("o0"));
+}
+
+TEST(named_options_are_checked_in_the_order_of_old_and_name_the_configuration) {
+  SolverOptions o;
+  set_named_options(o, "none", "earliest");
+  o.bypass = false;
+  CHECK_EQ(solver_name(o), std::string("CBS"));
+  set_named_options(o, "none", "o0");
+  o.bypass = true;
+  CHECK_EQ(solver_name(o), std::string("ICBS"));
+  set_named_options(o, "dg", "o1");
+  o.target = true;
+  CHECK_EQ(solver_name(o), std::string("CBSH-DG+T+o1"));
+  // The limits come before the names, the names before the weights' count.
+  o.pair_node_budget = 0;
+  CHECK_THROWS_WITH(set_named_options(o, "bogus", "bogus"), InputError, "pair node budget");
+  o.pair_node_budget = 16;
+  CHECK_THROWS_WITH(set_named_options(o, "bogus", "bogus"), InputError, "unknown heuristic 'bogus'");
+  CHECK_THROWS_WITH(set_named_options(o, "wdg", "bogus"), InputError, "unknown conflict selector 'bogus'");
+  CHECK_THROWS_WITH(set_named_options(o, "wdg", "linear"), InputError, "needs 67 weights, got 0");
+}
