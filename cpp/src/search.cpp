@@ -36,7 +36,6 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
                NodeObserver* observer, SearchScratch* scratch, Corridors* corridors)
     : problem_(problem),
       options_(options),
-      heuristic_kind_(options.heuristic->kind),
       deadline_(deadline),
       rng_(options.seed),
       selector_(make_selector(*options.selector, options.linear_weights, options.o0_when_cardinals)),
@@ -46,11 +45,11 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       astar_(scratch_.astar),
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
-      heuristic_(heuristic_kind_),
+      heuristic_(options.heuristic->bounds() ? options.heuristic->make() : nullptr),
       avoid_(scratch_.avoid),
       observer_(observer),
       // Rectangle reasoning happens when conflicts are classified (it needs the agents' MDDs).
-      classify_all_(heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer != nullptr ||
+      classify_all_(heuristic_ != nullptr || selector_->needs_cardinality() || observer != nullptr ||
                     options.rectangle),
       target_(options.target),
       corridor_(options.corridor),
@@ -118,7 +117,7 @@ Status Search::search(SolveResult& result) {
     if ((stats_.hl_expanded & 7) == 0 && resident_mb() > memory_limit_mb_) return Status::MemoryLimit;
     std::vector<const AgentState*> view = collect_view(*node, k);
     if (classify_all_) classify(main_worker_, *node, view);
-    if (heuristic_kind_ != HeuristicKind::None && !node->h_computed) {
+    if (heuristic_ != nullptr && !node->h_computed) {
       const int h = evaluate_heuristic(main_worker_, *node, view);
       node->h_computed = true;
       if (node == root) stats_.root_h = h;
@@ -290,7 +289,7 @@ class Search::NodeFeatures : public FeatureSource {
 
 Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const AgentState*>& view) {
   // Feature 67 needs a weight for every conflicting pair; after a bypass some pairs may be new.
-  if (heuristic_kind_ != HeuristicKind::None) {
+  if (heuristic_ != nullptr) {
     for (const Conflict& c : node.conflicts) {
       const auto& pw = node.pair_weights;
       if (std::none_of(pw.begin(), pw.end(), [&](const PairWeight& w) {
@@ -333,7 +332,7 @@ std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead
 // conflicts and compute its heuristic.
 void Search::evaluate_child(Worker& w, CTNode& child) {
   child.h_computed = true;
-  if (heuristic_kind_ == HeuristicKind::None) return;  // its h stays the pathmax bound
+  if (heuristic_ == nullptr) return;  // its h stays the pathmax bound
   const std::vector<const AgentState*> view = collect_view(child, static_cast<int>(problem_.starts.size()));
   classify(w, child, view);
   child.h = std::max(child.h, evaluate_heuristic(w, child, view));
@@ -550,7 +549,7 @@ void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentStat
 
 int Search::evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
   Profiler::Scope timed(w.profiler, Section::Heuristic);
-  return heuristic_.evaluate(
+  return heuristic_->evaluate(
       node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(w, view, a, b); },
       deadline_);
 }
@@ -607,9 +606,12 @@ void Search::finish(SolveResult& result) {
     stats_.ll_generated += extra->astar.generated();
     stats_.ll_calls += extra->stats.ll_calls;
   }
-  stats_.pair_searches = heuristic_.stats().pair_searches;
-  stats_.pair_memo_hits = heuristic_.stats().memo_hits;
-  stats_.pair_parent_reuses = heuristic_.stats().parent_reuses;
+  if (heuristic_ != nullptr) {
+    const HeuristicStats h = heuristic_->stats();
+    stats_.pair_searches = h.pair_searches;
+    stats_.pair_memo_hits = h.memo_hits;
+    stats_.pair_parent_reuses = h.parent_reuses;
+  }
   stats_.mdd_builds = mdds_->builds();
   stats_.mdd_hits = mdds_->hits();
   stats_.low_level_s = profiler_.seconds(Section::LowLevel);

@@ -117,7 +117,6 @@ class Search {
 
   const SearchProblem& problem_;
   SolverOptions options_;
-  HeuristicKind heuristic_kind_;
   const Deadline& deadline_;
   Rng rng_;
   std::unique_ptr<ConflictSelector> selector_;
@@ -126,7 +125,7 @@ class Search {
   SpaceTimeAStar& astar_;
   std::unique_ptr<MddCache> own_mdds_;
   MddCache* mdds_;
-  PairwiseHeuristic heuristic_;
+  std::unique_ptr<Heuristic> heuristic_;  // null: none (h is the pathmax bound)
   ConflictAvoidanceTable& avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
   bool classify_all_;             // every conflict needs its cardinality (heuristic, selector or recorder)

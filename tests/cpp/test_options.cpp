@@ -14,6 +14,9 @@ TEST(heuristics_are_found_by_name_and_an_unknown_one_lists_the_known) {
   CHECK_THROWS_WITH(heuristic_type("WDG"), InputError, "unknown heuristic 'WDG' (known: none, cg, dg, wdg)");
   CHECK_THROWS_WITH(heuristic_type(""), InputError, "unknown heuristic ''");
   CHECK(&default_heuristic() == &heuristic_type("wdg"));
+  // "none" computes nothing (the search skips the work for it); the others make a heuristic each.
+  CHECK(!heuristic_type("none").bounds());
+  for (const char* name : {"cg", "dg", "wdg"}) CHECK(heuristic_type(name).make() != nullptr);
 }
 
 TEST(selectors_are_found_by_name_and_an_unknown_one_lists_the_known) {
