@@ -3,18 +3,17 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
-#include <exception>
-#include <system_error>
 #include <thread>
 #include <optional>
 
 #include "mlcbs/error.hpp"
 #include "mlcbs/memory.hpp"
-#include "mlcbs/oracle.hpp"
+#include "mlcbs/node_features.hpp"
+#include "mlcbs/node_view.hpp"
 #include "mlcbs/rectangle_reasoning.hpp"
 #include "mlcbs/target_reasoning.hpp"
+#include "node_lookahead.hpp"
 
 namespace mlcbs {
 
@@ -159,173 +158,24 @@ CTNode* Search::make_root() {
   return nodes_.back().get();
 }
 
-// The children of the node being expanded, built on demand for a lookahead oracle and kept, so that the
-// chosen conflict's children are not built twice.
-class Search::NodeLookahead : public Lookahead {
- public:
-  NodeLookahead(Search& search, const CTNode& node, const std::vector<const AgentState*>& view)
-      : search_(search), node_(node), view_(view), slots_(node.conflicts.size()) {}
-
-  ChildOutcome child(std::size_t conflict, int side, bool with_heuristic) override {
-    Slot& slot = slots_.at(conflict).at(side);
-    if (!slot.built) {
-      slot.node = search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
-      slot.built = true;
-    }
-    if (slot.node == nullptr) return {};
-    if (with_heuristic && !slot.node->h_computed) search_.evaluate_child(search_.main_worker_, *slot.node);
-    return {true, slot.node->g, slot.node->h, slot.node->num_conflicts};
-  }
-  double bound_floor() const override { return node_.f(); }
-  int first_side(std::size_t conflict) override {
-    const Conflict& c = node_.conflicts.at(conflict);
-    // Only a semi-cardinal conflict has one side known to rise; under reasoning other than target's, which
-    // side that is is the module's business, and the default order serves.
-    if (c.cardinality != Cardinality::SemiCardinal || (c.reasoning != Reasoning::None && c.kind != ConflictKind::Target))
-      return 0;
-    return cost_must_rise(c, 0, *search_.mdd_of(*view_[c.a1])) ? 1 : 0;
-  }
-
-  // The child of (conflict, side): the one the oracle built, else a new one; null when infeasible.
-  std::unique_ptr<CTNode> take(std::size_t conflict, int side) {
-    Slot& slot = slots_.at(conflict).at(side);
-    if (!slot.built) return search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
-    return std::move(slot.node);
-  }
-
-  // Builds and evaluates, on `threads` threads, every child that O1's scores need (oracle.hpp): each conflict's
-  // first side, then the other side where the first one is above the floor. Within each pass thread i takes every
-  // threads-th child, with worker i, as child() would one by one: the results do not depend on the number of
-  // threads.
-  void build_all(int threads) {
-    std::vector<std::pair<std::size_t, int>> first, second;
-    for (std::size_t c = 0; c < slots_.size(); ++c) first.push_back({c, first_side(c)});
-    build(first, threads);
-    for (const auto& [c, side] : first) {
-      const CTNode* sibling = slots_[c][side].node.get();
-      if (sibling == nullptr || sibling->f() > bound_floor()) second.push_back({c, 1 - side});
-    }
-    build(second, threads);
-  }
-
- private:
-  void build(const std::vector<std::pair<std::size_t, int>>& children, int threads) {
-    const std::size_t n = children.size();
-    if (n == 0) return;
-    versions();  // made once, before the threads read it
-    threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), n));
-    std::vector<std::exception_ptr> failed(static_cast<std::size_t>(threads));
-    auto work = [&](int i) {
-      try {
-        Worker& w = search_.worker(i);
-        for (std::size_t j = static_cast<std::size_t>(i); j < n; j += static_cast<std::size_t>(threads)) {
-          const auto [conflict, side] = children[j];
-          Slot& slot = slots_[conflict][side];
-          slot.node = search_.make_child(w, node_, view_, node_.conflicts[conflict], side, &versions_);
-          slot.built = true;
-          if (slot.node != nullptr) search_.evaluate_child(w, *slot.node);
-        }
-      } catch (...) {
-        failed[static_cast<std::size_t>(i)] = std::current_exception();
-      }
-    };
-    for (int i = 1; i < threads; ++i) search_.worker(i);  // made here, not concurrently
-    std::vector<std::thread> pool;
-    for (int i = 1; i < threads; ++i) {
-      try {
-        pool.emplace_back(work, i);
-      } catch (const std::system_error&) {  // no thread to be had: this one does that share too
-        work(i);
-      }
-    }
-    work(0);
-    for (std::thread& t : pool) t.join();
-    for (const std::exception_ptr& e : failed)
-      if (e) std::rethrow_exception(e);
-  }
-
-  const LowLevelMemo::Versions& versions() {
-    if (versions_ == nullptr) versions_ = LowLevelMemo::versions_of(view_);
-    return versions_;
-  }
-
-  struct Slot {
-    bool built = false;
-    std::unique_ptr<CTNode> node;  // null when built and infeasible
-  };
-  Search& search_;
-  const CTNode& node_;
-  const std::vector<const AgentState*>& view_;
-  std::vector<std::array<Slot, 2>> slots_;
-  LowLevelMemo::Versions versions_;  // of view_, made when first needed
-};
-
-// The features of the node being expanded, computed once when a selector first asks for them.
-class Search::NodeFeatures : public FeatureSource {
- public:
-  NodeFeatures(Search& search, CTNode& node, const std::vector<const AgentState*>& view)
-      : search_(search), node_(node), view_(view) {}
-  const Eigen::MatrixXd& raw() {
-    if (!computed_) {
-      raw_ = search_.node_features(node_, view_);
-      normalized_ = raw_;
-      normalize_per_node(normalized_);
-      computed_ = true;
-    }
-    return raw_;
-  }
-  const Eigen::MatrixXd& normalized() override {
-    raw();
-    return normalized_;
-  }
-
- private:
-  Search& search_;
-  CTNode& node_;
-  const std::vector<const AgentState*>& view_;
-  bool computed_ = false;
-  Eigen::MatrixXd raw_, normalized_;
-};
-
-Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const AgentState*>& view) {
-  // Feature 67 needs a weight for every conflicting pair; after a bypass some pairs may be new.
-  if (heuristic_ != nullptr) {
-    for (const Conflict& c : node.conflicts) {
-      const auto& pw = node.pair_weights;
-      if (std::none_of(pw.begin(), pw.end(), [&](const PairWeight& w) {
-            return w.a == std::min(c.a1, c.a2) && w.b == std::max(c.a1, c.a2);
-          })) {
-        evaluate_heuristic(main_worker_, node, view);
-        break;
-      }
+// Feature 67 needs a weight for every conflicting pair; after a bypass some pairs may be new.
+void Search::complete_pair_weights(CTNode& node, const std::vector<const AgentState*>& view) {
+  if (heuristic_ == nullptr) return;
+  for (const Conflict& c : node.conflicts) {
+    const auto& pw = node.pair_weights;
+    if (std::none_of(pw.begin(), pw.end(), [&](const PairWeight& w) {
+          return w.a == std::min(c.a1, c.a2) && w.b == std::max(c.a1, c.a2);
+        })) {
+      evaluate_heuristic(main_worker_, node, view);
+      return;
     }
   }
-  const int k = static_cast<int>(view.size());
-  std::vector<const Path*> paths;
-  for (const AgentState* s : view) paths.push_back(&s->path);
-  std::vector<std::shared_ptr<const Mdd>> mdds(k);
-  const FeatureInput input{problem_.grid, &node.conflicts, std::move(paths), &individual_costs_, node.g,
-                           [&](int a) -> const Mdd& {
-                             if (mdds[a] == nullptr) mdds[a] = mdd_of(*view[a]);
-                             return *mdds[a];
-                           },
-                           &node.pair_weights, &resolved_, &deadline_};
-  return conflict_features(input);
 }
 
-void Search::report_selection(const CTNode& node, NodeLookahead& lookahead, NodeFeatures& features,
-                              std::size_t chosen) {
-  Profiler::Scope timed(profiler_, Section::Oracle);
-  const std::vector<double> scores = o1_scores(node.conflicts.size(), lookahead);
-  const NodeObservation observation{node.id,           node.depth,          node.g, node.h, &node.conflicts,
-                                    &features.raw(),   &features.normalized(), &scores, chosen};
-  observer_->observe(observation);
-}
-
-std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features) {
-  SelectionContext context{rng_, lookahead, features};
+std::size_t Search::choose_conflict(const NodeView& node, Lookahead* lookahead, FeatureSource* features) {
+  SelectionContext context{rng_, lookahead, features, &node};
   Profiler::Scope timed(profiler_, lookahead == nullptr ? Section::Conflicts : Section::Oracle);
-  return selector_->select(node.conflicts, context);
+  return selector_->select(node.node.conflicts, context);
 }
 
 // What the search itself does when it first pops a node, done early for a lookahead: classify the child's
@@ -343,6 +193,8 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
   for (const AgentState* s : view) avoid_.set_path(s->agent, &s->path);
   std::unique_ptr<CTNode> children[2];
   while (true) {
+    const NodeView node_view{node, view, *problem_.grid, individual_costs_, resolved_, deadline_,
+                             [this, &view](int a) { return mdd_of(*view[a]); }};
     std::unique_ptr<NodeLookahead> lookahead;
     if (selector_->needs_lookahead() || observer_ != nullptr) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
     // Recording scores every child: build them all at once, on several threads when there are enough.
@@ -351,10 +203,14 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
       lookahead->build_all(threads_);
     }
     std::unique_ptr<NodeFeatures> features;
-    if (selector_->needs_features() || observer_ != nullptr) features = std::make_unique<NodeFeatures>(*this, node, view);
+    if (selector_->needs_features() || observer_ != nullptr)
+      features = std::make_unique<NodeFeatures>(node_view, [this, &node, &view] { complete_pair_weights(node, view); });
     const std::size_t chosen =
-        choose_conflict(node, selector_->needs_lookahead() ? lookahead.get() : nullptr, features.get());
-    if (observer_ != nullptr) report_selection(node, *lookahead, *features, chosen);
+        choose_conflict(node_view, selector_->needs_lookahead() ? lookahead.get() : nullptr, features.get());
+    if (observer_ != nullptr) {
+      Profiler::Scope timed(profiler_, Section::Oracle);
+      report_selection(*observer_, node_view, *lookahead, *features, chosen);
+    }
     for (int side = 0; side < 2; ++side)
       children[side] =
           lookahead != nullptr ? lookahead->take(chosen, side) : make_child(main_worker_, node, view, node.conflicts[chosen], side);

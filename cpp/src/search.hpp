@@ -16,6 +16,7 @@
 #include "mlcbs/low_level.hpp"
 #include "mlcbs/mdd.hpp"
 #include "mlcbs/node_observer.hpp"
+#include "mlcbs/node_view.hpp"
 #include "mlcbs/profiler.hpp"
 #include "mlcbs/rng.hpp"
 #include "low_level_memo.hpp"
@@ -77,12 +78,11 @@ class Search {
  private:
   Status search(SolveResult& result);
   CTNode* make_root();
-  class NodeLookahead;
-  class NodeFeatures;
-  Eigen::MatrixXd node_features(CTNode& node, const std::vector<const AgentState*>& view);
+  friend class NodeLookahead;  // builds children as the search does (node_lookahead.hpp)
   void expand(CTNode& node, std::vector<const AgentState*>& view);
-  std::size_t choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features);
-  void report_selection(const CTNode& node, NodeLookahead& lookahead, NodeFeatures& features, std::size_t chosen);
+  std::size_t choose_conflict(const NodeView& node, Lookahead* lookahead, FeatureSource* features);
+  // Gives every conflicting pair of the node a weight (the features read them), when the heuristic has one to give.
+  void complete_pair_weights(CTNode& node, const std::vector<const AgentState*>& view);
   // The functions below may run on any worker's thread during a lookahead: they touch only `w`, the node
   // they build, and the shared thread-safe caches.
   void evaluate_child(Worker& w, CTNode& child);

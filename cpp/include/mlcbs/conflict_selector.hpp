@@ -44,10 +44,13 @@ class FeatureSource {
   virtual const Eigen::MatrixXd& normalized() = 0;
 };
 
+struct NodeView;  // node_view.hpp
+
 struct SelectionContext {
   Rng& rng;                          // the search's seeded generator: the only source of randomness in tie-breaking
   Lookahead* lookahead = nullptr;    // set when the selector needs_lookahead()
   FeatureSource* features = nullptr; // set when the selector needs_features()
+  const NodeView* node = nullptr;    // the node being expanded, read-only (set by the search; tests may leave it)
 };
 
 class ConflictSelector {

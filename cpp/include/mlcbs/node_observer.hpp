@@ -1,7 +1,8 @@
 #pragma once
 // A hook for recording the search's decisions (data collection): called at every conflict selection with the
-// node's conflicts, their features and their O1 scores. The search computes what it passes whether or not its
-// own selector needs it, so a recorder can follow any selector (the paper's collection follows O1).
+// node's conflicts, their features and their O1 scores, and a read-only view of the node. The search computes what
+// it passes whether or not its own selector needs it, so a recorder can follow any selector (the paper's collection
+// follows O1).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -9,6 +10,9 @@
 #include <Eigen/Dense>
 
 #include "mlcbs/conflict.hpp"
+#include "mlcbs/conflict_selector.hpp"
+#include "mlcbs/node_features.hpp"
+#include "mlcbs/node_view.hpp"
 
 namespace mlcbs {
 
@@ -20,6 +24,7 @@ struct NodeObservation {
   const Eigen::MatrixXd* features;      // normalised per node
   const std::vector<double>* o1_scores; // exact for every conflict (oracle.hpp)
   std::size_t chosen;                   // the conflict the search's selector picked
+  const NodeView* node;                 // the node itself, read-only, for what the fields above do not say
 };
 
 class NodeObserver {
@@ -27,5 +32,10 @@ class NodeObserver {
   virtual ~NodeObserver() = default;
   virtual void observe(const NodeObservation& observation) = 0;
 };
+
+// Tells `observer` of the selection of conflict `chosen` at `node`: its features and the conflicts' exact O1 scores,
+// from the children `lookahead` builds (the search charges this to the oracle's time).
+void report_selection(NodeObserver& observer, const NodeView& node, Lookahead& lookahead, NodeFeatures& features,
+                      std::size_t chosen);
 
 }  // namespace mlcbs

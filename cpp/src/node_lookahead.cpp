@@ -1,0 +1,84 @@
+#include "node_lookahead.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <system_error>
+#include <thread>
+
+#include "search.hpp"
+
+namespace mlcbs {
+
+ChildOutcome NodeLookahead::child(std::size_t conflict, int side, bool with_heuristic) {
+  Slot& slot = slots_.at(conflict).at(side);
+  if (!slot.built) {
+    slot.node = search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
+    slot.built = true;
+  }
+  if (slot.node == nullptr) return {};
+  if (with_heuristic && !slot.node->h_computed) search_.evaluate_child(search_.main_worker_, *slot.node);
+  return {true, slot.node->g, slot.node->h, slot.node->num_conflicts};
+}
+
+int NodeLookahead::first_side(std::size_t conflict) {
+  const Conflict& c = node_.conflicts.at(conflict);
+  // Only a semi-cardinal conflict has one side known to rise; under reasoning other than target's, which
+  // side that is is the module's business, and the default order serves.
+  if (c.cardinality != Cardinality::SemiCardinal || (c.reasoning != Reasoning::None && c.kind != ConflictKind::Target))
+    return 0;
+  return cost_must_rise(c, 0, *search_.mdd_of(*view_[c.a1])) ? 1 : 0;
+}
+
+std::unique_ptr<CTNode> NodeLookahead::take(std::size_t conflict, int side) {
+  Slot& slot = slots_.at(conflict).at(side);
+  if (!slot.built) return search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
+  return std::move(slot.node);
+}
+
+void NodeLookahead::build_all(int threads) {
+  std::vector<std::pair<std::size_t, int>> first, second;
+  for (std::size_t c = 0; c < slots_.size(); ++c) first.push_back({c, first_side(c)});
+  build(first, threads);
+  for (const auto& [c, side] : first) {
+    const CTNode* sibling = slots_[c][side].node.get();
+    if (sibling == nullptr || sibling->f() > bound_floor()) second.push_back({c, 1 - side});
+  }
+  build(second, threads);
+}
+
+void NodeLookahead::build(const std::vector<std::pair<std::size_t, int>>& children, int threads) {
+  const std::size_t n = children.size();
+  if (n == 0) return;
+  versions();  // made once, before the threads read it
+  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), n));
+  std::vector<std::exception_ptr> failed(static_cast<std::size_t>(threads));
+  auto work = [&](int i) {
+    try {
+      Worker& w = search_.worker(i);
+      for (std::size_t j = static_cast<std::size_t>(i); j < n; j += static_cast<std::size_t>(threads)) {
+        const auto [conflict, side] = children[j];
+        Slot& slot = slots_[conflict][side];
+        slot.node = search_.make_child(w, node_, view_, node_.conflicts[conflict], side, &versions_);
+        slot.built = true;
+        if (slot.node != nullptr) search_.evaluate_child(w, *slot.node);
+      }
+    } catch (...) {
+      failed[static_cast<std::size_t>(i)] = std::current_exception();
+    }
+  };
+  for (int i = 1; i < threads; ++i) search_.worker(i);  // made here, not concurrently
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) {
+    try {
+      pool.emplace_back(work, i);
+    } catch (const std::system_error&) {  // no thread to be had: this one does that share too
+      work(i);
+    }
+  }
+  work(0);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace mlcbs
