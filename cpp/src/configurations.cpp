@@ -42,8 +42,7 @@ const Configuration& configuration(const std::string& name) {
 }
 
 void apply(const Configuration& c, SolverOptions& o) {
-  o.heuristic = c.heuristic;
-  o.selector = c.selector;
+  set_named_options(o, c.heuristic, c.selector);
   o.bypass = c.bypass;
   o.target = c.target;
   o.corridor = c.corridor;

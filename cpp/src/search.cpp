@@ -3,19 +3,17 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
-#include <chrono>
 #include <cstdio>
-#include <exception>
-#include <system_error>
 #include <thread>
 #include <optional>
 
 #include "mlcbs/error.hpp"
 #include "mlcbs/memory.hpp"
-#include "mlcbs/oracle.hpp"
+#include "mlcbs/node_features.hpp"
+#include "mlcbs/node_view.hpp"
 #include "mlcbs/rectangle_reasoning.hpp"
 #include "mlcbs/target_reasoning.hpp"
+#include "node_lookahead.hpp"
 
 namespace mlcbs {
 
@@ -37,21 +35,20 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
                NodeObserver* observer, SearchScratch* scratch, Corridors* corridors)
     : problem_(problem),
       options_(options),
-      heuristic_kind_(parse_heuristic(options.heuristic)),
       deadline_(deadline),
       rng_(options.seed),
-      selector_(make_selector(options.selector, options.linear_weights, options.o0_when_cardinals)),
+      selector_(make_selector(*options.selector, options.linear_weights, options.o0_when_cardinals)),
       own_scratch_(scratch == nullptr ? std::make_unique<SearchScratch>(*problem.grid, static_cast<int>(problem.starts.size()))
                                       : nullptr),
       scratch_(scratch == nullptr ? *own_scratch_ : *scratch),
       astar_(scratch_.astar),
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
-      heuristic_(heuristic_kind_),
+      heuristic_(options.heuristic->bounds() ? options.heuristic->make() : nullptr),
       avoid_(scratch_.avoid),
       observer_(observer),
       // Rectangle reasoning happens when conflicts are classified (it needs the agents' MDDs).
-      classify_all_(heuristic_kind_ != HeuristicKind::None || selector_->needs_cardinality() || observer != nullptr ||
+      classify_all_(heuristic_ != nullptr || selector_->needs_cardinality() || observer != nullptr ||
                     options.rectangle),
       target_(options.target),
       corridor_(options.corridor),
@@ -119,7 +116,7 @@ Status Search::search(SolveResult& result) {
     if ((stats_.hl_expanded & 7) == 0 && resident_mb() > memory_limit_mb_) return Status::MemoryLimit;
     std::vector<const AgentState*> view = collect_view(*node, k);
     if (classify_all_) classify(main_worker_, *node, view);
-    if (heuristic_kind_ != HeuristicKind::None && !node->h_computed) {
+    if (heuristic_ != nullptr && !node->h_computed) {
       const int h = evaluate_heuristic(main_worker_, *node, view);
       node->h_computed = true;
       if (node == root) stats_.root_h = h;
@@ -148,7 +145,7 @@ CTNode* Search::make_root() {
     root->changed.push_back({a, std::move(path), std::move(constraints), next_version_++});
   }
   {
-    ScopedTimer timer(stats_.conflicts_s);
+    Profiler::Scope timed(profiler_, Section::Conflicts);
     for (int a = 0; a < k; ++a) {
       deadline_.check();
       for (int b = a + 1; b < k; ++b) find_conflicts(a, root->changed[a].path, b, root->changed[b].path, root->conflicts);
@@ -161,213 +158,31 @@ CTNode* Search::make_root() {
   return nodes_.back().get();
 }
 
-// The children of the node being expanded, built on demand for a lookahead oracle and kept, so that the
-// chosen conflict's children are not built twice.
-class Search::NodeLookahead : public Lookahead {
- public:
-  NodeLookahead(Search& search, const CTNode& node, const std::vector<const AgentState*>& view)
-      : search_(search), node_(node), view_(view), slots_(node.conflicts.size()) {}
-
-  ChildOutcome child(std::size_t conflict, int side, bool with_heuristic) override {
-    Slot& slot = slots_.at(conflict).at(side);
-    if (!slot.built) {
-      slot.node = search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
-      slot.built = true;
-    }
-    if (slot.node == nullptr) return {};
-    if (with_heuristic && !slot.node->h_computed) search_.evaluate_child(search_.main_worker_, *slot.node);
-    return {true, slot.node->g, slot.node->h, slot.node->num_conflicts};
-  }
-  double bound_floor() const override { return node_.f(); }
-  int first_side(std::size_t conflict) override {
-    const Conflict& c = node_.conflicts.at(conflict);
-    // Only a semi-cardinal conflict has one side known to rise; under reasoning other than target's, which
-    // side that is is the module's business, and the default order serves.
-    if (c.cardinality != Cardinality::SemiCardinal || (c.reasoning != Reasoning::None && c.kind != ConflictKind::Target))
-      return 0;
-    return cost_must_rise(c, 0, *search_.mdd_of(*view_[c.a1])) ? 1 : 0;
-  }
-
-  // The child of (conflict, side): the one the oracle built, else a new one; null when infeasible.
-  std::unique_ptr<CTNode> take(std::size_t conflict, int side) {
-    Slot& slot = slots_.at(conflict).at(side);
-    if (!slot.built) return search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
-    return std::move(slot.node);
-  }
-
-  // Builds and evaluates, on `threads` threads, every child that O1's scores need (oracle.hpp): each conflict's
-  // first side, then the other side where the first one is above the floor. Within each pass thread i takes every
-  // threads-th child, with worker i, as child() would one by one: the results do not depend on the number of
-  // threads.
-  void build_all(int threads) {
-    std::vector<std::pair<std::size_t, int>> first, second;
-    for (std::size_t c = 0; c < slots_.size(); ++c) first.push_back({c, first_side(c)});
-    build(first, threads);
-    for (const auto& [c, side] : first) {
-      const CTNode* sibling = slots_[c][side].node.get();
-      if (sibling == nullptr || sibling->f() > bound_floor()) second.push_back({c, 1 - side});
-    }
-    build(second, threads);
-  }
-
- private:
-  void build(const std::vector<std::pair<std::size_t, int>>& children, int threads) {
-    const std::size_t n = children.size();
-    if (n == 0) return;
-    versions();  // made once, before the threads read it
-    threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), n));
-    std::vector<std::exception_ptr> failed(static_cast<std::size_t>(threads));
-    auto work = [&](int i) {
-      try {
-        Worker& w = search_.worker(i);
-        for (std::size_t j = static_cast<std::size_t>(i); j < n; j += static_cast<std::size_t>(threads)) {
-          const auto [conflict, side] = children[j];
-          Slot& slot = slots_[conflict][side];
-          slot.node = search_.make_child(w, node_, view_, node_.conflicts[conflict], side, &versions_);
-          slot.built = true;
-          if (slot.node != nullptr) search_.evaluate_child(w, *slot.node);
-        }
-      } catch (...) {
-        failed[static_cast<std::size_t>(i)] = std::current_exception();
-      }
-    };
-    for (int i = 1; i < threads; ++i) search_.worker(i);  // made here, not concurrently
-    std::vector<std::thread> pool;
-    for (int i = 1; i < threads; ++i) {
-      try {
-        pool.emplace_back(work, i);
-      } catch (const std::system_error&) {  // no thread to be had: this one does that share too
-        work(i);
-      }
-    }
-    work(0);
-    for (std::thread& t : pool) t.join();
-    for (const std::exception_ptr& e : failed)
-      if (e) std::rethrow_exception(e);
-  }
-
-  const LowLevelMemo::Versions& versions() {
-    if (versions_ == nullptr) versions_ = LowLevelMemo::versions_of(view_);
-    return versions_;
-  }
-
-  struct Slot {
-    bool built = false;
-    std::unique_ptr<CTNode> node;  // null when built and infeasible
-  };
-  Search& search_;
-  const CTNode& node_;
-  const std::vector<const AgentState*>& view_;
-  std::vector<std::array<Slot, 2>> slots_;
-  LowLevelMemo::Versions versions_;  // of view_, made when first needed
-};
-
-namespace {
-// Charges a scope to the oracle alone: the low-level, heuristic and conflict time spent inside it is taken
-// back out of those accumulators, so that the runtime split stays a partition.
-class OracleTimer {
- public:
-  explicit OracleTimer(SolverStats& stats)
-      : stats_(stats),
-        low_level_s_(stats.low_level_s),
-        heuristic_s_(stats.heuristic_s),
-        conflicts_s_(stats.conflicts_s),
-        start_(Deadline::Clock::now()) {}
-  ~OracleTimer() {
-    stats_.oracle_s += std::chrono::duration<double>(Deadline::Clock::now() - start_).count();
-    stats_.low_level_s = low_level_s_;
-    stats_.heuristic_s = heuristic_s_;
-    stats_.conflicts_s = conflicts_s_;
-  }
-  OracleTimer(const OracleTimer&) = delete;
-  OracleTimer& operator=(const OracleTimer&) = delete;
-
- private:
-  SolverStats& stats_;
-  double low_level_s_, heuristic_s_, conflicts_s_;
-  Deadline::Clock::time_point start_;
-};
-}  // namespace
-
-// The features of the node being expanded, computed once when a selector first asks for them.
-class Search::NodeFeatures : public FeatureSource {
- public:
-  NodeFeatures(Search& search, CTNode& node, const std::vector<const AgentState*>& view)
-      : search_(search), node_(node), view_(view) {}
-  const Eigen::MatrixXd& raw() {
-    if (!computed_) {
-      raw_ = search_.node_features(node_, view_);
-      normalized_ = raw_;
-      normalize_per_node(normalized_);
-      computed_ = true;
-    }
-    return raw_;
-  }
-  const Eigen::MatrixXd& normalized() override {
-    raw();
-    return normalized_;
-  }
-
- private:
-  Search& search_;
-  CTNode& node_;
-  const std::vector<const AgentState*>& view_;
-  bool computed_ = false;
-  Eigen::MatrixXd raw_, normalized_;
-};
-
-Eigen::MatrixXd Search::node_features(CTNode& node, const std::vector<const AgentState*>& view) {
-  // Feature 67 needs a weight for every conflicting pair; after a bypass some pairs may be new.
-  if (heuristic_kind_ != HeuristicKind::None) {
-    for (const Conflict& c : node.conflicts) {
-      const auto& pw = node.pair_weights;
-      if (std::none_of(pw.begin(), pw.end(), [&](const PairWeight& w) {
-            return w.a == std::min(c.a1, c.a2) && w.b == std::max(c.a1, c.a2);
-          })) {
-        const double before = stats_.heuristic_s;
-        evaluate_heuristic(main_worker_, node, view);
-        stats_.conflicts_s -= stats_.heuristic_s - before;  // runs inside selection's timer: count it once
-        break;
-      }
+// Feature 67 needs a weight for every conflicting pair; after a bypass some pairs may be new.
+void Search::complete_pair_weights(CTNode& node, const std::vector<const AgentState*>& view) {
+  if (heuristic_ == nullptr) return;
+  for (const Conflict& c : node.conflicts) {
+    const auto& pw = node.pair_weights;
+    if (std::none_of(pw.begin(), pw.end(), [&](const PairWeight& w) {
+          return w.a == std::min(c.a1, c.a2) && w.b == std::max(c.a1, c.a2);
+        })) {
+      evaluate_heuristic(main_worker_, node, view);
+      return;
     }
   }
-  const int k = static_cast<int>(view.size());
-  std::vector<const Path*> paths;
-  for (const AgentState* s : view) paths.push_back(&s->path);
-  std::vector<std::shared_ptr<const Mdd>> mdds(k);
-  const FeatureInput input{problem_.grid, &node.conflicts, std::move(paths), &individual_costs_, node.g,
-                           [&](int a) -> const Mdd& {
-                             if (mdds[a] == nullptr) mdds[a] = mdd_of(*view[a]);
-                             return *mdds[a];
-                           },
-                           &node.pair_weights, &resolved_, &deadline_};
-  return conflict_features(input);
 }
 
-void Search::report_selection(const CTNode& node, NodeLookahead& lookahead, NodeFeatures& features,
-                              std::size_t chosen) {
-  OracleTimer timer(stats_);
-  const std::vector<double> scores = o1_scores(node.conflicts.size(), lookahead);
-  const NodeObservation observation{node.id,           node.depth,          node.g, node.h, &node.conflicts,
-                                    &features.raw(),   &features.normalized(), &scores, chosen};
-  observer_->observe(observation);
-}
-
-std::size_t Search::choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features) {
-  SelectionContext context{rng_, lookahead, features};
-  if (lookahead == nullptr) {
-    ScopedTimer timer(stats_.conflicts_s);
-    return selector_->select(node.conflicts, context);
-  }
-  OracleTimer timer(stats_);
-  return selector_->select(node.conflicts, context);
+std::size_t Search::choose_conflict(const NodeView& node, Lookahead* lookahead, FeatureSource* features) {
+  SelectionContext context{rng_, lookahead, features, &node};
+  Profiler::Scope timed(profiler_, lookahead == nullptr ? Section::Conflicts : Section::Oracle);
+  return selector_->select(node.node.conflicts, context);
 }
 
 // What the search itself does when it first pops a node, done early for a lookahead: classify the child's
 // conflicts and compute its heuristic.
 void Search::evaluate_child(Worker& w, CTNode& child) {
   child.h_computed = true;
-  if (heuristic_kind_ == HeuristicKind::None) return;  // its h stays the pathmax bound
+  if (heuristic_ == nullptr) return;  // its h stays the pathmax bound
   const std::vector<const AgentState*> view = collect_view(child, static_cast<int>(problem_.starts.size()));
   classify(w, child, view);
   child.h = std::max(child.h, evaluate_heuristic(w, child, view));
@@ -378,18 +193,24 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
   for (const AgentState* s : view) avoid_.set_path(s->agent, &s->path);
   std::unique_ptr<CTNode> children[2];
   while (true) {
+    const NodeView node_view{node, view, *problem_.grid, individual_costs_, resolved_, deadline_,
+                             [this, &view](int a) { return mdd_of(*view[a]); }};
     std::unique_ptr<NodeLookahead> lookahead;
     if (selector_->needs_lookahead() || observer_ != nullptr) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
     // Recording scores every child: build them all at once, on several threads when there are enough.
     if (observer_ != nullptr && threads_ > 1 && node.conflicts.size() >= 4) {
-      OracleTimer timer(stats_);
+      Profiler::Scope timed(profiler_, Section::Oracle);
       lookahead->build_all(threads_);
     }
     std::unique_ptr<NodeFeatures> features;
-    if (selector_->needs_features() || observer_ != nullptr) features = std::make_unique<NodeFeatures>(*this, node, view);
+    if (selector_->needs_features() || observer_ != nullptr)
+      features = std::make_unique<NodeFeatures>(node_view, [this, &node, &view] { complete_pair_weights(node, view); });
     const std::size_t chosen =
-        choose_conflict(node, selector_->needs_lookahead() ? lookahead.get() : nullptr, features.get());
-    if (observer_ != nullptr) report_selection(node, *lookahead, *features, chosen);
+        choose_conflict(node_view, selector_->needs_lookahead() ? lookahead.get() : nullptr, features.get());
+    if (observer_ != nullptr) {
+      Profiler::Scope timed(profiler_, Section::Oracle);
+      report_selection(*observer_, node_view, *lookahead, *features, chosen);
+    }
     for (int side = 0; side < 2; ++side)
       children[side] =
           lookahead != nullptr ? lookahead->take(chosen, side) : make_child(main_worker_, node, view, node.conflicts[chosen], side);
@@ -492,7 +313,7 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
   }
   child->h = std::max(0, parent.f() - child->g);  // pathmax until its own heuristic is computed
   {
-    ScopedTimer timer(w.stats.conflicts_s);
+    Profiler::Scope timed(w.profiler, Section::Conflicts);
     // Conflicts between agents not replanned are unchanged, and so is their classification unless an agent got
     // a new constraint (its MDD may be narrower).
     for (const Conflict& c : parent.conflicts)
@@ -510,7 +331,7 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
 ConstraintList Search::split(Worker& w, const Conflict& conflict, int side, const std::vector<const AgentState*>& view) {
   if (conflict.reasoning == Reasoning::Target) return target_split(conflict, side, view);
   if (conflict.reasoning == Reasoning::Corridor) {
-    ScopedTimer timer(w.stats.conflicts_s);
+    Profiler::Scope timed(w.profiler, Section::Conflicts);
     if (const auto s = corridor_memo_.resolve(*corridors_, conflict, *view[conflict.a1], *view[conflict.a2], deadline_))
       return {s->side[side]};
   }
@@ -549,7 +370,7 @@ void Search::find_replanned_conflicts(const std::vector<char>& changed, const st
 }
 
 void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
-  ScopedTimer timer(w.stats.conflicts_s);
+  Profiler::Scope timed(w.profiler, Section::Conflicts);
   for (Conflict& c : node.conflicts) {
     if (c.cardinality != Cardinality::Unknown) continue;
     if (c.reasoning == Reasoning::Target) {
@@ -584,8 +405,8 @@ void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentStat
 }
 
 int Search::evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
-  ScopedTimer timer(w.stats.heuristic_s);
-  return heuristic_.evaluate(
+  Profiler::Scope timed(w.profiler, Section::Heuristic);
+  return heuristic_->evaluate(
       node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(w, view, a, b); },
       deadline_);
 }
@@ -600,8 +421,9 @@ int Search::solve_pair(Worker& w, const std::vector<const AgentState*>& view, in
                            {&view[a]->path, &view[b]->path},
                            {}};  // sub-searches have no lookahead: no reuse
   SolverOptions options = options_;
-  options.heuristic = "cg";
-  options.selector = "o0";
+  static const HeuristicType* const cg = &heuristic_type("cg");  // looked up once, not per pair
+  options.heuristic = cg;
+  options.selector = &default_selector();
   options.bypass = true;
   options.node_limit = static_cast<std::uint64_t>(options_.pair_node_budget);
   options.threads = 1;
@@ -619,7 +441,7 @@ std::shared_ptr<const Mdd> Search::mdd_of(const AgentState& state) {
 
 Path Search::plan(Worker& w, int agent, const ConstraintSet& constraints, const ConflictAvoidanceTable* avoid,
                   const Path* old_path) {
-  ScopedTimer timer(w.stats.low_level_s);
+  Profiler::Scope timed(w.profiler, Section::LowLevel);
   const ConstraintTable table = constraints.table(problem_.grid->width(), problem_.goals[agent]);
   ++w.stats.ll_calls;
   const PathRequest request{problem_.starts[agent], problem_.goals[agent], problem_.distance_to_goal[agent], &table,
@@ -641,11 +463,18 @@ void Search::finish(SolveResult& result) {
     stats_.ll_generated += extra->astar.generated();
     stats_.ll_calls += extra->stats.ll_calls;
   }
-  stats_.pair_searches = heuristic_.stats().pair_searches;
-  stats_.pair_memo_hits = heuristic_.stats().memo_hits;
-  stats_.pair_parent_reuses = heuristic_.stats().parent_reuses;
+  if (heuristic_ != nullptr) {
+    const HeuristicStats h = heuristic_->stats();
+    stats_.pair_searches = h.pair_searches;
+    stats_.pair_memo_hits = h.memo_hits;
+    stats_.pair_parent_reuses = h.parent_reuses;
+  }
   stats_.mdd_builds = mdds_->builds();
   stats_.mdd_hits = mdds_->hits();
+  stats_.low_level_s = profiler_.seconds(Section::LowLevel);
+  stats_.heuristic_s = profiler_.seconds(Section::Heuristic);
+  stats_.conflicts_s = profiler_.seconds(Section::Conflicts);
+  stats_.oracle_s = profiler_.seconds(Section::Oracle);
   stats_.runtime_s = deadline_.elapsed();
   stats_.peak_rss_mb = 0;
   if (result.status != Status::Optimal) result.paths.clear();

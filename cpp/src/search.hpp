@@ -16,6 +16,8 @@
 #include "mlcbs/low_level.hpp"
 #include "mlcbs/mdd.hpp"
 #include "mlcbs/node_observer.hpp"
+#include "mlcbs/node_view.hpp"
+#include "mlcbs/profiler.hpp"
 #include "mlcbs/rng.hpp"
 #include "low_level_memo.hpp"
 
@@ -48,11 +50,13 @@ struct SearchScratch {
 };
 
 // What a thread needs of its own to build lookahead children: low-level buffers, a scratch for the WDG
-// sub-searches, and counters and timers. The search's own is its worker 0; build_all's threads use the others.
+// sub-searches, counters and a profiler. The search's own is its worker 0; build_all's threads use the others,
+// whose time is inside the oracle's on the search's thread.
 // (The MDD cache, the pair-weight memo and the low-level memo are shared and thread-safe.)
 struct Worker {
   SpaceTimeAStar& astar;
   SolverStats& stats;
+  Profiler& profiler;
   std::unique_ptr<SearchScratch> pair_scratch;  // made on first use
 };
 
@@ -74,12 +78,11 @@ class Search {
  private:
   Status search(SolveResult& result);
   CTNode* make_root();
-  class NodeLookahead;
-  class NodeFeatures;
-  Eigen::MatrixXd node_features(CTNode& node, const std::vector<const AgentState*>& view);
+  friend class NodeLookahead;  // builds children as the search does (node_lookahead.hpp)
   void expand(CTNode& node, std::vector<const AgentState*>& view);
-  std::size_t choose_conflict(const CTNode& node, NodeLookahead* lookahead, NodeFeatures* features);
-  void report_selection(const CTNode& node, NodeLookahead& lookahead, NodeFeatures& features, std::size_t chosen);
+  std::size_t choose_conflict(const NodeView& node, Lookahead* lookahead, FeatureSource* features);
+  // Gives every conflicting pair of the node a weight (the features read them), when the heuristic has one to give.
+  void complete_pair_weights(CTNode& node, const std::vector<const AgentState*>& view);
   // The functions below may run on any worker's thread during a lookahead: they touch only `w`, the node
   // they build, and the shared thread-safe caches.
   void evaluate_child(Worker& w, CTNode& child);
@@ -114,7 +117,6 @@ class Search {
 
   const SearchProblem& problem_;
   SolverOptions options_;
-  HeuristicKind heuristic_kind_;
   const Deadline& deadline_;
   Rng rng_;
   std::unique_ptr<ConflictSelector> selector_;
@@ -123,7 +125,7 @@ class Search {
   SpaceTimeAStar& astar_;
   std::unique_ptr<MddCache> own_mdds_;
   MddCache* mdds_;
-  PairwiseHeuristic heuristic_;
+  std::unique_ptr<Heuristic> heuristic_;  // null: none (h is the pathmax bound)
   ConflictAvoidanceTable& avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
   bool classify_all_;             // every conflict needs its cardinality (heuristic, selector or recorder)
@@ -138,12 +140,14 @@ class Search {
   std::vector<std::unique_ptr<CTNode>> nodes_;
   std::priority_queue<CTNode*, std::vector<CTNode*>, WorseNode> open_;
   SolverStats stats_;
-  Worker main_worker_{astar_, stats_, nullptr};
+  Profiler profiler_;  // the runtime split of stats_, filled in by finish()
+  Worker main_worker_{astar_, stats_, profiler_, nullptr};
   struct ExtraWorker {  // a worker that owns what it refers to
     explicit ExtraWorker(const Grid& grid) : astar(grid) {}
     SpaceTimeAStar astar;
     SolverStats stats;
-    Worker worker{astar, stats, nullptr};
+    Profiler profiler;
+    Worker worker{astar, stats, profiler, nullptr};
   };
   std::vector<std::unique_ptr<ExtraWorker>> extra_workers_;
   int threads_;                        // for lookaheads that build every child (recording)

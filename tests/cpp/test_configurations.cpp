@@ -29,5 +29,5 @@ TEST(applying_a_configuration_leaves_the_other_options) {
   o.seed = 3;
   o.target = true;
   apply(configuration("CBS"), o);
-  CHECK(o.time_limit_s == 7 && o.seed == 3 && !o.target && !o.bypass && o.selector == "earliest");
+  CHECK(o.time_limit_s == 7 && o.seed == 3 && !o.target && !o.bypass && std::string(o.selector->name) == "earliest");
 }
