@@ -1,29 +1,32 @@
 """The frontier suite of issue 9, where symmetry reasoning decides, run with the executable, one command:
 
-    python -m mlcbs.benchmarks.frontier [--csv results/frontier.csv] [--time-limit 30] [--workers 1]
-        [--configs CBSH2-WDG CBSH2-WDG+T CBSH2-WDG+R CBSH2-WDG+T+R] [--exe mlcbs]
+    python -m mlcbs.benchmarks.frontier [--csv results/frontier.csv] [--time-limit 30] [--clock cpu] [--workers 1]
+        [--configs CBSH2-WDG CBSH2-WDG+T+C+R CBSH2-WDG+T+C CBSH2-WDG+T+C+R+ML] [--maps-only MAP ...] [--exe mlcbs]
 
 random-32-32-20 k = 45, 50, 55; room-32-32-4 k = 30, 35; maze-128-128-2 k = 20, 30; warehouse-10-20-10-2-1 k = 60,
-80; scenarios 1-5; 30 s. Every configuration runs in the same command (so the machine's speed and load cancel in
-their ratios), each run a process of its own, the executable's stats row appended to the CSV (`-o`); a rerun
-resumes (runs whose (map, scen, k, solver) row is there are skipped). Prints, per (map, k), the solved counts and,
-on the instances every configuration solves, the CT nodes expanded and the runtime; then the same beside the public
-solvers' figures in ../shared/reference/cbsh2rtc.csv (solved counts, and runtime geometric means on the instances
-solved by both), when that file is found.
+80; scenarios 1-5 (45 instances); 30 s on the CPU clock. Configurations are names of mlcbs.configs.REGISTRY; the
+learned one takes, per map, a shipped model not trained on that map (ML_MODELS). Every configuration runs in the
+same command, instance by instance in the order given, so that a partial run has every configuration of the
+instances it reached and the machine's speed cancels in the ratios. Each run is a process of the executable of its
+own (its memory capped by --memory-limit), its stats row appended to the CSV as it finishes with the clock and the
+limit; a rerun skips the runs already there, and a CSV written with another clock or limit is refused. The report
+(frontier_report) is printed and written to `<csv stem>_table.txt`.
 """
 
 from __future__ import annotations
 
 import argparse
-import math
-import shlex
 import shutil
 import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
+import tempfile
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
-import pandas as pd
+from .. import configs
+from ..errors import InputError, reports_input_errors
+from ..files import append_row, read_rows
+from . import frontier_report
 
 SUITE = [
     ("random-32-32-20", [45, 50, 55]),
@@ -32,126 +35,122 @@ SUITE = [
     ("warehouse-10-20-10-2-1", [60, 80]),
 ]
 SCENARIOS = range(1, 6)
-# The executable's options of each configuration; its solver name (the stats CSV's `solver`) is the key.
-CONFIGS = {
-    "CBSH2-WDG": "",
-    "CBSH2-WDG+T": "--target 1",
-    "CBSH2-WDG+R": "--rectangle 1",
-    "CBSH2-WDG+T+R": "--target 1 --rectangle 1",
+# In priority order: the baseline rerun first, then the strongest reasoning, then the learned selector.
+DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML"]
+# Per map, a shipped model trained on another map (the paper's ML-O setting). These v1 models were trained on
+# CBSH2-WDG without reasoning.
+ML_MODELS = {
+    "random-32-32-20": "random-20-20-25-v1-ml-o",
+    "room-32-32-4": "room-32-32-4-ml-o",
+    "maze-128-128-2": "maze-128-128-2-ml-o",
+    "warehouse-10-20-10-2-1": "31x79-w5-ml-o",
 }
+# Written beside the executable's stats columns: what the row was measured with.
+SETTINGS = ["clock", "time_limit"]
 REFERENCE = Path(__file__).resolve().parents[3] / ".." / "shared" / "reference" / "cbsh2rtc.csv"
 
 
-def runs(maps: Path, configs: list[str]):
-    # Configuration-major within each instance, so that an interrupted run has every configuration of the
-    # instances it reached.
-    for map_name, ks in SUITE:
-        for k in ks:
-            for scen in SCENARIOS:
-                for config in configs:
-                    yield config, maps / f"{map_name}.map", maps / f"{map_name}-random-{scen}.scen", k
+class Run:
+    def __init__(self, config: str, maps: Path, map_name: str, k: int, scen: int):
+        self.config, self.map_name, self.k, self.scen = config, map_name, k, scen
+        self.model = ML_MODELS[map_name] if configs.needs_model(config) else None
+        self.solver = configs.solver_name(config, self.model)
+        self.map_path = maps / f"{map_name}.map"
+        self.scen_path = maps / f"{map_name}-random-{scen}.scen"
+
+    def key(self) -> tuple:
+        return self.map_path.name, self.scen_path.name, self.k, self.solver
 
 
-def load(csv: Path) -> pd.DataFrame:
-    """The stats rows, with `map` the map's stem and `scen_no` the scenario's number (the executable writes the
-    paths it was given)."""
-    df = pd.read_csv(csv)
-    df["map"] = df["map"].map(lambda p: Path(p).stem)
-    df["scen"] = df["scen"].map(lambda p: Path(p).name)
-    df["scen_no"] = df["scen"].str.extract(r"-(\d+)\.scen$", expand=False).astype(int)
-    return df
+def runs(maps: Path, config_names: list[str], maps_only: list[str] | None = None) -> list[Run]:
+    return [Run(c, maps, map_name, k, scen) for map_name, ks in SUITE if not maps_only or map_name in maps_only
+            for k in ks for scen in SCENARIOS for c in config_names]
 
 
-def done(csv: Path) -> set:
+def check_settings(csv: Path, clock: str, time_limit: float) -> set:
+    """The keys of the runs already in `csv`; refuses a file measured with another clock or limit."""
     if not csv.exists() or csv.stat().st_size == 0:
         return set()
-    return {(f"{r.map}.map", r.scen, int(r.k), r.solver) for r in load(csv).itertuples()}
+    done = set()
+    for i, row in enumerate(read_rows(csv), start=2):
+        if any(c not in row for c in SETTINGS):
+            raise InputError(f"{csv}: not a frontier results file (no {' / '.join(SETTINGS)} columns); use a new --csv")
+        if row["clock"] != clock or float(row["time_limit"]) != time_limit:
+            raise InputError(f"{csv}, line {i}: measured with clock={row['clock']} time_limit={row['time_limit']}, "
+                             f"not clock={clock} time_limit={time_limit:g}; use another --csv")
+        done.add((Path(row["map"]).name, Path(row["scen"]).name, int(row["k"]), row["solver"]))
+    return done
 
 
-def run_one(exe: str, config: str, m: Path, s: Path, k: int, limit: float, csv: Path) -> str:
-    cmd = [exe, "-m", str(m), "-a", str(s), "-k", str(k), "-t", str(limit), "-o", str(csv),
-           *shlex.split(CONFIGS[config])]
-    out = subprocess.run(cmd, capture_output=True, text=True)
-    if out.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} exited {out.returncode}: {out.stderr.strip()}")
-    return f"{m.stem} k={k} {s.stem.rsplit('-', 1)[1]} {config}: {out.stdout.split(' ', 1)[0]}"
+def stats_columns(exe: str, maps: Path) -> list[str]:
+    """The executable's stats columns, from a one-agent solve (a crashed run's row gets them empty)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "probe.csv"
+        subprocess.run([exe, "-m", str(maps / "empty-16-16.map"), "-a", str(maps / "empty-16-16-random-1.scen"),
+                        "-k", "1", "-o", str(out)], check=True, capture_output=True)
+        return next(iter(read_rows(out))).keys()
 
 
-def report(csv: Path, configs: list[str], reference: Path | None) -> str:
-    df = load(csv)
-    df = df[df.solver.isin(configs)]
-    lines = [f"{'map':<24}{'k':>4}  " + "".join(f"{c:>16}" for c in configs) +
-             "   CT nodes / runtime s on the instances all solve"]
-    for (map_name, k), g in df.groupby(["map", "k"], sort=False):
-        solved = {c: int(((g.solver == c) & (g.status == "optimal")).sum()) for c in configs}
-        ok = g[g.status == "optimal"].groupby("scen_no").solver.nunique()
-        common = set(ok[ok == len(configs)].index)
-        cg = g[g.scen_no.isin(common)]
-        nodes = "  ".join(f"{int(cg[cg.solver == c].hl_expanded.sum())}/{cg[cg.solver == c].runtime_s.sum():.2f}"
-                          for c in configs)
-        lines.append(f"{map_name:<24}{k:>4}  " + "".join(f"{solved[c]:>16}" for c in configs) +
-                     f"   ({len(common)}) {nodes}")
-    total = {c: int(((df.solver == c) & (df.status == "optimal")).sum()) for c in configs}
-    lines.append(f"{'solved':<28}" + "".join(f"{total[c]:>16}" for c in configs) + f"   of {df.groupby(['map', 'k', 'scen_no']).ngroups}")
-    # Each reasoning module against the configuration without it: solved by one only, and CT nodes where both solve.
-    pairs = [(a, b) for a in configs for b in configs if b.startswith(a + "+") or
-             (a.count("+") + 1 == b.count("+") and set(a.split("+")) < set(b.split("+")))]
-    if pairs:
-        lines.append("")
-        lines.append("without -> with reasoning: solved by one only, and CT nodes and runtime summed where both solve")
-    solved = df[df.status == "optimal"].set_index(["map", "k", "scen_no", "solver"])
-    for a, b in pairs:
-        sa = solved.xs(a, level="solver") if a in solved.index.get_level_values("solver") else solved.iloc[:0]
-        sb = solved.xs(b, level="solver") if b in solved.index.get_level_values("solver") else solved.iloc[:0]
-        both = sa.index.intersection(sb.index)
-        na, nb = sa.loc[both].hl_expanded.sum(), sb.loc[both].hl_expanded.sum()
-        ta, tb = sa.loc[both].runtime_s.sum(), sb.loc[both].runtime_s.sum()
-        lines.append(f"  {a:>14} -> {b:<16} only {len(sa.index.difference(sb.index))} / {len(sb.index.difference(sa.index))}"
-                     f"   on {len(both)}: {int(na)} -> {int(nb)} CT nodes ({na / max(nb, 1):.2f}x),"
-                     f" {ta:.1f} -> {tb:.1f} s")
-    if reference is not None and reference.exists():
-        ref = pd.read_csv(reference)
-        ref = ref[ref.suite == "frontier"]
-        lines.append("")
-        lines.append(f"reference ({reference.name}, measured elsewhere): solved, and runtime geometric mean ratio "
-                     "mlcbs / reference on the instances both solve")
-        for rsolver in sorted(ref.solver.unique()):
-            r = ref[ref.solver == rsolver]
-            row = f"  {rsolver:<16} solved {int((r.status == 'optimal').sum()):>3}"
-            for c in configs:
-                mine = df[(df.solver == c) & (df.status == "optimal")][["map", "k", "scen_no", "runtime_s"]]
-                theirs = r[r.status == "optimal"][["map", "k", "scen", "runtime_s"]].rename(columns={"scen": "scen_no"})
-                both = mine.merge(theirs, on=["map", "k", "scen_no"], suffixes=("", "_ref"))
-                if len(both):
-                    ratio = math.exp((both.runtime_s.clip(lower=1e-3).map(math.log) -
-                                      both.runtime_s_ref.clip(lower=1e-3).map(math.log)).mean())
-                    row += f"   {c}: {ratio:.2f}x on {len(both)}"
-            lines.append(row)
-    return "\n".join(lines)
+def run_one(exe: str, run: Run, limit: float, clock: str, memory_mb: float, columns) -> dict:
+    """Solves one run in a process of its own; a run the executable could not finish (killed, out of memory) is a
+    row with status `crashed`, so that it counts as unsolved and the benchmark goes on."""
+    with tempfile.TemporaryDirectory() as tmp:
+        stats = Path(tmp) / "row.csv"
+        cmd = [exe, "-m", str(run.map_path), "-a", str(run.scen_path), "-k", str(run.k), "-t", f"{limit:g}",
+               "--clock", clock, "--memoryLimit", f"{memory_mb:g}", "-o", str(stats),
+               *configs.executable_args(run.config, run.model)]
+        out = subprocess.run(cmd, capture_output=True, text=True)
+        if out.returncode == 2:  # bad input: the suite itself is wrong, stop
+            raise InputError(f"{' '.join(cmd)}: {out.stderr.strip()}")
+        rows = list(read_rows(stats)) if stats.exists() else []
+    if out.returncode == 0 and len(rows) == 1:
+        row = rows[0]
+        if row["solver"] != run.solver:  # the registry's name must be the engine's (tests/test_configs.py)
+            raise InputError(f"{' '.join(cmd)}: the executable names the solver {row['solver']}, not {run.solver}")
+    else:
+        print(f"warning: {' '.join(cmd)} exited {out.returncode}: {out.stderr.strip()[-300:]}", file=sys.stderr)
+        row = {**{c: "" for c in columns}, "solver": run.solver, "status": "crashed"}
+    row.update(map=run.map_path.name, scen=run.scen_path.name, k=run.k, clock=clock, time_limit=f"{limit:g}")
+    return row
 
 
+@reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", type=Path, default=Path("maps/movingai"))
     p.add_argument("--csv", type=Path, default=Path("results/frontier.csv"))
     p.add_argument("--time-limit", type=float, default=30.0)
+    p.add_argument("--clock", choices=["cpu", "wall"], default="cpu")
     p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=list(CONFIGS))
+    p.add_argument("--configs", nargs="+", default=DEFAULT_CONFIGS, choices=list(configs.REGISTRY), metavar="NAME",
+                   help=f"names of mlcbs.configs.REGISTRY, in priority order (default: {' '.join(DEFAULT_CONFIGS)})")
+    p.add_argument("--maps-only", nargs="+", metavar="MAP", choices=[m for m, _ in SUITE])
+    p.add_argument("--memory-limit", type=float, default=4096, help="MB per run (the executable's --memoryLimit)")
     p.add_argument("--exe", default=shutil.which("mlcbs"), help="the executable (default: mlcbs on PATH)")
     p.add_argument("--reference", type=Path, default=REFERENCE)
+    p.add_argument("--report-only", action="store_true", help="print and write the report of the CSV, run nothing")
     a = p.parse_args(argv)
-    if a.exe is None:
-        p.error("the mlcbs executable is not on PATH (pip install .); or give --exe")
-    a.csv.parent.mkdir(parents=True, exist_ok=True)
-    finished = done(a.csv)
-    todo = [r for r in runs(a.maps, a.configs) if (r[1].name, r[2].name, r[3], r[0]) not in finished]
-    print(f"{len(todo)} runs to do ({len(finished)} in {a.csv}), {a.time_limit:g} s each, {a.workers} at a time",
-          flush=True)
-    with ThreadPoolExecutor(max_workers=a.workers) as pool:
-        for line in pool.map(lambda r: run_one(a.exe, *r, a.time_limit, a.csv), todo):
-            print(line, flush=True)
+    done = check_settings(a.csv, a.clock, a.time_limit)
+    if not a.report_only:
+        if a.exe is None:
+            p.error("the mlcbs executable is not on PATH (pip install .); or give --exe")
+        todo = [r for r in runs(a.maps, a.configs, a.maps_only) if r.key() not in done]
+        print(f"{len(todo)} runs to do ({len(done)} in {a.csv}), {a.time_limit:g} s ({a.clock} clock) each, "
+              f"{a.workers} at a time", flush=True)
+        columns = stats_columns(a.exe, a.maps)
+        with ThreadPoolExecutor(max_workers=max(1, a.workers)) as pool:
+            futures = {pool.submit(run_one, a.exe, r, a.time_limit, a.clock, a.memory_limit, columns): r for r in todo}
+            for f in as_completed(futures):
+                row, r = f.result(), futures[f]
+                append_row(a.csv, row)
+                print(f"{r.map_name} k={r.k} scen {r.scen} {r.solver}: {row['status']} {row['runtime_s'] or '-'} s",
+                      flush=True)
+    text = frontier_report.report_file(a.csv, a.configs, a.reference if a.reference.exists() else None)
     print()
-    print(report(a.csv, a.configs, a.reference))
+    print(text)
+    table = a.csv.with_name(f"{a.csv.stem}_table.txt")
+    table.write_text(text + "\n", encoding="utf-8")
+    print(f"\n(written to {table})")
     return 0
 
 

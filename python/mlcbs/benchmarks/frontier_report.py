@@ -1,0 +1,226 @@
+"""The frontier benchmark's report: solved counts, the commonly solved instances, the ratios to the reference
+solvers of ../shared/reference/cbsh2rtc.csv and issue 9's criteria as PASS/FAIL lines (see frontier.py)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pandas as pd
+
+from .. import configs
+from ..errors import InputError
+
+INSTANCE = ["map", "k", "scen_no"]
+REF_WDG, REF_FULL, REF_CHBP = "CBSH2-RTC-wdg", "CBSH2-RTC-full", "CBSH2-RTC-CHBP"
+REFERENCE_SOLVERS = [REF_WDG, REF_FULL, REF_CHBP]
+BASELINE = "CBSH2-WDG"
+RATIO_TARGET = 0.7       # criterion (b): runtime geometric mean at most 0.7x of CBSH2-RTC-full's
+EARLIER_WDG_RATIO = 0.50  # (c): our CBSH2-WDG / CBSH2-RTC-wdg as measured earlier (the machine-speed check)
+MIN_TIME = 1e-3           # runtimes below the clocks' resolution count as 1 ms in geometric means
+
+
+def load_results(csv: Path) -> pd.DataFrame:
+    """The frontier CSV's rows with `map` the map's stem, `scen_no` the scenario's number and `config` the
+    registry name of the solver (the model dropped)."""
+    df = pd.read_csv(csv)
+    missing = {"map", "scen", "k", "solver", "status", "cost", "runtime_s", "hl_expanded"} - set(df.columns)
+    if missing:
+        raise InputError(f"{csv}: not a frontier results file (no columns {sorted(missing)})")
+    df["map"] = df["map"].map(lambda p: Path(p).stem)
+    scen = df["scen"].astype(str).str.extract(r"-(\d+)\.scen$", expand=False)
+    if scen.isna().any():
+        raise InputError(f"{csv}: scenario names not of the form <map>-random-<n>.scen: "
+                         f"{sorted(df.scen[scen.isna()].unique())[:3]}")
+    df["scen_no"] = scen.astype(int)
+    df["config"] = df.solver.map(configs.config_of)
+    return df
+
+
+def load_reference(path: Path) -> pd.DataFrame:
+    ref = pd.read_csv(path)
+    missing = {"suite", "map", "k", "scen", "solver", "status", "cost", "runtime_s"} - set(ref.columns)
+    if missing:
+        raise InputError(f"{path}: not the reference file (no columns {sorted(missing)})")
+    ref = ref[ref.suite == "frontier"].rename(columns={"scen": "scen_no"})
+    return ref.assign(config=ref.solver)
+
+
+def _solved(df: pd.DataFrame, solver: str) -> pd.DataFrame:
+    return df[(df.config == solver) & (df.status == "optimal")].set_index(INSTANCE)
+
+
+def gm_ratio(mine: pd.DataFrame, theirs: pd.DataFrame) -> tuple[float, int]:
+    """Geometric mean of runtime mine / theirs over the instances both solved (indexed by INSTANCE), and how many."""
+    both = mine.index.intersection(theirs.index)
+    if len(both) == 0:
+        return math.nan, 0
+    logs = [math.log(max(mine.runtime_s[i], MIN_TIME)) - math.log(max(theirs.runtime_s[i], MIN_TIME)) for i in both]
+    return math.exp(sum(logs) / len(logs)), len(both)
+
+
+def _fmt_ratio(ratio: float, n: int) -> str:
+    return "-" if n == 0 else f"{ratio:.2f}x on {n}"
+
+
+class Frontier:
+    """The run's rows and the reference's, with the counts and ratios the report and its criteria use."""
+
+    def __init__(self, df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str]):
+        self.df = df[df.config.isin(config_names)]
+        self.configs = [c for c in config_names if (self.df.config == c).any()]
+        self.ref = ref if ref is not None else pd.DataFrame(columns=[*INSTANCE, "config", "status", "cost",
+                                                                          "runtime_s"])
+        self.ref_solvers = [s for s in REFERENCE_SOLVERS if (self.ref.config == s).any()]
+
+    def reached(self, config: str) -> pd.Index:
+        return self.df[self.df.config == config].set_index(INSTANCE).index
+
+    def solved(self, config: str) -> pd.DataFrame:
+        return _solved(self.df, config)
+
+    def ref_solved(self, solver: str, on: pd.Index | None = None) -> pd.DataFrame:
+        s = _solved(self.ref, solver)
+        return s if on is None else s[s.index.isin(on)]
+
+    def ratio(self, config: str, solver: str) -> tuple[float, int]:
+        return gm_ratio(self.solved(config), self.ref_solved(solver))
+
+    def common(self) -> pd.Index:
+        """The instances every configuration of the report solved."""
+        sets = [self.solved(c).index for c in self.configs]
+        out = sets[0] if sets else pd.Index([])
+        for s in sets[1:]:
+            out = out.intersection(s)
+        return out
+
+    def cost_disagreements(self) -> list[str]:
+        rows = pd.concat([self.df[self.df.status == "optimal"], self.ref[self.ref.status == "optimal"]])
+        out = []
+        for key, g in rows.groupby(INSTANCE):
+            if g.cost.astype(float).nunique() > 1:
+                costs = ", ".join(f"{c} {int(v)}" for c, v in zip(g.config, g.cost.astype(float)))
+                out.append(f"  {key[0]} k={key[1]} scen {key[2]}: {costs}")
+        return out
+
+
+def _map_ks(f: Frontier) -> list[tuple]:
+    """The (map, k) of the run, in the run's order, then the reference's others."""
+    pairs = list(zip(f.df["map"], f.df.k)) + list(zip(f.ref["map"], f.ref.k))
+    return list(dict.fromkeys((m, int(k)) for m, k in pairs))
+
+
+def _cell(text: str, width: int) -> str:
+    return f"{text:>{width}}"
+
+
+def _solved_table(f: Frontier, width: int) -> list[str]:
+    names = f.configs + f.ref_solvers
+    lines = ["solved per (map, k): ours of the instances reached; the reference's of 5 (measured elsewhere)",
+             f"{'map':<24}{'k':>4}" + "".join(_cell(n, width) for n in names)]
+    for m, k in _map_ks(f):
+        row = f"{m:<24}{k:>4}"
+        for c in f.configs:
+            g = f.df[(f.df.config == c) & (f.df["map"] == m) & (f.df.k == k)]
+            row += _cell(f"{int((g.status == 'optimal').sum())}/{len(g)}" if len(g) else "-", width)
+        for s in f.ref_solvers:
+            g = f.ref[(f.ref.config == s) & (f.ref["map"] == m) & (f.ref.k == k)]
+            row += _cell(str(int((g.status == "optimal").sum())), width)
+        lines.append(row)
+    total = f"{'total':<28}" + "".join(_cell(f"{len(f.solved(c))}/{len(f.reached(c))}", width) for c in f.configs)
+    return lines + [total + "".join(_cell(str(len(f.ref_solved(s))), width) for s in f.ref_solvers)]
+
+
+def _common_table(f: Frontier, width: int) -> list[str]:
+    common = f.common()
+    lines = [f"on the {len(common)} instances every configuration solves: mean CT nodes expanded / mean runtime s",
+             f"{'map':<24}{'k':>4}{'n':>4}" + "".join(_cell(c, width) for c in f.configs)]
+    groups = [((m, k), common[(common.get_level_values("map") == m) & (common.get_level_values("k") == k)])
+              for m, k in _map_ks(f)] + [(("all", ""), common)]
+    for (m, k), on in groups:
+        if len(on) == 0:
+            continue
+        row = f"{m:<24}{k:>4}{len(on):>4}"
+        for c in f.configs:
+            s = f.solved(c).loc[on]
+            row += _cell(f"{s.hl_expanded.mean():.0f} / {s.runtime_s.mean():.2f}", width)
+        lines.append(row)
+    return lines
+
+
+def _reference_table(f: Frontier, width: int) -> list[str]:
+    lines = ["against the reference: its solved count (of all 45, and of the instances each configuration reached);",
+             "per configuration the runtime geometric mean mlcbs / reference on the instances both solve (count)",
+             f"{'reference':<18}{'solved':>7}" + "".join(_cell(c, width) for c in f.configs)]
+    for s in REFERENCE_SOLVERS:
+        row = f"{s:<18}{len(f.ref_solved(s)):>7}"
+        for c in f.configs:
+            ratio, n = f.ratio(c, s)
+            row += _cell(f"{len(f.ref_solved(s, f.reached(c)))} | {_fmt_ratio(ratio, n)}", width)
+        lines.append(row + ("" if s in f.ref_solvers else "   (no frontier rows in the reference)"))
+    return lines
+
+
+def _verdict(ok: bool | None) -> str:
+    return "n/a " if ok is None else "PASS" if ok else "FAIL"
+
+
+def criteria(f: Frontier) -> list[str]:
+    """Issue 9's criteria: (a) the best reasoning configuration solves at least as many as CBSH2-RTC-full, (b) its
+    runtime geometric mean is at most 0.7x of CBSH2-RTC-full's on the instances both solve, (c) alongside, the
+    machine-speed check CBSH2-WDG / CBSH2-RTC-wdg, (d) the learned configuration solves more than CHBP."""
+    lines = ["issue 9's criteria"]
+    full_suite = len(f.ref.drop_duplicates(INSTANCE)) or None
+
+    def partial(c: str) -> str:
+        n = len(f.reached(c))
+        return f" [partial: {n} of {full_suite} instances reached]" if full_suite and n < full_suite else ""
+
+    reasoning = [c for c in f.configs if c in configs.REASONING]
+    if reasoning:
+        best = max(reasoning, key=lambda c: (len(f.solved(c)), -f.ratio(c, REF_FULL)[0]
+                                             if f.ratio(c, REF_FULL)[1] else -math.inf))
+        mine, theirs = len(f.solved(best)), len(f.ref_solved(REF_FULL, f.reached(best)))
+        lines.append(f"(a) {_verdict(mine >= theirs)}  best reasoning configuration {best} solved {mine} >= "
+                     f"{REF_FULL} {theirs} on the same instances{partial(best)}")
+        ratio, n = f.ratio(best, REF_FULL)
+        lines.append(f"(b) {_verdict(ratio <= RATIO_TARGET if n else None)}  {best} / {REF_FULL} runtime geometric "
+                     f"mean {_fmt_ratio(ratio, n)} commonly solved, target <= {RATIO_TARGET}x")
+    else:
+        lines += ["(a) n/a   no reasoning configuration in the run", "(b) n/a   no reasoning configuration in the run"]
+    if BASELINE in f.configs:
+        ratio, n = f.ratio(BASELINE, REF_WDG)
+        why = "" if n else f" (the reference has no {REF_WDG} rows solved in the frontier suite)"
+        lines.append(f"(c) info  {BASELINE} rerun / {REF_WDG} runtime geometric mean {_fmt_ratio(ratio, n)}, earlier "
+                     f"measured {EARLIER_WDG_RATIO:.2f}x (the machine-speed check){why}")
+    else:
+        lines.append(f"(c) n/a   {BASELINE} not in the run")
+    learned = [c for c in f.configs if c in configs.ML]
+    for c in learned:
+        mine, theirs = len(f.solved(c)), len(f.ref_solved(REF_CHBP, f.reached(c)))
+        lines.append(f"(d) {_verdict(mine > theirs)}  {c} solved {mine} > {REF_CHBP} {theirs} on the same "
+                     f"instances{partial(c)}")
+    if not learned:
+        lines.append("(d) n/a   no learned configuration in the run")
+    return lines
+
+
+def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], title: str = "") -> str:
+    f = Frontier(df, ref, config_names)
+    width = max([16] + [len(c) + 2 for c in f.configs + f.ref_solvers])
+    models = sorted(set(s for s in f.df.solver if ":" in s))
+    lines = [title] if title else []
+    if models:
+        lines.append("models: " + ", ".join(models))
+    lines += _solved_table(f, width) + [""] + _common_table(f, width)
+    lines += [""] + _reference_table(f, 2 * width) + [""] + criteria(f) + [""]
+    disagree = f.cost_disagreements()
+    lines.append(f"optimal costs disagreeing between configurations or with the reference: {len(disagree)} instances")
+    return "\n".join(lines + disagree)
+
+
+def report_file(csv: Path, config_names: list[str], reference: Path | None) -> str:
+    df = load_results(csv)
+    settings = ", ".join(f"{c}={df[c].iloc[0]}" for c in ("clock", "time_limit") if c in df.columns and len(df))
+    return report(df, load_reference(reference) if reference is not None else None, config_names,
+                  f"results: {csv} ({settings})")

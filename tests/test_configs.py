@@ -1,0 +1,75 @@
+"""The registry of named configurations (mlcbs.configs): every name is the solver name the engine prints, through
+Python and through the executable, and the Hydra solver presets of those names have the same options."""
+
+import dataclasses
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+from omegaconf import OmegaConf
+
+import mlcbs
+from mlcbs.files import read_rows
+from mlcbs import configs
+from mlcbs.experiment import SolverConfig
+
+REPO = Path(__file__).resolve().parents[1]
+MAPS = REPO / "maps" / "movingai"
+MODEL = "room-32-32-4-ml-o"
+EXE = shutil.which("mlcbs")
+if EXE is None:
+    pytest.fail("the mlcbs executable is not on PATH (pip install .)", pytrace=False)
+
+
+def test_registry_holds_the_paper_reasoning_and_learned_configurations():
+    assert list(configs.CONFIGS) == ["CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"]
+    assert list(configs.REASONING) == [f"CBSH2-WDG+{r}" for r in ("T", "C", "R", "T+C", "T+R", "C+R", "T+C+R")]
+    assert list(configs.ML) == ["CBSH2-WDG+T+C+R+ML"]
+    assert configs.REGISTRY == {**configs.CONFIGS, **configs.REASONING, **configs.ML}
+
+
+@pytest.mark.parametrize("name", [n for n in configs.REGISTRY if not configs.needs_model(n)])
+def test_name_is_the_solver_name_of_python_and_the_executable(name, tmp_path):
+    inst = mlcbs.Instance.load(MAPS / "empty-16-16.map", MAPS / "empty-16-16-random-1.scen", k=2)
+    assert mlcbs.solve(inst, **configs.REGISTRY[name]).solver == name
+    assert executable_solver(tmp_path, configs.executable_args(name)) == name
+
+
+def test_learned_name_is_the_executables_with_the_model(tmp_path):
+    name = "CBSH2-WDG+T+C+R+ML"
+    assert configs.solver_name(name, MODEL) == f"{name}:{MODEL}"
+    assert executable_solver(tmp_path, configs.executable_args(name, MODEL)) == f"{name}:{MODEL}"
+    assert configs.config_of(f"{name}:{MODEL}") == name and configs.config_of("CBSH2-WDG+T") == "CBSH2-WDG+T"
+    # Python names the same search by its selector (the weights have no name there)
+    weights = mlcbs.load_model(MODEL)
+    inst = mlcbs.Instance.load(MAPS / "empty-16-16.map", MAPS / "empty-16-16-random-1.scen", k=2)
+    solved = mlcbs.solve(inst, **configs.REGISTRY[name], linear_weights=weights).solver
+    assert solved == name.replace("+ML", "+linear")
+    with pytest.raises(ValueError, match="needs a model"):
+        configs.executable_args(name)
+    with pytest.raises(ValueError, match="takes no model"):
+        configs.solver_name("CBSH2-WDG", MODEL)
+
+
+def executable_solver(tmp_path: Path, args: list[str]) -> str:
+    stats = tmp_path / "stats.csv"
+    stats.unlink(missing_ok=True)
+    done = subprocess.run([EXE, "-m", MAPS / "empty-16-16.map", "-a", MAPS / "empty-16-16-random-1.scen", "-k", "2",
+                           "-o", stats, *args], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return next(iter(read_rows(stats)))["solver"]
+
+
+def test_hydra_solver_presets_of_registry_names_have_its_options():
+    defaults = {f.name: f.default for f in dataclasses.fields(SolverConfig)}
+    checked = set()
+    for path in sorted((REPO / "conf" / "solver").glob("*.yaml")):
+        preset = OmegaConf.to_container(OmegaConf.load(path))
+        if preset.get("name") not in configs.REGISTRY:
+            continue
+        options = {**defaults, **{k: v for k, v in preset.items() if k != "defaults"}}
+        expected = {"selector": "o0", "bypass": True, **configs.REGISTRY[preset["name"]]}
+        assert {k: options[k] for k in expected} == expected, path
+        checked.add(preset["name"])
+    assert {"CBS", "ICBS", "CBSH2-WDG", "CBSH2-WDG+T", "CBSH2-WDG+T+C", "CBSH2-WDG+T+R"} <= checked

@@ -1,0 +1,134 @@
+"""The frontier benchmark (mlcbs.benchmarks.frontier): the report's counts, ratios and criteria on hand-made
+CSVs, and a run on a tiny instance that resumes, refuses another clock or limit and survives a crashed run."""
+
+import shutil
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from mlcbs.benchmarks import frontier, frontier_report
+from mlcbs.files import read_rows
+
+REPO = Path(__file__).resolve().parents[1]
+MAPS = REPO / "maps" / "movingai"
+EXE = shutil.which("mlcbs")
+if EXE is None:
+    pytest.fail("the mlcbs executable is not on PATH (pip install .)", pytrace=False)
+ML = "CBSH2-WDG+T+C+R+ML"
+CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", ML]
+
+
+def write_results(path: Path, rows: list[tuple]) -> Path:
+    """rows: (config or solver, scen, status, cost, runtime_s, hl_expanded), all room-32-32-4 k = 30."""
+    pd.DataFrame([dict(map="room-32-32-4.map", scen=f"room-32-32-4-random-{s}.scen", k=30, solver=c, status=st,
+                       cost=cost, runtime_s=t, hl_expanded=n, clock="cpu", time_limit=30)
+                  for c, s, st, cost, t, n in rows]).to_csv(path, index=False)
+    return path
+
+
+def write_reference(path: Path, rows: list[tuple]) -> Path:
+    """rows: (solver, scen, status, cost, runtime_s), room-32-32-4 k = 30, plus a p1 row that must be ignored."""
+    rows = [("frontier", *r) for r in rows] + [("p1", "CBSH2-RTC-full", 9, "optimal", 1, 0.001)]
+    pd.DataFrame([dict(suite=su, map="room-32-32-4", k=30, scen=s, solver=c, status=st, cost=cost, runtime_s=t,
+                       hl_expanded=1, peak_rss_mb=1, time_limit_s=30) for su, c, s, st, cost, t in rows]
+                 ).to_csv(path, index=False)
+    return path
+
+
+MODEL_SOLVER = f"{ML}:room-32-32-4-ml-o"
+OURS = [("CBSH2-WDG", 1, "optimal", 100, 2.0, 40), ("CBSH2-WDG", 2, "timeout", None, 30, 9), ("CBSH2-WDG", 3, "timeout", None, 30, 9),
+        ("CBSH2-WDG+T+C+R", 1, "optimal", 100, 0.5, 10), ("CBSH2-WDG+T+C+R", 2, "optimal", 200, 1.0, 5),
+        ("CBSH2-WDG+T+C+R", 3, "timeout", None, 30, 9),
+        (MODEL_SOLVER, 1, "optimal", 100, 0.4, 20), (MODEL_SOLVER, 2, "optimal", 200, 2.0, 5),
+        (MODEL_SOLVER, 3, "optimal", 300, 8.0, 7)]
+REFERENCE = [("CBSH2-RTC-wdg", 1, "optimal", 100, 4.0), ("CBSH2-RTC-wdg", 2, "timeout", None, 30),
+             ("CBSH2-RTC-wdg", 3, "timeout", None, 30),
+             ("CBSH2-RTC-full", 1, "optimal", 100, 1.0), ("CBSH2-RTC-full", 2, "optimal", 200, 2.0),
+             ("CBSH2-RTC-full", 3, "timeout", None, 30),
+             ("CBSH2-RTC-CHBP", 1, "optimal", 100, 1.0), ("CBSH2-RTC-CHBP", 2, "optimal", 200, 1.0),
+             ("CBSH2-RTC-CHBP", 3, "timeout", None, 30)]
+
+
+def line(text: str, start: str) -> str:
+    """The first line of the report starting so (a (map, k) has one in each table)."""
+    found = [s for s in text.splitlines() if s.startswith(start)]
+    assert found, (start, text)
+    return found[0]
+
+
+def test_report_counts_ratios_and_criteria(tmp_path):
+    text = frontier_report.report_file(write_results(tmp_path / "f.csv", OURS), CONFIGS,
+                                       write_reference(tmp_path / "ref.csv", REFERENCE))
+    assert line(text, "room-32-32-4              30").split() == ["room-32-32-4", "30", "1/3", "2/3", "3/3", "1", "2", "2"]
+    assert line(text, "total").split() == ["total", "1/3", "2/3", "3/3", "1", "2", "2"]
+    # only scen 1 is solved by all three: its CT nodes and runtime
+    assert "on the 1 instances every configuration solves" in text
+    assert line(text, "all").split() == ["all", "1", "40", "/", "2.00", "10", "/", "0.50", "20", "/", "0.40"]
+    # ratios: WDG / RTC-wdg 2/4 on scen 1; T+C+R / full (0.5/1 * 1/2)^(1/2); ML / CHBP (0.4/1 * 2/1)^(1/2)
+    assert "0.50x on 1" in line(text, "CBSH2-RTC-wdg")
+    assert line(text, "CBSH2-RTC-full").split()[1:12] == ["2", "2", "|", "2.00x", "on", "1", "2", "|", "0.50x", "on", "2"]
+    assert f"{(0.4 * 2.0) ** 0.5:.2f}x on 2" in line(text, "CBSH2-RTC-CHBP")
+    assert line(text, "(a)").startswith("(a) PASS  best reasoning configuration CBSH2-WDG+T+C+R solved 2 >= "
+                                        "CBSH2-RTC-full 2")
+    assert line(text, "(b)").startswith("(b) PASS") and "0.50x on 2" in line(text, "(b)")
+    assert line(text, "(c)").startswith("(c) info") and "0.50x on 1" in line(text, "(c)")
+    assert line(text, "(d)").startswith(f"(d) PASS  {ML} solved 3 > CBSH2-RTC-CHBP 2")
+    assert "partial" not in text
+    assert line(text, "optimal costs disagreeing").endswith(": 0 instances")
+
+
+def test_report_fails_criteria_and_lists_cost_disagreements(tmp_path):
+    # T+C+R solves scen 2 only, slower than the reference (2.56 / 2); ML finds another cost there
+    ours = [r for r in OURS if r[0] != "CBSH2-WDG+T+C+R" and r[:2] != (MODEL_SOLVER, 2)]
+    ours += [("CBSH2-WDG+T+C+R", 1, "timeout", None, 30, 9), ("CBSH2-WDG+T+C+R", 2, "optimal", 200, 2.56, 5),
+             ("CBSH2-WDG+T+C+R", 3, "timeout", None, 30, 9), (MODEL_SOLVER, 2, "optimal", 201, 2.0, 5)]
+    ref = [r for r in REFERENCE if r[0] != "CBSH2-RTC-CHBP"] + [("CBSH2-RTC-CHBP", s, "optimal", 100 * s, 1.0)
+                                                                for s in (1, 2, 3)]
+    ref = [r if r[:2] != ("CBSH2-RTC-CHBP", 3) else (*r[:3], 300, 1.0) for r in ref]
+    text = frontier_report.report_file(write_results(tmp_path / "f.csv", ours), CONFIGS,
+                                       write_reference(tmp_path / "ref.csv", ref))
+    assert line(text, "(a)").startswith("(a) FAIL  best reasoning configuration CBSH2-WDG+T+C+R solved 1 >= "
+                                        "CBSH2-RTC-full 2")
+    assert line(text, "(b)").startswith("(b) FAIL") and "1.28x on 1" in line(text, "(b)")
+    assert line(text, "(d)").startswith(f"(d) FAIL  {ML} solved 3 > CBSH2-RTC-CHBP 3")
+    assert line(text, "optimal costs disagreeing").endswith(": 1 instances")
+    assert line(text, "  room-32-32-4 k=30 scen 2:").count("200") == 3 and "201" in text
+
+
+def test_run_resumes_and_refuses_other_settings(tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(frontier, "SUITE", [("empty-16-16", [2])])
+    monkeypatch.setattr(frontier, "SCENARIOS", range(1, 3))
+    monkeypatch.setattr(frontier, "ML_MODELS", {"empty-16-16": "room-32-32-4-ml-o"})
+    csv = tmp_path / "f.csv"
+    args = ["--maps", str(MAPS), "--csv", str(csv), "--time-limit", "5", "--exe", EXE,
+            "--reference", str(tmp_path / "none.csv")]
+    assert frontier.main(args + ["--configs", "CBSH2-WDG", ML]) == 0
+    rows = list(read_rows(csv))
+    # instance-major: both configurations of scenario 1 before scenario 2
+    assert [(r["scen"], r["solver"]) for r in rows] == [
+        (f"empty-16-16-random-{s}.scen", c) for s in (1, 2) for c in ("CBSH2-WDG", f"{ML}:room-32-32-4-ml-o")]
+    assert {(r["status"], r["clock"], r["time_limit"]) for r in rows} == {("optimal", "cpu", "5")}
+    assert (tmp_path / "f_table.txt").read_text().startswith(f"results: {csv} (clock=cpu, time_limit=5")
+    capsys.readouterr()
+    assert frontier.main(args + ["--configs", "CBSH2-WDG", ML, "CBSH2-WDG+T"]) == 0
+    assert capsys.readouterr().out.startswith(f"2 runs to do (4 in {csv})")
+    assert len(list(read_rows(csv))) == 6
+    assert frontier.main(args + ["--configs", "CBSH2-WDG", ML, "CBSH2-WDG+T"]) == 0
+    assert capsys.readouterr().out.startswith(f"0 runs to do (6 in {csv})")
+    assert frontier.main([*args, "--clock", "wall"]) == 2
+    assert frontier.main([*args[:5], "6", *args[6:]]) == 2
+    err = capsys.readouterr().err
+    assert f"{csv}, line 2: measured with clock=cpu time_limit=5, not clock=wall" in err
+    assert "not clock=cpu time_limit=6" in err
+    assert len(list(read_rows(csv))) == 6
+
+
+def test_a_crashed_run_is_an_unsolved_row(tmp_path):
+    crash = tmp_path / "crash"
+    crash.write_text("#!/bin/sh\nkill -9 $$\n")
+    crash.chmod(0o755)
+    run = frontier.Run("CBSH2-WDG", MAPS, "room-32-32-4", 30, 1)
+    row = frontier.run_one(str(crash), run, 1, "cpu", 100, ["map", "scen", "k", "solver", "status", "cost"])
+    assert row == {"map": "room-32-32-4.map", "scen": "room-32-32-4-random-1.scen", "k": 30, "solver": "CBSH2-WDG",
+                   "status": "crashed", "cost": "", "clock": "cpu", "time_limit": "1"}
