@@ -20,18 +20,21 @@ CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", ML]
 
 
 def write_results(path: Path, rows: list[tuple]) -> Path:
-    """rows: (config or solver, scen, status, cost, runtime_s, hl_expanded), all room-32-32-4 k = 30."""
-    pd.DataFrame([dict(map="room-32-32-4.map", scen=f"room-32-32-4-random-{s}.scen", k=30, solver=c, status=st,
-                       cost=cost, runtime_s=t, hl_expanded=n, clock="cpu", time_limit=30)
-                  for c, s, st, cost, t, n in rows]).to_csv(path, index=False)
+    """rows: (config or solver, scen, status, cost, runtime_s, hl_expanded[, k]), room-32-32-4, k = 30 unless given."""
+    pd.DataFrame([dict(map="room-32-32-4.map", scen=f"room-32-32-4-random-{s}.scen", k=(*k, 30)[0], solver=c,
+                       status=st, cost=cost, runtime_s=t, hl_expanded=n, clock="cpu", time_limit=30)
+                  for c, s, st, cost, t, n, *k in rows]).to_csv(path, index=False)
     return path
 
 
 def write_reference(path: Path, rows: list[tuple]) -> Path:
-    """rows: (solver, scen, status, cost, runtime_s), room-32-32-4 k = 30, plus a p1 row that must be ignored."""
-    rows = [("frontier", *r) for r in rows] + [("p1", "CBSH2-RTC-full", 9, "optimal", 1, 0.001)]
-    pd.DataFrame([dict(suite=su, map="room-32-32-4", k=30, scen=s, solver=c, status=st, cost=cost, runtime_s=t,
-                       hl_expanded=1, peak_rss_mb=1, time_limit_s=30) for su, c, s, st, cost, t in rows]
+    """rows: (solver, scen, status, cost, runtime_s), room-32-32-4 k = 30; plus suite p1 at k = 25: CBSH2-RTC-wdg
+    on scenarios 1 and 2 (the speed check's instances) and CBSH2-RTC-full on 9 (not one of ours)."""
+    rows = [("frontier", 30, *r) for r in rows] + [("p1", 25, "CBSH2-RTC-wdg", 1, "optimal", 50, 1.0),
+                                                   ("p1", 25, "CBSH2-RTC-wdg", 2, "timeout", None, 30),
+                                                   ("p1", 25, "CBSH2-RTC-full", 9, "optimal", 1, 0.001)]
+    pd.DataFrame([dict(suite=su, map="room-32-32-4", k=k, scen=s, solver=c, status=st, cost=cost, runtime_s=t,
+                       hl_expanded=1, peak_rss_mb=1, time_limit_s=30) for su, k, c, s, st, cost, t in rows]
                  ).to_csv(path, index=False)
     return path
 
@@ -41,10 +44,10 @@ OURS = [("CBSH2-WDG", 1, "optimal", 100, 2.0, 40), ("CBSH2-WDG", 2, "timeout", N
         ("CBSH2-WDG+T+C+R", 1, "optimal", 100, 0.5, 10), ("CBSH2-WDG+T+C+R", 2, "optimal", 200, 1.0, 5),
         ("CBSH2-WDG+T+C+R", 3, "timeout", None, 30, 9),
         (MODEL_SOLVER, 1, "optimal", 100, 0.4, 20), (MODEL_SOLVER, 2, "optimal", 200, 2.0, 5),
-        (MODEL_SOLVER, 3, "optimal", 300, 8.0, 7)]
-REFERENCE = [("CBSH2-RTC-wdg", 1, "optimal", 100, 4.0), ("CBSH2-RTC-wdg", 2, "timeout", None, 30),
-             ("CBSH2-RTC-wdg", 3, "timeout", None, 30),
-             ("CBSH2-RTC-full", 1, "optimal", 100, 1.0), ("CBSH2-RTC-full", 2, "optimal", 200, 2.0),
+        (MODEL_SOLVER, 3, "optimal", 300, 8.0, 7),
+        # the speed check's reruns of the reference's p1 instances: not part of the frontier tables
+        ("CBSH2-WDG", 1, "optimal", 50, 0.3, 3, 25), ("CBSH2-WDG", 2, "optimal", 70, 3.0, 3, 25)]
+REFERENCE = [("CBSH2-RTC-full", 1, "optimal", 100, 1.0), ("CBSH2-RTC-full", 2, "optimal", 200, 2.0),
              ("CBSH2-RTC-full", 3, "timeout", None, 30),
              ("CBSH2-RTC-CHBP", 1, "optimal", 100, 1.0), ("CBSH2-RTC-CHBP", 2, "optimal", 200, 1.0),
              ("CBSH2-RTC-CHBP", 3, "timeout", None, 30)]
@@ -60,19 +63,22 @@ def line(text: str, start: str) -> str:
 def test_report_counts_ratios_and_criteria(tmp_path):
     text = frontier_report.report_file(write_results(tmp_path / "f.csv", OURS), CONFIGS,
                                        write_reference(tmp_path / "ref.csv", REFERENCE))
-    assert line(text, "room-32-32-4              30").split() == ["room-32-32-4", "30", "1/3", "2/3", "3/3", "1", "2", "2"]
-    assert line(text, "total").split() == ["total", "1/3", "2/3", "3/3", "1", "2", "2"]
+    assert line(text, "room-32-32-4              30").split() == ["room-32-32-4", "30", "1/3", "2/3", "3/3", "2", "2"]
+    assert line(text, "total").split() == ["total", "1/3", "2/3", "3/3", "2", "2"]
     # only scen 1 is solved by all three: its CT nodes and runtime
     assert "on the 1 instances every configuration solves" in text
     assert line(text, "all").split() == ["all", "1", "40", "/", "2.00", "10", "/", "0.50", "20", "/", "0.40"]
-    # ratios: WDG / RTC-wdg 2/4 on scen 1; T+C+R / full (0.5/1 * 1/2)^(1/2); ML / CHBP (0.4/1 * 2/1)^(1/2)
-    assert "0.50x on 1" in line(text, "CBSH2-RTC-wdg")
+    # ratios: T+C+R / full (0.5/1 * 1/2)^(1/2); ML / CHBP (0.4/1 * 2/1)^(1/2)
+    assert "(no frontier rows in the reference)" in line(text, "CBSH2-RTC-wdg")
     assert line(text, "CBSH2-RTC-full").split()[1:12] == ["2", "2", "|", "2.00x", "on", "1", "2", "|", "0.50x", "on", "2"]
     assert f"{(0.4 * 2.0) ** 0.5:.2f}x on 2" in line(text, "CBSH2-RTC-CHBP")
     assert line(text, "(a)").startswith("(a) PASS  best reasoning configuration CBSH2-WDG+T+C+R solved 2 >= "
                                         "CBSH2-RTC-full 2")
     assert line(text, "(b)").startswith("(b) PASS") and "0.50x on 2" in line(text, "(b)")
-    assert line(text, "(c)").startswith("(c) info") and "0.50x on 1" in line(text, "(c)")
+    # the frontier suite has no CBSH2-RTC-wdg rows here either: (c) is on p1, 0.3 / 1.0 where both solve
+    assert line(text, "(c)").startswith("(c) info  CBSH2-WDG rerun / CBSH2-RTC-wdg runtime geometric mean 0.30x "
+                                        "on 1 solved by both on the reference suite p1 (2 instances rerun)")
+    assert "room-32-32-4              25" not in text
     assert line(text, "(d)").startswith(f"(d) PASS  {ML} solved 3 > CBSH2-RTC-CHBP 2")
     assert "partial" not in text
     assert line(text, "optimal costs disagreeing").endswith(": 0 instances")
@@ -132,3 +138,9 @@ def test_a_crashed_run_is_an_unsolved_row(tmp_path):
     row = frontier.run_one(str(crash), run, 1, "cpu", 100, ["map", "scen", "k", "solver", "status", "cost"])
     assert row == {"map": "room-32-32-4.map", "scen": "room-32-32-4-random-1.scen", "k": 30, "solver": "CBSH2-WDG",
                    "status": "crashed", "cost": "", "clock": "cpu", "time_limit": "1"}
+
+
+def test_speed_check_reruns_the_references_p1_instances_of_cbsh2_rtc_wdg(tmp_path):
+    ref = write_reference(tmp_path / "ref.csv", REFERENCE)
+    assert [(r.solver, r.scen_path.name, r.k) for r in frontier.speed_runs(MAPS, ref)] == [
+        ("CBSH2-WDG", "room-32-32-4-random-1.scen", 25), ("CBSH2-WDG", "room-32-32-4-random-2.scen", 25)]

@@ -9,8 +9,9 @@ learned one takes, per map, a shipped model not trained on that map (ML_MODELS).
 same command, instance by instance in the order given, so that a partial run has every configuration of the
 instances it reached and the machine's speed cancels in the ratios. Each run is a process of the executable of its
 own (its memory capped by --memory-limit), its stats row appended to the CSV as it finishes with the clock and the
-limit; a rerun skips the runs already there, and a CSV written with another clock or limit is refused. The report
-(frontier_report) is printed and written to `<csv stem>_table.txt`.
+limit; a rerun skips the runs already there, and a CSV written with another clock or limit is refused. After the
+suite, CBSH2-WDG reruns the reference's suite p1 instances (the machine-speed check: the reference has no
+CBSH2-RTC-wdg frontier rows). The report (frontier_report) is printed and written to `<csv stem>_table.txt`.
 """
 
 from __future__ import annotations
@@ -65,6 +66,13 @@ class Run:
 def runs(maps: Path, config_names: list[str], maps_only: list[str] | None = None) -> list[Run]:
     return [Run(c, maps, map_name, k, scen) for map_name, ks in SUITE if not maps_only or map_name in maps_only
             for k in ks for scen in SCENARIOS for c in config_names]
+
+
+def speed_runs(maps: Path, reference: Path) -> list[Run]:
+    """CBSH2-WDG on the reference's p1 instances of CBSH2-RTC-wdg (it has none in the frontier suite): the
+    machine-speed check, criterion (c) of the report."""
+    instances = frontier_report.speed_instances(frontier_report.load_reference(reference))
+    return [Run(frontier_report.BASELINE, maps, m, int(k), int(s)) for m, k, s in instances.itertuples(index=False)]
 
 
 def check_settings(csv: Path, clock: str, time_limit: float) -> set:
@@ -128,13 +136,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--memory-limit", type=float, default=4096, help="MB per run (the executable's --memoryLimit)")
     p.add_argument("--exe", default=shutil.which("mlcbs"), help="the executable (default: mlcbs on PATH)")
     p.add_argument("--reference", type=Path, default=REFERENCE)
+    p.add_argument("--no-speed-check", action="store_true",
+                   help="do not rerun CBSH2-WDG on the reference's p1 instances (the machine-speed check)")
     p.add_argument("--report-only", action="store_true", help="print and write the report of the CSV, run nothing")
     a = p.parse_args(argv)
     done = check_settings(a.csv, a.clock, a.time_limit)
     if not a.report_only:
         if a.exe is None:
             p.error("the mlcbs executable is not on PATH (pip install .); or give --exe")
-        todo = [r for r in runs(a.maps, a.configs, a.maps_only) if r.key() not in done]
+        planned = runs(a.maps, a.configs, a.maps_only)
+        if frontier_report.BASELINE in a.configs and a.reference.exists() and not a.no_speed_check:
+            planned += speed_runs(a.maps, a.reference)  # after the suite: it is short, and only a check
+        todo = [r for r in planned if r.key() not in done]
         print(f"{len(todo)} runs to do ({len(done)} in {a.csv}), {a.time_limit:g} s ({a.clock} clock) each, "
               f"{a.workers} at a time", flush=True)
         columns = stats_columns(a.exe, a.maps)

@@ -1,5 +1,9 @@
 """The frontier benchmark's report: solved counts, the commonly solved instances, the ratios to the reference
-solvers of ../shared/reference/cbsh2rtc.csv and issue 9's criteria as PASS/FAIL lines (see frontier.py)."""
+solvers of ../shared/reference/cbsh2rtc.csv and issue 9's criteria as PASS/FAIL lines (see frontier.py).
+
+The reference has no CBSH2-RTC-wdg rows in the frontier suite, so the machine-speed check (c) compares CBSH2-WDG
+with it on the reference's suite p1 (instances of other (map, k), run by the same command): rows of the results on
+p1 instances are that check, the others the frontier suite."""
 
 from __future__ import annotations
 
@@ -37,13 +41,22 @@ def load_results(csv: Path) -> pd.DataFrame:
     return df
 
 
+SUITE, SPEED_SUITE = "frontier", "p1"
+
+
 def load_reference(path: Path) -> pd.DataFrame:
+    """The reference's rows of both suites (`suite` frontier, and p1 for the machine-speed check)."""
     ref = pd.read_csv(path)
     missing = {"suite", "map", "k", "scen", "solver", "status", "cost", "runtime_s"} - set(ref.columns)
     if missing:
         raise InputError(f"{path}: not the reference file (no columns {sorted(missing)})")
-    ref = ref[ref.suite == "frontier"].rename(columns={"scen": "scen_no"})
+    ref = ref[ref.suite.isin([SUITE, SPEED_SUITE])].rename(columns={"scen": "scen_no"})
     return ref.assign(config=ref.solver)
+
+
+def speed_instances(ref: pd.DataFrame) -> pd.DataFrame:
+    """The p1 instances CBSH2-RTC-wdg ran (map, k, scen_no): our CBSH2-WDG reruns them for the speed check."""
+    return ref[(ref.suite == SPEED_SUITE) & (ref.config == REF_WDG)][INSTANCE].drop_duplicates()
 
 
 def _solved(df: pd.DataFrame, solver: str) -> pd.DataFrame:
@@ -67,11 +80,21 @@ class Frontier:
     """The run's rows and the reference's, with the counts and ratios the report and its criteria use."""
 
     def __init__(self, df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str]):
-        self.df = df[df.config.isin(config_names)]
+        if ref is None:
+            ref = pd.DataFrame(columns=["suite", *INSTANCE, "config", "status", "cost", "runtime_s"])
+        speed = df.set_index(INSTANCE).index.isin(speed_instances(ref).set_index(INSTANCE).index)
+        self.speed = df[speed & (df.config == BASELINE)]
+        self.speed_ref = ref[ref.suite == SPEED_SUITE]
+        self.df = df[~speed & df.config.isin(config_names)]
         self.configs = [c for c in config_names if (self.df.config == c).any()]
-        self.ref = ref if ref is not None else pd.DataFrame(columns=[*INSTANCE, "config", "status", "cost",
-                                                                          "runtime_s"])
+        self.ref = ref[ref.suite == SUITE]
         self.ref_solvers = [s for s in REFERENCE_SOLVERS if (self.ref.config == s).any()]
+
+    def speed_check(self) -> tuple[float, int, int]:
+        """CBSH2-WDG / CBSH2-RTC-wdg runtime geometric mean on the p1 instances both solve, their count and the
+        p1 instances rerun."""
+        ratio, n = gm_ratio(_solved(self.speed, BASELINE), _solved(self.speed_ref, REF_WDG))
+        return ratio, n, len(self.speed)
 
     def reached(self, config: str) -> pd.Index:
         return self.df[self.df.config == config].set_index(INSTANCE).index
@@ -95,7 +118,7 @@ class Frontier:
         return out
 
     def cost_disagreements(self) -> list[str]:
-        rows = pd.concat([self.df[self.df.status == "optimal"], self.ref[self.ref.status == "optimal"]])
+        rows = pd.concat([d[d.status == "optimal"] for d in (self.df, self.ref, self.speed, self.speed_ref)])
         out = []
         for key, g in rows.groupby(INSTANCE):
             if g.cost.astype(float).nunique() > 1:
@@ -188,13 +211,13 @@ def criteria(f: Frontier) -> list[str]:
                      f"mean {_fmt_ratio(ratio, n)} commonly solved, target <= {RATIO_TARGET}x")
     else:
         lines += ["(a) n/a   no reasoning configuration in the run", "(b) n/a   no reasoning configuration in the run"]
-    if BASELINE in f.configs:
-        ratio, n = f.ratio(BASELINE, REF_WDG)
-        why = "" if n else f" (the reference has no {REF_WDG} rows solved in the frontier suite)"
-        lines.append(f"(c) info  {BASELINE} rerun / {REF_WDG} runtime geometric mean {_fmt_ratio(ratio, n)}, earlier "
-                     f"measured {EARLIER_WDG_RATIO:.2f}x (the machine-speed check){why}")
-    else:
-        lines.append(f"(c) n/a   {BASELINE} not in the run")
+    ratio, n = f.ratio(BASELINE, REF_WDG)
+    where = "frontier suite"
+    if n == 0:  # the reference has no CBSH2-RTC-wdg frontier rows: its suite p1, rerun by the same command
+        ratio, n, rerun = f.speed_check()
+        where = f"reference suite {SPEED_SUITE} ({rerun} instances rerun)"
+    lines.append(f"(c) info  {BASELINE} rerun / {REF_WDG} runtime geometric mean {_fmt_ratio(ratio, n)} "
+                 f"solved by both on the {where}; earlier measured {EARLIER_WDG_RATIO:.2f}x (the machine-speed check)")
     learned = [c for c in f.configs if c in configs.ML]
     for c in learned:
         mine, theirs = len(f.solved(c)), len(f.ref_solved(REF_CHBP, f.reached(c)))
