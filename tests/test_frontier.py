@@ -29,7 +29,7 @@ def write_results(path: Path, rows: list[tuple]) -> Path:
 
 def write_reference(path: Path, rows: list[tuple]) -> Path:
     """rows: (solver, scen, status, cost, runtime_s), room-32-32-4 k = 30; plus suite p1 at k = 25: CBSH2-RTC-wdg
-    on scenarios 1 and 2 (the speed check's instances) and CBSH2-RTC-full on 9 (not one of ours)."""
+    solving scenario 1 (the speed check's instance) but not 2, and CBSH2-RTC-full on 9."""
     rows = [("frontier", 30, *r) for r in rows] + [("p1", 25, "CBSH2-RTC-wdg", 1, "optimal", 50, 1.0),
                                                    ("p1", 25, "CBSH2-RTC-wdg", 2, "timeout", None, 30),
                                                    ("p1", 25, "CBSH2-RTC-full", 9, "optimal", 1, 0.001)]
@@ -45,8 +45,8 @@ OURS = [("CBSH2-WDG", 1, "optimal", 100, 2.0, 40), ("CBSH2-WDG", 2, "timeout", N
         ("CBSH2-WDG+T+C+R", 3, "timeout", None, 30, 9),
         (MODEL_SOLVER, 1, "optimal", 100, 0.4, 20), (MODEL_SOLVER, 2, "optimal", 200, 2.0, 5),
         (MODEL_SOLVER, 3, "optimal", 300, 8.0, 7),
-        # the speed check's reruns of the reference's p1 instances: not part of the frontier tables
-        ("CBSH2-WDG", 1, "optimal", 50, 0.3, 3, 25), ("CBSH2-WDG", 2, "optimal", 70, 3.0, 3, 25)]
+        # the speed check's rerun of a p1 instance: not part of the frontier tables
+        ("CBSH2-WDG", 1, "optimal", 50, 0.3, 3, 25)]
 REFERENCE = [("CBSH2-RTC-full", 1, "optimal", 100, 1.0), ("CBSH2-RTC-full", 2, "optimal", 200, 2.0),
              ("CBSH2-RTC-full", 3, "timeout", None, 30),
              ("CBSH2-RTC-CHBP", 1, "optimal", 100, 1.0), ("CBSH2-RTC-CHBP", 2, "optimal", 200, 1.0),
@@ -77,7 +77,7 @@ def test_report_counts_ratios_and_criteria(tmp_path):
     assert line(text, "(b)").startswith("(b) PASS") and "0.50x on 2" in line(text, "(b)")
     # the frontier suite has no CBSH2-RTC-wdg rows here either: (c) is on p1, 0.3 / 1.0 where both solve
     assert line(text, "(c)").startswith("(c) info  CBSH2-WDG rerun / CBSH2-RTC-wdg runtime geometric mean 0.30x "
-                                        "on 1 solved by both on the reference suite p1 (2 instances rerun)")
+                                        "on 1 solved by both on the reference suite p1 (1 instances rerun)")
     assert "room-32-32-4              25" not in text
     assert line(text, "(d)").startswith(f"(d) PASS  {ML} solved 3 > CBSH2-RTC-CHBP 2")
     assert "partial" not in text
@@ -140,7 +140,7 @@ def test_a_crashed_run_is_an_unsolved_row(tmp_path):
                    "status": "crashed", "cost": "", "clock": "cpu", "time_limit": "1"}
 
 
-def test_speed_check_reruns_the_references_p1_instances_of_cbsh2_rtc_wdg(tmp_path):
+def test_speed_check_reruns_the_p1_instances_cbsh2_rtc_wdg_solved(tmp_path):
     ref = write_reference(tmp_path / "ref.csv", REFERENCE)
     assert [(r.solver, r.scen_path.name, r.k) for r in frontier.speed_runs(MAPS, ref)] == [
-        ("CBSH2-WDG", "room-32-32-4-random-1.scen", 25), ("CBSH2-WDG", "room-32-32-4-random-2.scen", 25)]
+        ("CBSH2-WDG", "room-32-32-4-random-1.scen", 25)]

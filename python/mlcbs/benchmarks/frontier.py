@@ -10,7 +10,7 @@ same command, instance by instance in the order given, so that a partial run has
 instances it reached and the machine's speed cancels in the ratios. Each run is a process of the executable of its
 own (its memory capped by --memory-limit), its stats row appended to the CSV as it finishes with the clock and the
 limit; a rerun skips the runs already there, and a CSV written with another clock or limit is refused. After the
-suite, CBSH2-WDG reruns the reference's suite p1 instances (the machine-speed check: the reference has no
+suite, CBSH2-WDG reruns the reference's suite p1 instances that CBSH2-RTC-wdg solved (the machine-speed check: it has no
 CBSH2-RTC-wdg frontier rows). The report (frontier_report) is printed and written to `<csv stem>_table.txt`.
 """
 
@@ -69,8 +69,8 @@ def runs(maps: Path, config_names: list[str], maps_only: list[str] | None = None
 
 
 def speed_runs(maps: Path, reference: Path) -> list[Run]:
-    """CBSH2-WDG on the reference's p1 instances of CBSH2-RTC-wdg (it has none in the frontier suite): the
-    machine-speed check, criterion (c) of the report."""
+    """CBSH2-WDG on the reference's p1 instances CBSH2-RTC-wdg solved (it has no frontier rows): the machine-speed
+    check, criterion (c) of the report."""
     instances = frontier_report.speed_instances(frontier_report.load_reference(reference))
     return [Run(frontier_report.BASELINE, maps, m, int(k), int(s)) for m, k, s in instances.itertuples(index=False)]
 
