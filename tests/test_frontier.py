@@ -40,7 +40,8 @@ def write_reference(path: Path, rows: list[tuple]) -> Path:
 
 
 MODEL_SOLVER = f"{ML}:room-32-32-4-ml-o"
-OURS = [("CBSH2-WDG", 1, "optimal", 100, 2.0, 40), ("CBSH2-WDG", 2, "timeout", None, 30, 9), ("CBSH2-WDG", 3, "timeout", None, 30, 9),
+OURS = [("CBSH2-WDG", 1, "optimal", 100, 2.0, 40), ("CBSH2-WDG", 2, "timeout", None, 30, 9),
+        ("CBSH2-WDG", 3, "timeout", None, 30, 9),
         ("CBSH2-WDG+T+C+R", 1, "optimal", 100, 0.5, 10), ("CBSH2-WDG+T+C+R", 2, "optimal", 200, 1.0, 5),
         ("CBSH2-WDG+T+C+R", 3, "timeout", None, 30, 9),
         (MODEL_SOLVER, 1, "optimal", 100, 0.4, 20), (MODEL_SOLVER, 2, "optimal", 200, 2.0, 5),
@@ -70,7 +71,8 @@ def test_report_counts_ratios_and_criteria(tmp_path):
     assert line(text, "all").split() == ["all", "1", "40", "/", "2.00", "10", "/", "0.50", "20", "/", "0.40"]
     # ratios: T+C+R / full (0.5/1 * 1/2)^(1/2); ML / CHBP (0.4/1 * 2/1)^(1/2)
     assert "(no frontier rows in the reference)" in line(text, "CBSH2-RTC-wdg")
-    assert line(text, "CBSH2-RTC-full").split()[1:12] == ["2", "2", "|", "2.00x", "on", "1", "2", "|", "0.50x", "on", "2"]
+    assert line(text, "CBSH2-RTC-full").split()[1:12] == ["2", "2", "|", "2.00x", "on", "1",
+                                                          "2", "|", "0.50x", "on", "2"]
     assert f"{(0.4 * 2.0) ** 0.5:.2f}x on 2" in line(text, "CBSH2-RTC-CHBP")
     assert line(text, "(a)").startswith("(a) PASS  best reasoning configuration CBSH2-WDG+T+C+R solved 2 >= "
                                         "CBSH2-RTC-full 2")

@@ -57,7 +57,8 @@ def load_reference(path: Path) -> pd.DataFrame:
 def speed_instances(ref: pd.DataFrame) -> pd.DataFrame:
     """The p1 instances CBSH2-RTC-wdg solved (map, k, scen_no): our CBSH2-WDG reruns them for the speed check (its
     timeouts would add no ratio, only 30 s each)."""
-    return ref[(ref.suite == SPEED_SUITE) & (ref.config == REF_WDG) & (ref.status == "optimal")][INSTANCE].drop_duplicates()
+    solved = (ref.suite == SPEED_SUITE) & (ref.config == REF_WDG) & (ref.status == "optimal")
+    return ref[solved][INSTANCE].drop_duplicates()
 
 
 def _solved(df: pd.DataFrame, solver: str) -> pd.DataFrame:
