@@ -1,29 +1,24 @@
 """Named solver configurations (keyword arguments of mlcbs.solve), as the CBS literature names them.
 
-One registry, REGISTRY: a configuration's name is the solver name the engine prints for its options (the summary
-line, the stats CSV `solver` column, mlcbs.solve(...).solver), checked by tests/test_configs.py. The learned one
-needs a model and is named by the executable with it: CBSH2-WDG+T+C+R+ML is `CBSH2-WDG+T+C+R+ML:<model>`
-(solver_name() below).
+One registry, REGISTRY: the engine's named configurations (mlcbs.configurations(), the registry the executable's
+--config reads) and the learned one on top. A configuration's name is the solver name the engine prints for its
+options (the summary line, the stats CSV `solver` column, mlcbs.solve(...).solver), checked by
+tests/test_configs.py. The learned one needs a model and is named by the executable with it: CBSH2-WDG+T+C+R+ML is
+`CBSH2-WDG+T+C+R+ML:<model>` (solver_name() below).
 """
 
-from itertools import combinations
+from ._core import configurations
+
+_ENGINE = configurations()  # the engine's registry (cpp/include/mlcbs/configurations.hpp): names and options
 
 # The paper's five (Huang et al., AAAI 2021); CONFIGS keeps its old meaning, the paper's set.
-CONFIGS = {
-    "CBS": dict(heuristic="none", selector="earliest", bypass=False),
-    "ICBS": dict(heuristic="none", selector="o0", bypass=True),
-    "CBSH-CG": dict(heuristic="cg", selector="o0", bypass=True),
-    "CBSH-DG": dict(heuristic="dg", selector="o0", bypass=True),
-    "CBSH2-WDG": dict(heuristic="wdg", selector="o0", bypass=True),
-}
+PAPER_NAMES = ("CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG")
+CONFIGS = {name: _ENGINE[name] for name in PAPER_NAMES}
 PAPER = CONFIGS
 
 # Symmetry reasoning on CBSH2-WDG (issue 9), every combination, in the engine's naming order T, C, R.
 _MODULES = {"T": "target", "C": "corridor", "R": "rectangle"}
-REASONING = {
-    "CBSH2-WDG+" + "+".join(letters): {**CONFIGS["CBSH2-WDG"], **{_MODULES[m]: True for m in letters}}
-    for n in (1, 2, 3) for letters in combinations("TCR", n)
-}
+REASONING = {name: options for name, options in _ENGINE.items() if name not in CONFIGS}
 
 # The learned selector on top of all three reasonings; the model is chosen per run (a shipped name or a file).
 ML_SUFFIX = "+ML"
