@@ -20,9 +20,10 @@ def test_table2_reports_node_and_instance_means_and_names_what_is_missing(tmp_pa
     assert next(r for r in rows if r["map"] == "room" and r["model"] == "ML-S")["missing"].startswith("no ")
     text = accuracy.markdown(rows)
     assert "| random | ML-S |" in text and "10.89" in text
-    # With reasoning, the -tcr models and test sets: none here yet, each named as missing.
+    # With reasoning, the -tcr models and test sets: no test set here, no ML-O model yet, each named as missing.
     tcr = accuracy.table(tmp_path, ["random"], None, reasoning=True)
-    assert [r["missing"] for r in tcr] == ["no model random-20-20-25-v1-ml-s-tcr", "no model random-20-20-25-v1-ml-o-tcr"]
+    assert [r["missing"].split(" /")[0] for r in tcr] == ["no test set", "no model random-20-20-25-v1-ml-o-tcr"]
+    assert tcr[0]["missing"].endswith("random-20-20-25-v1-test-tcr.svmrank")
 
 
 def test_references_by_hand(tmp_path):

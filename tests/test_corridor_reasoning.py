@@ -169,8 +169,8 @@ def test_corridor_crossings_with_and_without_corridor_reasoning(name, config):
     assert optimal_sum_of_costs(rows, starts, goals) == by_hand
     inst = instance(rows, starts, goals)
     off = solve_optimal(inst, 10_000, **CROSSING_CONFIGS[config])
-    on = solve_optimal(inst, 10_000, **CROSSING_CONFIGS[config], corridor=True)
-    both = solve_optimal(inst, 10_000, **CROSSING_CONFIGS[config], corridor=True, target=True)
+    on = solve_optimal(inst, 10_000, **{**CROSSING_CONFIGS[config], "corridor": True})
+    both = solve_optimal(inst, 10_000, **{**CROSSING_CONFIGS[config], "corridor": True, "target": True})
     assert off.cost == on.cost == both.cost == by_hand
 
 

@@ -128,7 +128,8 @@ def test_suite_is_the_cbsh2_suite_of_the_benchmark_script(tmp_path):
     assert sorted(solvers.split(",")) == sorted(names)
     for name, config in names.items():
         solver = job_config(f"solver={name}").solver
-        options = {"heuristic": solver.heuristic, "selector": solver.selector, "bypass": solver.bypass}
+        options = {"heuristic": solver.heuristic, "selector": solver.selector, "bypass": solver.bypass,
+                   "target": solver.target, "corridor": solver.corridor, "rectangle": solver.rectangle}
         assert (solver.name, options) == (config, cbsh2_suite.CONFIGS[config])
 
 

@@ -101,7 +101,7 @@ def test_goal_passings_with_and_without_target_reasoning(name, config):
     assert optimal_sum_of_costs(rows, starts, goals) == by_hand
     inst = instance(rows, starts, goals)
     off = solve_optimal(inst, 10_000, **PASSING_CONFIGS[config])
-    on = solve_optimal(inst, 10_000, **PASSING_CONFIGS[config], target=True)
+    on = solve_optimal(inst, 10_000, **{**PASSING_CONFIGS[config], "target": True})
     assert off.cost == on.cost == by_hand
 
 
