@@ -4,14 +4,17 @@
 #   mlcbs-experiment -m experiment=main [scale=paper] [hydra/launcher=joblib|slurm]
 # Default (scale=small): 20 instances per (map, k), three k per map, 60 s on all six maps. scale=paper: 100
 # instances, 10 min (60 min on city and game), the k of the paper's full table (its Table 5, the figures).
-# Shipped models today: random-20-20-25-v1, 31x79-w5 and room-32-32-4 (ML-S); a map without its model stops the
-# sweep at once, naming it (solver=cbsh2,ml-s, or map=..., to run a part).
+# Shipped models: ML-S and ML-O of the six maps; a map without its model stops the sweep at once, naming it.
 #
-# The small grid: three values of k from the paper's range on each map, meant to take CBSH2's success from about
-# 90% down to about 20% at 60 s. The first two are the protocol's collection k and its larger evaluation k
+# The small grid: three values of k per map, meant to take CBSH2's success from about 90% down to about 20% at 60 s.
+# Where the paper's range allows it, the first two are the protocol's collection k and its larger evaluation k
 # (mlcbs.protocol on main: k, larger_k), the third a larger one. A first pick from the ML-S evaluation figures
-# (README) and the paper's table, NOT YET CALIBRATED by measurement: run CBSH2 at the small scale and move the
-# values so that its success spans 90%..20% from the smallest to the largest k.
+# (README) and the paper's table. Measured at 60 s on the CPU clock (results/main), CBSH2's success: random
+# 100/84/56%, warehouse 96/72/36%, room 88/68/28% (calibrated); random's third k would need to be above the paper's
+# range (29) to reach 20%. Maze and lak503d: at 60 s no solver solves the paper's range (maze k = 30: 0 of 8;
+# lak503d k = 100: 0 of 8, results/main-wall), so maze's grid is below it, picked from the frontier suite (30 s:
+# CBSH2-WDG solves 3 of 5 at k = 20, 0 of 3 at 30); lak503d's is still the paper's and needs lowering by
+# measurement.
 defaults:
   - override /solver: cbsh2
 
@@ -33,7 +36,7 @@ hydra:
       small:
         - {map: warehouse-31x79, k: "30,40,48"}     # paper's range 30..54
         - {map: room-32-32-4, k: "22,26,30"}        # 20..34
-        - {map: maze-128-128-2, k: "30,34,40"}      # 30..46
+        - {map: maze-128-128-2, k: "15,20,25"}      # paper 30..46, where nothing solves in 60 s (below)
         - {map: random-20-20-25-v1, k: "18,22,26"}  # 17..29
         - {map: Paris_1_256, k: "180,220,260"}      # 170..290
         - {map: lak503d, k: "100,120,130"}          # 95..130
