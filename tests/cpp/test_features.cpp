@@ -2,6 +2,7 @@
 #include "check.hpp"
 #include "mlcbs/constraint_set.hpp"
 #include "mlcbs/features.hpp"
+#include "mlcbs/node_features.hpp"
 
 using namespace mlcbs;
 
@@ -104,4 +105,31 @@ TEST(feature_names_are_unique_and_complete) {
   CHECK_EQ(names[0], std::string("is_edge"));
   CHECK_EQ(names[22], std::string("cost_minus_individual_max"));
   CHECK_EQ(names[66], std::string("dependency_weight"));
+}
+
+// The search's node features: the same function on the node's read-only view, computed once and only when asked
+// for, after the search's hook (which completes the pair weights feature 67 reads).
+TEST(node_features_come_from_the_node_view_once_and_only_when_asked_for) {
+  Node hand;
+  CTNode node;
+  node.g = 7;
+  node.conflicts = hand.conflicts;
+  std::vector<AgentState> states;
+  for (int a = 0; a < 3; ++a) states.push_back({a, hand.paths[a], ConstraintSet::empty(), 0});
+  std::vector<const AgentState*> agents{&states[0], &states[1], &states[2]};
+  const Deadline deadline(10);
+  const NodeView view{node,     agents,  hand.grid, hand.individual, hand.counts, deadline,
+                      [&](int a) { return std::make_shared<const Mdd>(hand.mdds[a]); }};
+  int hooks = 0;
+  NodeFeatures features(view, [&] {
+    ++hooks;
+    node.pair_weights = hand.weights;  // as the search's heuristic would give them
+  });
+  CHECK_EQ(hooks, 0);
+  const Eigen::MatrixXd expected = hand.features();
+  CHECK(features.raw() == expected);
+  Eigen::MatrixXd normalized = expected;
+  normalize_per_node(normalized);
+  CHECK(features.normalized() == normalized);
+  CHECK_EQ(hooks, 1);
 }
