@@ -141,6 +141,27 @@ def test_a_cpu_clock_limit_stops_the_solve_after_that_much_cpu_time():
     assert r.status == "timeout" and 0.5 <= r.stats["runtime_s"] <= used + 1e-3 and used < 1.5
 
 
+def test_on_the_cpu_clock_the_runtime_split_is_on_it_too():
+    # The split (low level, heuristic, conflicts, oracle) is on the budget's clock. A busy thread beside the solve
+    # makes the process's CPU clock run about twice as fast as the wall clock: a split on the wall clock would then
+    # cover only about half of the CPU runtime, the rest showing as "other".
+    import threading
+    inst = mlcbs.Instance.from_scen(mlcbs.Grid.load(MAPS / "random-32-32-20.map"),
+                                    str(MAPS / "random-32-32-20-random-1.scen"), 40)
+    stop = threading.Event()
+    busy = threading.Thread(target=lambda: [None for _ in iter(stop.is_set, True)])
+    busy.start()
+    try:
+        r = mlcbs.solve(inst, time_limit=30, clock="cpu", selector="o1", node_limit=60)
+    finally:
+        stop.set()
+        busy.join()
+    split = sum(r.stats[f"time_{part}_s"] for part in ("low_level", "heuristic", "conflicts", "oracle"))
+    assert r.stats["time_oracle_s"] > 0 and split <= r.stats["runtime_s"] + 1e-6
+    assert abs(split + r.stats["time_other_s"] - r.stats["runtime_s"]) < 1e-6
+    assert r.stats["time_other_s"] < 0.25 * r.stats["runtime_s"], r.stats
+
+
 def test_none_for_a_grid_is_an_input_error():
     for call in (lambda: mlcbs.Instance.random(None, 5, 1), lambda: mlcbs.Instance.from_agents(None, [(0, 0)], [(1, 1)]),
                  lambda: mlcbs.Instance.from_scen(None, str(MAPS / "empty-16-16-random-1.scen"), 3)):

@@ -140,7 +140,9 @@ class Search {
   std::vector<std::unique_ptr<CTNode>> nodes_;
   std::priority_queue<CTNode*, std::vector<CTNode*>, WorseNode> open_;
   SolverStats stats_;
-  Profiler profiler_;  // the runtime split of stats_, filled in by finish()
+  // The runtime split of stats_, filled in by finish(), on the budget's clock (the process's CPU time with clock =
+  // cpu, which then includes the lookahead threads' time inside the oracle section, as runtime_s does).
+  Profiler profiler_{options_.clock == BudgetClock::Cpu ? &process_cpu_now : &std::chrono::steady_clock::now};
   Worker main_worker_{astar_, stats_, profiler_, nullptr};
   struct ExtraWorker {  // a worker that owns what it refers to
     explicit ExtraWorker(const Grid& grid) : astar(grid) {}

@@ -21,7 +21,7 @@ const char* status_name(Status status);
 struct SolverOptions {
   double time_limit_s = 60.0;     // covers everything the solver does, counted on `clock`
   BudgetClock clock = BudgetClock::Wall;  // wall seconds, or the process's CPU seconds (deadline.hpp); the
-                                          // stats' runtime_s is on the same clock, its split on the wall clock
+                                          // stats' runtime_s and its split are on the same clock
   std::uint64_t node_limit = 0;   // CT nodes expanded; 0 = unlimited
   std::uint64_t seed = 0;         // the only source of randomness (tie-breaking)
   // Typed, never null: by name with selector_type() and heuristic_type(), or set_named_options() (below).
@@ -69,8 +69,8 @@ struct SolverStats {
   std::uint64_t pair_searches = 0, pair_memo_hits = 0, pair_parent_reuses = 0;
   std::uint64_t mdd_builds = 0, mdd_hits = 0, bypasses = 0;
   double runtime_s = 0;       // total time, on the options' clock (wall unless clock = cpu)
-  // The runtime split, in wall seconds, each exclusive of the others (profiler.hpp): their sum never exceeds the
-  // run's wall time, and the rest is "other" (node bookkeeping, goal tests, bypass).
+  // The runtime split, in seconds on the options' clock, each exclusive of the others (profiler.hpp): their sum
+  // never exceeds runtime_s, and the rest is "other" (node bookkeeping, goal tests, bypass).
   double low_level_s = 0;     // space-time A* of the main search
   double heuristic_s = 0;     // CG/DG/WDG, including 2-agent sub-searches and the MDDs they need
   double conflicts_s = 0;     // conflict detection, classification (with its MDDs) and selection, features included

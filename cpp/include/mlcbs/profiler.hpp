@@ -1,9 +1,13 @@
 #pragma once
-// Exclusive wall time per part of a solve (the runtime split of the statistics). Entering a section pauses the
+// Exclusive time per part of a solve (the runtime split of the statistics), on the clock the profiler is given:
+// the steady clock, or the process's CPU time when the solve's budget is CPU seconds (process_cpu_now), so that the
+// split is on the same clock as runtime_s. Entering a section pauses the
 // section it is nested in, and leaving it resumes that one, so every second is charged to exactly one section:
 // the totals are exclusive and never overlap, with no correction by hand. The oracle absorbs what runs inside it
 // (the low-level, heuristic and conflict work of building lookahead children is oracle time), so a section
 // entered inside it is charged to it.
+#include <time.h>
+
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -18,6 +22,10 @@ constexpr std::size_t kNumSections = 4;
 template <class Clock>
 class BasicProfiler {
  public:
+  using TimePoint = typename Clock::time_point;
+  using Now = TimePoint (*)();
+  explicit BasicProfiler(Now now = &Clock::now) : now_(now) {}
+
   // Charges the scope's time to `section` (to the enclosing oracle inside one), pausing the enclosing section.
   class Scope {
    public:
@@ -40,7 +48,7 @@ class BasicProfiler {
   void enter(Section section) {
     if (!open_.empty() && absorbs(open_.back())) section = open_.back();
     if (open_.empty() || open_.back() != section) {  // a section nested in itself just keeps running
-      const auto now = Clock::now();
+      const auto now = now_();
       if (!open_.empty()) spent_[index(open_.back())] += now - since_;
       since_ = now;
     }
@@ -50,17 +58,26 @@ class BasicProfiler {
     const Section section = open_.back();
     open_.pop_back();
     if (open_.empty() || open_.back() != section) {
-      const auto now = Clock::now();
+      const auto now = now_();
       spent_[index(section)] += now - since_;
       since_ = now;
     }
   }
 
   std::array<typename Clock::duration, kNumSections> spent_{};
+  Now now_;
   std::vector<Section> open_;  // the open scopes' sections, innermost last
   typename Clock::time_point since_{};  // when the innermost open section was last resumed
 };
 
 using Profiler = BasicProfiler<std::chrono::steady_clock>;
+
+// The CPU time of the whole process (all threads) as a steady-clock time point: a profiler on the CPU clock.
+inline std::chrono::steady_clock::time_point process_cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return std::chrono::steady_clock::time_point(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec)));
+}
 
 }  // namespace mlcbs
