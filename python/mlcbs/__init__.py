@@ -11,8 +11,8 @@ Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line a
 """
 
 from ._core import (DEFAULT_CONFIGURATION, FEATURE_SCHEMA_VERSION, PAPER_BASELINE, DatasetWriter, Grid, InputError,
-                    Instance, SolveResult, cgroup_memory_limit_mb, check_solution, configurations, default_memory_limit_mb,
-                    feature_names, o1_labels, solve, sum_of_costs)
+                    Instance, SolveResult, cgroup_memory_limit_mb, check_solution, configurations,
+                    default_memory_limit_mb, feature_names, o1_labels, solve, sum_of_costs)
 
 __all__ = ["DEFAULT_CONFIGURATION", "FEATURE_SCHEMA_VERSION", "PAPER_BASELINE", "configurations",
            "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "cgroup_memory_limit_mb",

@@ -22,9 +22,9 @@ only when the instance is finished (written under a `.partial` name first), and 
 row per finished instance, so an interrupted collection resumes with the instances not yet done. The row
 records the caps and the label rule used; resuming a folder with other settings is refused.
 
-Caps per instance: `time_limit` (wall clock, the whole solve; `--clock cpu`: CPU seconds) and `max_nodes_per_instance`, counted in
-written nodes (informative CT nodes, the queries of the .svmrank file): the writer writes exactly that many
-at most and then stops the solve at once, whose status is then `node_limit`. Written nodes are not CT
+Caps per instance: `time_limit` (wall clock, the whole solve; `--clock cpu`: CPU seconds) and
+`max_nodes_per_instance`, counted in written nodes (informative CT nodes, the queries of the .svmrank file): the
+writer writes exactly that many at most and then stops the solve at once, whose status is then `node_limit`. Written nodes are not CT
 expansions: every expansion is observed once, plus once more per bypass, and observations whose node has
 fewer than two conflicts or equal scores are skipped, so expansions = written + skipped - bypasses (up to
 one), and the solver's node_limit would not bound the written count.
