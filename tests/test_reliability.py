@@ -149,7 +149,12 @@ def test_on_the_cpu_clock_the_runtime_split_is_on_it_too():
     inst = mlcbs.Instance.from_scen(mlcbs.Grid.load(MAPS / "random-32-32-20.map"),
                                     str(MAPS / "random-32-32-20-random-1.scen"), 40)
     stop = threading.Event()
-    busy = threading.Thread(target=lambda: [None for _ in iter(stop.is_set, True)])
+
+    def spin():
+        while not stop.is_set():
+            pass
+
+    busy = threading.Thread(target=spin)
     busy.start()
     try:
         r = mlcbs.solve(inst, time_limit=30, clock="cpu", selector="o1", node_limit=60)
