@@ -82,11 +82,11 @@ class ProtocolMap:
 
     @property
     def ml_s(self) -> str:
-        return f"{self.stem}-ml-s"
+        return self.model("ml-s")
 
     @property
     def ml_o(self) -> str:
-        return f"{self.stem}-ml-o"
+        return self.model("ml-o")
 
     def collected_k(self, reasoning: bool = False) -> int:
         """Agents in the collected (training and test) instances: k, or reasoning_k with symmetry reasoning."""

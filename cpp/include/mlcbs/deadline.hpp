@@ -25,9 +25,18 @@ inline bool parse_budget_clock(const std::string& name, BudgetClock& out) {
 }
 inline const char* budget_clock_name(BudgetClock clock) { return clock == BudgetClock::Cpu ? "cpu" : "wall"; }
 
+// The CPU time of the whole process (all threads), as a steady-clock time point: what the Cpu budget counts, and the
+// clock of the runtime split under it (profiler.hpp).
+inline std::chrono::steady_clock::time_point process_cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return std::chrono::steady_clock::time_point(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec)));
+}
+
 class Deadline {
  public:
-  using Clock = std::chrono::steady_clock;  // the wall clock, also for the runtime split (profiler.hpp)
+  using Clock = std::chrono::steady_clock;  // the wall clock
   explicit Deadline(double seconds, BudgetClock clock = BudgetClock::Wall)
       : clock_(clock), start_(now()), end_(seconds >= 1e9 ? std::numeric_limits<double>::infinity() : start_ + seconds) {}
 
@@ -41,12 +50,8 @@ class Deadline {
 
  private:
   double now() const {
-    if (clock_ == BudgetClock::Cpu) {
-      timespec ts{};
-      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-      return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-    }
-    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+    const Clock::time_point t = clock_ == BudgetClock::Cpu ? process_cpu_now() : Clock::now();
+    return std::chrono::duration<double>(t.time_since_epoch()).count();
   }
 
   BudgetClock clock_;

@@ -1,13 +1,11 @@
 #pragma once
-// Exclusive time per part of a solve (the runtime split of the statistics), on the clock the profiler is given:
-// the steady clock, or the process's CPU time when the solve's budget is CPU seconds (process_cpu_now), so that the
-// split is on the same clock as runtime_s. Entering a section pauses the
-// section it is nested in, and leaving it resumes that one, so every second is charged to exactly one section:
-// the totals are exclusive and never overlap, with no correction by hand. The oracle absorbs what runs inside it
+// Exclusive time per part of a solve (the runtime split of the statistics), on the clock the profiler is given: the
+// steady clock, or the process's CPU time when the solve's budget is CPU seconds (process_cpu_now in deadline.hpp),
+// so that the split is on the same clock as runtime_s. Entering a section pauses the section it is nested in, and
+// leaving it resumes that one, so every second is charged to exactly one section: the totals are exclusive and never
+// overlap, with no correction by hand. The oracle absorbs what runs inside it
 // (the low-level, heuristic and conflict work of building lookahead children is oracle time), so a section
 // entered inside it is charged to it.
-#include <time.h>
-
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -71,13 +69,5 @@ class BasicProfiler {
 };
 
 using Profiler = BasicProfiler<std::chrono::steady_clock>;
-
-// The CPU time of the whole process (all threads) as a steady-clock time point: a profiler on the CPU clock.
-inline std::chrono::steady_clock::time_point process_cpu_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return std::chrono::steady_clock::time_point(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec)));
-}
 
 }  // namespace mlcbs
