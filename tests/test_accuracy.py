@@ -28,14 +28,31 @@ def test_table2_reports_node_and_instance_means_and_names_what_is_missing(tmp_pa
 
 def test_references_by_hand(tmp_path):
     # Node 1: O0's order picks the cardinal conflict 1 (labelled 0); 1 of 3 labelled. Node 2: two semis, the
-    # earliest (t = 2, conflict 1) is picked and labelled 1; 1 of 2 labelled.
+    # earliest (t = 2, conflict 1) is picked and labelled 1; 1 of 2 labelled. Node 3: two non-cardinal conflicts,
+    # the later one a corridor conflict, which O0 takes before the plain one (labelled 1); 1 of 2 labelled.
+    (tmp_path / "t.csv").write_text(
+        "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen,reasoning\n"
+        "1,x,0,0,0,0,1,vertex,5,-1,3,semi,10,1,0,none\n"
+        "1,x,0,0,1,0,2,vertex,6,-1,4,cardinal,9,0,1,none\n"
+        "1,x,0,0,2,1,2,edge,7,8,1,non,9,0,0,none\n"
+        "2,x,1,1,0,0,1,vertex,5,-1,5,semi,11,0,0,none\n"
+        "2,x,1,1,1,0,2,vertex,6,-1,2,semi,12,1,1,none\n"
+        "3,x,2,1,0,0,1,vertex,5,-1,1,non,12,0,0,none\n"
+        "3,x,2,1,1,0,2,vertex,6,-1,2,non,11,1,1,corridor\n")
+    refs = accuracy.references(tmp_path / "t.svmrank")
+    assert refs["labelled_share"] == (1 / 3 + 1 / 2 + 1 / 2) / 3
+    assert refs["o0_top_pick"] == 2 / 3
+
+
+def test_references_read_the_reasoning_from_the_features_of_an_older_sidecar(tmp_path):
+    # A sidecar without the reasoning column (written before it): the rank within a class comes from features 68
+    # (target) and 69 (corridor). Node 1: the target conflict goes first (labelled 1). Node 2: no reasoning
+    # features, so the earliest (labelled 0).
     (tmp_path / "t.csv").write_text(
         "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen\n"
-        "1,x,0,0,0,0,1,vertex,5,-1,3,semi,10,1,0\n"
-        "1,x,0,0,1,0,2,vertex,6,-1,4,cardinal,9,0,1\n"
-        "1,x,0,0,2,1,2,edge,7,8,1,non,9,0,0\n"
-        "2,x,1,1,0,0,1,vertex,5,-1,5,semi,11,0,0\n"
-        "2,x,1,1,1,0,2,vertex,6,-1,2,semi,12,1,1\n")
-    refs = accuracy.references(tmp_path / "t.svmrank")
-    assert refs["labelled_share"] == (1 / 3 + 1 / 2) / 2
-    assert refs["o0_top_pick"] == 0.5
+        "1,x,0,0,0,0,1,vertex,5,-1,1,non,10,0,0\n"
+        "1,x,0,0,1,0,2,target,6,-1,4,non,9,1,1\n"
+        "2,x,1,1,0,0,1,vertex,5,-1,2,semi,11,0,0\n"
+        "2,x,1,1,1,0,2,vertex,6,-1,3,semi,10,1,1\n")
+    (tmp_path / "t.svmrank").write_text("0 qid:1 1:0.5\n1 qid:1 68:1\n0 qid:2 1:1\n1 qid:2 1:0\n")
+    assert accuracy.references(tmp_path / "t.svmrank")["o0_top_pick"] == 0.5

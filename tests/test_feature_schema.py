@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 from sklearn.datasets import dump_svmlight_file, load_svmlight_file
 
@@ -65,6 +66,12 @@ def test_the_reasoning_features_are_recorded_with_reasoning_on_and_zero_without(
     # A corridor's length and a rectangle's area are there exactly where the conflict is of that kind (normalised
     # per node, the smallest length of a node can be 0 when every conflict of the node is a corridor one).
     assert not (reasoned[:, 70] > 0)[reasoned[:, 68] == 0].any() and not (reasoned[:, 71] > 0)[reasoned[:, 69] == 0].any()
+    # The sidecar names each conflict's reasoning where its feature says so (the kind features are 0 or 1).
+    split = pd.read_csv(tmp_path / "reasoned.csv")["reasoning"].to_numpy()
+    assert set(split) == {"none", "target", "corridor", "rectangle"}
+    for column, name in ((67, "target"), (68, "corridor"), (69, "rectangle")):
+        assert (split[reasoned[:, column] > 0] == name).all()
+    assert set(pd.read_csv(tmp_path / "plain.csv")["reasoning"]) == {"none"}
 
 
 def test_schema_1_data_trains_a_schema_2_model_with_zero_reasoning_weights(tmp_path):

@@ -17,7 +17,7 @@ from mlcbs.collect import (CollectJob, Share, build_training_set, collect, colle
 
 RANDOM_MAP = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
 ROOM_MAP = str(REPO / "maps" / "movingai" / "room-32-32-4.map")
-SIDECAR = "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen"
+SIDECAR = "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen,reasoning"
 
 
 # --- the protocol --------------------------------------------------------------------------------------------
@@ -68,7 +68,7 @@ def fake_folder(folder, sizes: dict[str, int], label_rule: str = "paper", label_
         for q in range(1, n + 1):
             for c in range(2):
                 svm.append(f"{1 - c} qid:{q} 1:{i}.{q:04d} 2:{c}\n")
-                side.append(f"{q},{name},{q},0,{c},0,1,vertex,3,3,1,non,{10 - c},{1 - c},{1 - c}")
+                side.append(f"{q},{name},{q},0,{c},0,1,vertex,3,3,1,non,{10 - c},{1 - c},{1 - c},none")
         (folder / f"{name}.svmrank").write_text("".join(svm))
         (folder / f"{name}.csv").write_text("\n".join(side) + "\n")
         manifest.append(f"{name},fake.map,2,{i},optimal,{n},{label_rule},{label_fraction}")
@@ -162,6 +162,12 @@ def test_merge_refuses_bad_input_and_never_overwrites(tmp_path):
         merge([a], tmp_path / "m", quota=2)
     assert (tmp_path / "m.svmrank").read_bytes() == before
     assert not list(tmp_path.glob("*.partial*"))
+    # Instances of one folder recorded with different sidecar columns (before and after a new column) are refused.
+    older = fake_folder(tmp_path / "older", {"p": 2, "q": 2})
+    sidecar = older / "q.csv"
+    sidecar.write_text("\n".join(line.rsplit(",", 1)[0] for line in sidecar.read_text().splitlines()) + "\n")
+    with pytest.raises(mlcbs.InputError, match="q.csv: its columns differ"):
+        merge([older], tmp_path / "older-merged")
 
 
 def test_ml_s_and_ml_o_are_built_from_the_protocol(tmp_path, monkeypatch):

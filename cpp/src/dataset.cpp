@@ -49,6 +49,16 @@ const char* cardinality_name(Cardinality c) {
   return "unknown";
 }
 
+const char* reasoning_name(Reasoning r) {
+  switch (r) {
+    case Reasoning::Target: return "target";
+    case Reasoning::Corridor: return "corridor";
+    case Reasoning::Rectangle: return "rectangle";
+    case Reasoning::None: break;
+  }
+  return "none";
+}
+
 }  // namespace
 
 LabelRule parse_label_rule(const std::string& name) {
@@ -86,7 +96,7 @@ DatasetWriter::DatasetWriter(const std::string& svmrank_path, const std::string&
     std::fclose(svmrank_);
     throw;
   }
-  std::fprintf(sidecar_, "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen\n");
+  std::fprintf(sidecar_, "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen,reasoning\n");
 }
 
 DatasetWriter::~DatasetWriter() {
@@ -122,11 +132,11 @@ void DatasetWriter::observe(const NodeObservation& o) {
       std::fprintf(svmrank_, " %d:%.6g", static_cast<int>(j) + 1, (*o.features)(static_cast<Eigen::Index>(i), j));
     std::fputc('\n', svmrank_);
     const Conflict& c = (*o.conflicts)[i];
-    std::fprintf(sidecar_, "%d,%s,%llu,%d,%zu,%d,%d,%s,%d,%d,%d,%s,%s,%d,%d\n", qid, instance_.c_str(),
+    std::fprintf(sidecar_, "%d,%s,%llu,%d,%zu,%d,%d,%s,%d,%d,%d,%s,%s,%d,%d,%s\n", qid, instance_.c_str(),
                  static_cast<unsigned long long>(o.node_id), o.depth, i, c.a1, c.a2, kind_name(c.kind), c.loc1, c.loc2,
                  c.t, cardinality_name(c.cardinality),
                  std::isinf(scores[i]) ? "inf" : std::to_string(static_cast<long long>(scores[i])).c_str(), labels[i],
-                 i == o.chosen ? 1 : 0);
+                 i == o.chosen ? 1 : 0, reasoning_name(c.reasoning));
   }
   if (std::ferror(svmrank_) || std::ferror(sidecar_))  // fail the run now rather than lose the rest of it
     throw OutputError(std::ferror(svmrank_) ? svmrank_path_ : sidecar_path_, "write error while recording");

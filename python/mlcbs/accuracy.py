@@ -21,8 +21,11 @@ import argparse
 import sys
 from pathlib import Path
 
+import numpy as np
+
 from . import protocol
 from .errors import reports_input_errors
+from .files import InputError
 from .model_files import load_model, model_path
 from .ranker import instance_of_qid, load_svmrank, metrics
 
@@ -32,20 +35,39 @@ PAPER_TOP_PICK = {"game": 60.16, "random": 69.03, "maze": 87.69, "room": 67.56, 
 
 
 _CARDINALITY_ORDER = {"cardinal": 0, "semi": 1, "non": 2}
+# O0's order within a class (o0_key in conflict_selector.hpp): target conflicts, then corridor ones, then the rest.
+_REASONING_ORDER = {"target": 0, "corridor": 1, "rectangle": 2, "none": 2}
+_TARGET_FEATURE, _CORRIDOR_FEATURE = 68, 69  # is_target_reasoning, is_corridor (feature schema 2, 1-based)
+
+
+def _reasoning_rank(df, test: Path):
+    """Each conflict's place in O0's order within its class: from the sidecar's `reasoning` column, or, for a
+    sidecar written before it, from the test set's reasoning features. Those are normalised per node, so a
+    feature equal on all of a node's conflicts reads 0 there; the rank is then equal within the node too, and
+    O0's order over the node is the same."""
+    if "reasoning" in df:
+        return df["reasoning"].map(_REASONING_ORDER)
+    data = load_svmrank(test)
+    if len(data.qid) != len(df):
+        raise InputError(f"{test.with_suffix('.csv')}: {len(df)} rows, but {test} has {len(data.qid)} conflicts")
+    target, corridor = data.x[:, _TARGET_FEATURE - 1] > 0, data.x[:, _CORRIDOR_FEATURE - 1] > 0
+    return np.where(target, 0, np.where(corridor, 1, 2))
 
 
 def references(test: Path) -> dict:
     """What a ranking gets without learning, on a test set (its sidecar CSV): the mean share of a node's conflicts
     labelled 1 (a random pick's top-pick accuracy) and the top-pick accuracy of O0's order (cardinal, then
-    semi-cardinal, then the earliest, then the first listed)."""
+    semi-cardinal; within a class target conflicts, then corridor ones, then the rest; then the earliest, then the
+    first listed)."""
     import pandas as pd
 
     sidecar = test.with_suffix(".csv")
     if not sidecar.is_file():
         return {}
-    df = pd.read_csv(sidecar, usecols=["qid", "conflict", "cardinality", "t", "label"])
+    df = pd.read_csv(sidecar, usecols=lambda c: c in {"qid", "conflict", "cardinality", "t", "label", "reasoning"})
     df["order"] = df["cardinality"].map(_CARDINALITY_ORDER)
-    o0_pick = df.sort_values(["qid", "order", "t", "conflict"]).groupby("qid").head(1)
+    df["reasoning_order"] = _reasoning_rank(df, test)
+    o0_pick = df.sort_values(["qid", "order", "reasoning_order", "t", "conflict"]).groupby("qid").head(1)
     return {"labelled_share": float(df.groupby("qid")["label"].mean().mean()),
             "o0_top_pick": float(o0_pick["label"].mean())}
 

@@ -189,9 +189,13 @@ def _read_folder(folder: Path) -> tuple[list[tuple[str, list]], list[str] | None
             by_qid.setdefault(fields[1], ([], []))[0].append(line)
         sidecar_path = folder / f"{name}.csv"
         reader = csv.reader(io.StringIO(read_text(sidecar_path)))
-        header = next(reader, None)
-        if header is None:
+        instance_header = next(reader, None)
+        if instance_header is None:
             raise InputError(f"{sidecar_path}: empty (no header)")
+        if header is not None and instance_header != header:  # e.g. instances recorded before and after a new column
+            raise InputError(f"{sidecar_path}: its columns differ from those of {folder / names[0]}.csv "
+                             f"({','.join(instance_header)} against {','.join(header)})")
+        header = instance_header
         for row in reader:
             if not row or f"qid:{row[0]}" not in by_qid:
                 raise InputError(f"{sidecar_path}: qid {row[0] if row else '(empty row)'} is not in {svmrank.name}")

@@ -2,7 +2,8 @@
 // Training data for a conflict ranker: one SVMrank query per informative CT node (features normalised per node,
 // labels from the O1 ranking), plus a CSV sidecar with each conflict's identity and raw oracle score.
 //   SVMrank line:  label qid:Q 1:v1 2:v2 ... 72:v72 (features.hpp, schema 2)
-//   sidecar row:   qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen
+//   sidecar row:   qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen,reasoning
+//   (reasoning: how the conflict is split, none|target|corridor|rectangle; sidecars before it end at chosen)
 // Nodes with fewer than two conflicts or with all scores equal are skipped (they carry no ranking).
 #include <cstdio>
 #include <mutex>
