@@ -36,10 +36,10 @@ hydra:
       small:
         - {map: warehouse-31x79, k: "30,40,48"}     # paper's range 30..54
         - {map: room-32-32-4, k: "22,26,30"}        # 20..34
-        - {map: maze-128-128-2, k: "15,20,25"}      # paper 30..46, where nothing solves in 60 s (below)
+        - {map: maze-128-128-2, k: "15,17,20"}      # paper 30..46, where nothing solves in 60 s (below)
         - {map: random-20-20-25-v1, k: "18,22,26"}  # 17..29
         - {map: Paris_1_256, k: "180,220,260"}      # 170..290
-        - {map: lak503d, k: "100,120,130"}          # 95..130
+        - {map: lak503d, k: "35,45,55"}             # 95..130, where nothing solves in 60 s (below)
       paper:                                        # the k of the paper's full table
         - {map: warehouse-31x79, k: "range(30,55,3)"}
         - {map: room-32-32-4, k: "range(20,35,2)"}

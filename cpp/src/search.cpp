@@ -471,11 +471,15 @@ void Search::finish(SolveResult& result) {
   }
   stats_.mdd_builds = mdds_->builds();
   stats_.mdd_hits = mdds_->hits();
-  stats_.low_level_s = profiler_.seconds(Section::LowLevel);
-  stats_.heuristic_s = profiler_.seconds(Section::Heuristic);
-  stats_.conflicts_s = profiler_.seconds(Section::Conflicts);
-  stats_.oracle_s = profiler_.seconds(Section::Oracle);
   stats_.runtime_s = deadline_.elapsed();
+  // Under a CPU budget the split is the wall-clock split scaled to the CPU runtime, each part keeping its share:
+  // reading the CPU clock (a system call) at every section change cost a third of some solves.
+  const double wall = deadline_.wall_elapsed();
+  const double scale = deadline_.clock() == BudgetClock::Cpu && wall > 0 ? stats_.runtime_s / wall : 1.0;
+  stats_.low_level_s = scale * profiler_.seconds(Section::LowLevel);
+  stats_.heuristic_s = scale * profiler_.seconds(Section::Heuristic);
+  stats_.conflicts_s = scale * profiler_.seconds(Section::Conflicts);
+  stats_.oracle_s = scale * profiler_.seconds(Section::Oracle);
   stats_.peak_rss_mb = 0;
   if (result.status != Status::Optimal) result.paths.clear();
   result.stats = stats_;

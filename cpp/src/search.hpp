@@ -142,7 +142,7 @@ class Search {
   SolverStats stats_;
   // The runtime split of stats_, filled in by finish(), on the budget's clock (the process's CPU time with clock =
   // cpu, which then includes the lookahead threads' time inside the oracle section, as runtime_s does).
-  Profiler profiler_{options_.clock == BudgetClock::Cpu ? &process_cpu_now : &std::chrono::steady_clock::now};
+  Profiler profiler_;  // on the steady clock; under a CPU budget its split is scaled to the CPU runtime
   Worker main_worker_{astar_, stats_, profiler_, nullptr};
   struct ExtraWorker {  // a worker that owns what it refers to
     explicit ExtraWorker(const Grid& grid) : astar(grid) {}

@@ -25,6 +25,18 @@ TEST(cpu_budget_ignores_time_the_process_does_not_run) {
   CHECK(cpu.clock() == BudgetClock::Cpu && wall.clock() == BudgetClock::Wall);
 }
 
+// expired() reads the CPU clock only when the budget left could be spent (deadline.hpp), yet never misses the end:
+// two threads spending the budget together stop within a few milliseconds of it.
+TEST(cpu_budget_is_seen_soon_after_it_ends_by_every_thread) {
+  const Deadline cpu(0.2, BudgetClock::Cpu);
+  std::thread other([&] { spin_until_expired(cpu); });
+  spin_until_expired(cpu);
+  other.join();
+  CHECK(cpu.elapsed() >= 0.2);
+  CHECK(cpu.elapsed() < 0.2 + 0.02);
+  CHECK(cpu.wall_elapsed() > 0.0);
+}
+
 TEST(budget_clock_names_round_trip_and_others_are_refused) {
   BudgetClock c = BudgetClock::Wall;
   CHECK(parse_budget_clock("cpu", c) && c == BudgetClock::Cpu && std::string(budget_clock_name(c)) == "cpu");

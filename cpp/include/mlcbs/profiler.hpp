@@ -1,7 +1,6 @@
 #pragma once
-// Exclusive time per part of a solve (the runtime split of the statistics), on the clock the profiler is given: the
-// steady clock, or the process's CPU time when the solve's budget is CPU seconds (process_cpu_now in deadline.hpp),
-// so that the split is on the same clock as runtime_s. Entering a section pauses the section it is nested in, and
+// Exclusive time per part of a solve (the runtime split of the statistics), on the steady clock (a solve on a CPU
+// budget scales the split to its CPU runtime; search.cpp). Entering a section pauses the section it is nested in, and
 // leaving it resumes that one, so every second is charged to exactly one section: the totals are exclusive and never
 // overlap, with no correction by hand. The oracle absorbs what runs inside it
 // (the low-level, heuristic and conflict work of building lookahead children is oracle time), so a section
