@@ -9,6 +9,7 @@
 #include "mlcbs/error.hpp"
 #include "mlcbs/heuristic.hpp"
 #include "mlcbs/memory.hpp"
+#include "mlcbs/reasoning.hpp"
 #include "search.hpp"
 
 namespace mlcbs {
@@ -29,9 +30,8 @@ std::string solver_name(const SolverOptions& o) {
   const SelectorType* const o0 = &default_selector();
   const bool plain = !o.heuristic->bounds() && o.selector != o0;
   std::string name = plain ? "CBS" : o.heuristic->solver_name;
-  if (o.target) name += "+T";
-  if (o.corridor) name += "+C";
-  if (o.rectangle) name += "+R";
+  for (const ReasoningType& reasoning : reasoning_types())
+    if (o.*reasoning.option) name += reasoning.suffix;
   if (!plain && o.selector != o0) name += std::string("+") + o.selector->name;
   if (plain && o.selector != earliest) name += std::string("+") + o.selector->name;
   if (plain && o.bypass) name += "+bypass";

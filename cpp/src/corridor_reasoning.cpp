@@ -155,12 +155,8 @@ std::optional<CorridorSegment> Corridors::find(const Conflict& c, const Path& p1
   return CorridorSegment{cell(e1), cell(e2), cell(e1 + 1), cell(e2 - 1), e2 - e1};
 }
 
-void Corridors::mark(std::vector<Conflict>& conflicts, std::size_t from,
-                     const std::function<const Path&(int)>& path_of) const {
-  for (std::size_t i = from; i < conflicts.size(); ++i) {
-    Conflict& c = conflicts[i];
-    if (c.reasoning == Reasoning::None && find(c, path_of(c.a1), path_of(c.a2))) c.reasoning = Reasoning::Corridor;
-  }
+void Corridors::mark(Conflict& c, const Path& p1, const Path& p2) const {
+  if (c.reasoning == Reasoning::None && find(c, p1, p2)) c.reasoning = Reasoning::Corridor;
 }
 
 std::optional<CorridorSplit> Corridors::resolve(const Conflict& c, const AgentState& s1, const AgentState& s2,
@@ -252,6 +248,41 @@ std::optional<CorridorSplit> CorridorMemo::resolve(Corridors& corridors, const C
   if (entries_.size() >= (std::size_t(1) << 16)) entries_.clear();  // bounded: most entries serve one node
   entries_.emplace(key, split);
   return split;
+}
+
+CorridorReasoning::CorridorReasoning(const Grid& grid)
+    : ReasoningModule(Reasoning::Corridor), own_corridors_(std::make_unique<Corridors>(grid)), corridors_(*own_corridors_) {}
+
+CorridorReasoning::CorridorReasoning(Corridors& shared) : ReasoningModule(Reasoning::Corridor), corridors_(shared) {}
+
+void CorridorReasoning::mark(std::vector<Conflict>& conflicts, std::size_t from, const PathOf& path_of) const {
+  for (std::size_t i = from; i < conflicts.size(); ++i) {
+    Conflict& c = conflicts[i];
+    if (c.reasoning == Reasoning::None) corridors_.mark(c, path_of(c.a1), path_of(c.a2));  // paths of plain ones only
+  }
+}
+
+void CorridorReasoning::reclassify(Conflict& c, const Path& p1, const Path& p2) const { corridors_.mark(c, p1, p2); }
+
+bool CorridorReasoning::classify(Conflict& c, const View& view, const MddOf& mdd_of, const Deadline& deadline) {
+  if (const auto s = memo_.resolve(corridors_, c, *view[c.a1], *view[c.a2], deadline)) {
+    c.cardinality = classify_corridor(*s, *mdd_of(c.a1), *mdd_of(c.a2));
+    c.corridor_length = s->segment.length;
+    return true;
+  }
+  c.reasoning = Reasoning::None;  // split as a plain conflict here (usefulness, in the header)
+  return false;
+}
+
+std::optional<ConstraintList> CorridorReasoning::split(const Conflict& c, int side, const View& view,
+                                                       const Deadline& deadline, Profiler& profiler) {
+  Profiler::Scope timed(profiler, Section::Conflicts);
+  if (const auto s = memo_.resolve(corridors_, c, *view[c.a1], *view[c.a2], deadline)) return ConstraintList{s->side[side]};
+  return std::nullopt;
+}
+
+std::unique_ptr<ReasoningModule> CorridorReasoning::for_sub_search() const {
+  return std::make_unique<CorridorReasoning>(corridors_);
 }
 
 }  // namespace mlcbs

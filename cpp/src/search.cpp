@@ -11,8 +11,6 @@
 #include "mlcbs/memory.hpp"
 #include "mlcbs/node_features.hpp"
 #include "mlcbs/node_view.hpp"
-#include "mlcbs/rectangle_reasoning.hpp"
-#include "mlcbs/target_reasoning.hpp"
 #include "node_lookahead.hpp"
 
 namespace mlcbs {
@@ -21,6 +19,13 @@ namespace {
 
 constexpr std::size_t kMddCacheNodes = std::size_t(1) << 24;  // about 200 MB of cached MDDs at most
 constexpr std::size_t kMemoCells = std::size_t(1) << 23;      // about 32 MB of reusable low-level paths
+
+ReasoningModules reasoning_of(const SolverOptions& options, const Grid& grid, const ReasoningModules* enclosing) {
+  if (enclosing == nullptr) return make_reasoning(options, grid);
+  ReasoningModules modules;
+  for (const auto& m : *enclosing) modules.push_back(m->for_sub_search());
+  return modules;
+}
 
 }  // namespace
 
@@ -32,7 +37,7 @@ bool Search::WorseNode::operator()(const CTNode* a, const CTNode* b) const {
 }
 
 Search::Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
-               NodeObserver* observer, SearchScratch* scratch, Corridors* corridors)
+               NodeObserver* observer, SearchScratch* scratch, const ReasoningModules* enclosing)
     : problem_(problem),
       options_(options),
       deadline_(deadline),
@@ -47,12 +52,9 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       heuristic_(options.heuristic->bounds() ? options.heuristic->make() : nullptr),
       avoid_(scratch_.avoid),
       observer_(observer),
-      // Rectangle reasoning happens when conflicts are classified (it needs the agents' MDDs).
+      reasoning_(reasoning_of(options, *problem.grid, enclosing)),
       classify_all_(heuristic_ != nullptr || selector_->needs_cardinality() || observer != nullptr ||
-                    options.rectangle),
-      target_(options.target),
-      corridor_(options.corridor),
-      rectangle_(options.rectangle),
+                    std::any_of(reasoning_.begin(), reasoning_.end(), [](const auto& m) { return m->upgrades(); })),
       resolved_(static_cast<int>(problem.starts.size())),
       threads_(options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
       memory_limit_mb_(options.memory_limit_mb > 0 ? options.memory_limit_mb : default_memory_limit_mb()) {
@@ -61,10 +63,6 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
                                            kMemoCells);
   for (std::size_t a = 0; a < problem.starts.size(); ++a)
     individual_costs_.push_back((*problem.distance_to_goal[a])[problem.starts[a]]);
-  if (corridor_) {
-    if (corridors == nullptr) own_corridors_ = std::make_unique<Corridors>(*problem.grid);
-    corridors_ = corridors != nullptr ? corridors : own_corridors_.get();
-  }
 }
 
 Search::~Search() {
@@ -150,8 +148,8 @@ CTNode* Search::make_root() {
       deadline_.check();
       for (int b = a + 1; b < k; ++b) find_conflicts(a, root->changed[a].path, b, root->changed[b].path, root->conflicts);
     }
-    if (target_) apply_target_reasoning(root->conflicts);
-    if (corridor_) corridors_->mark(root->conflicts, 0, [&](int a) -> const Path& { return root->changed[a].path; });
+    const ReasoningModule::PathOf path_of = [&](int a) -> const Path& { return root->changed[a].path; };
+    for (const auto& m : reasoning_) m->mark(root->conflicts, 0, path_of);
   }
   root->num_conflicts = static_cast<int>(root->conflicts.size());
   nodes_.push_back(std::move(root));
@@ -328,21 +326,22 @@ std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, cons
   return child;
 }
 
+ReasoningModule* Search::owner(Reasoning reasoning) const {
+  if (reasoning != Reasoning::None)
+    for (const auto& m : reasoning_)
+      if (m->owns() == reasoning) return m.get();
+  return nullptr;
+}
+
 ConstraintList Search::split(Worker& w, const Conflict& conflict, int side, const std::vector<const AgentState*>& view) {
-  if (conflict.reasoning == Reasoning::Target) return target_split(conflict, side, view);
-  if (conflict.reasoning == Reasoning::Corridor) {
-    Profiler::Scope timed(w.profiler, Section::Conflicts);
-    if (const auto s = corridor_memo_.resolve(*corridors_, conflict, *view[conflict.a1], *view[conflict.a2], deadline_))
-      return {s->side[side]};
-  }
-  if (conflict.reasoning == Reasoning::Rectangle) return rectangle_split(conflict, side);
+  if (ReasoningModule* m = owner(conflict.reasoning))
+    if (std::optional<ConstraintList> list = m->split(conflict, side, view, deadline_, w.profiler)) return std::move(*list);
   return {resolving_constraint(conflict, side)};
 }
 
 void Search::reclassify(Conflict& c, const std::vector<const AgentState*>& view) const {
   c.cardinality = Cardinality::Unknown;
-  if (corridor_ && c.reasoning == Reasoning::None && corridors_->find(c, view[c.a1]->path, view[c.a2]->path))
-    c.reasoning = Reasoning::Corridor;
+  for (const auto& m : reasoning_) m->reclassify(c, view[c.a1]->path, view[c.a2]->path);
 }
 
 void Search::find_replanned_conflicts(const std::vector<char>& changed, const std::vector<const AgentState*>& view,
@@ -365,42 +364,23 @@ void Search::find_replanned_conflicts(const std::vector<char>& changed, const st
       else find_conflicts(agent, path, other, path_of(other), out);
     }
   }
-  if (target_) apply_target_reasoning(out, first);
-  if (corridor_) corridors_->mark(out, first, path_of);
+  if (reasoning_.empty()) return;
+  const ReasoningModule::PathOf marked_path_of = path_of;  // made once for every module
+  for (const auto& m : reasoning_) m->mark(out, first, marked_path_of);
 }
 
 void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
   Profiler::Scope timed(w.profiler, Section::Conflicts);
+  const ReasoningModule::MddOf module_mdd_of = [this, &view](int a) { return mdd_of(*view[a]); };
   for (Conflict& c : node.conflicts) {
     if (c.cardinality != Cardinality::Unknown) continue;
-    if (c.reasoning == Reasoning::Target) {
-      c.cardinality = classify_target(c, *mdd_of(*view[c.a2]));
-      continue;
-    }
-    if (c.reasoning == Reasoning::Corridor) {
-      if (const auto s = corridor_memo_.resolve(*corridors_, c, *view[c.a1], *view[c.a2], deadline_)) {
-        c.cardinality = classify_corridor(*s, *mdd_of(*view[c.a1]), *mdd_of(*view[c.a2]));
-        c.corridor_length = s->segment.length;
-        continue;
-      }
-      c.reasoning = Reasoning::None;  // split as a plain conflict here (corridor_reasoning.hpp: usefulness)
-    }
+    ReasoningModule* m = owner(c.reasoning);
+    if (m != nullptr && m->classify(c, view, module_mdd_of, deadline_)) continue;
+    // A plain conflict, or one its module gave up here.
     const auto mdd1 = mdd_of(*view[c.a1]), mdd2 = mdd_of(*view[c.a2]);
     c.cardinality = mlcbs::classify(c, *mdd1, *mdd2);
-    // A rectangle is found afresh at every classification: an inherited one may be stale (an agent's constraints
-    // grew), so it is dropped first.
-    if (c.reasoning == Reasoning::Rectangle) {
-      c.reasoning = Reasoning::None;
-      c.rectangle = nullptr;
-    }
-    // Not for a cardinal vertex conflict: its vertex split raises both costs already (and measured on the brute-force
-    // cases, upgrading those doubled the CT nodes; rectangle_reasoning.hpp).
-    if (rectangle_ && c.reasoning == Reasoning::None && c.kind == ConflictKind::Vertex &&
-        c.cardinality != Cardinality::Cardinal) {
-      c.rectangle = find_rectangle(*problem_.grid, c, view[c.a1]->path, view[c.a2]->path, *mdd1, *mdd2, c.cardinality);
-      c.reasoning = c.rectangle != nullptr ? Reasoning::Rectangle : Reasoning::None;
-      if (c.rectangle != nullptr) c.cardinality = c.rectangle->cardinality;
-    }
+    for (const auto& upgrading : reasoning_)
+      if (c.reasoning == Reasoning::None) upgrading->upgrade(c, view[c.a1]->path, view[c.a2]->path, *mdd1, *mdd2);
   }
 }
 
@@ -429,7 +409,7 @@ int Search::solve_pair(Worker& w, const std::vector<const AgentState*>& view, in
   options.threads = 1;
   if (w.pair_scratch == nullptr) w.pair_scratch = std::make_unique<SearchScratch>(*problem_.grid, 2);
   const SolveResult r =
-      Search(pair, options, deadline_, mdds_, nullptr, w.pair_scratch.get(), corridors_).run(/*propagate_timeout=*/true);
+      Search(pair, options, deadline_, mdds_, nullptr, w.pair_scratch.get(), &reasoning_).run(/*propagate_timeout=*/true);
   return r.status == Status::Optimal ? r.cost : r.lower_bound;
 }
 

@@ -8,7 +8,6 @@
 #include "mlcbs/cbs.hpp"
 #include "mlcbs/conflict_avoidance.hpp"
 #include "mlcbs/conflict_selector.hpp"
-#include "mlcbs/corridor_reasoning.hpp"
 #include "mlcbs/ct_node.hpp"
 #include "mlcbs/deadline.hpp"
 #include "mlcbs/features.hpp"
@@ -18,6 +17,7 @@
 #include "mlcbs/node_observer.hpp"
 #include "mlcbs/node_view.hpp"
 #include "mlcbs/profiler.hpp"
+#include "mlcbs/reasoning.hpp"
 #include "mlcbs/rng.hpp"
 #include "low_level_memo.hpp"
 
@@ -65,9 +65,11 @@ class Search {
   // `mdds` may be shared with an enclosing search (same grid and agent ids); null: a private cache.
   // `observer` (optional) is told of every conflict selection.
   // `scratch` (optional) is borrowed instead of made, and handed back empty.
-  // `corridors` (optional, with options.corridor) is shared with an enclosing search on the same grid; null: made.
+  // `enclosing` (optional) are the reasoning modules of an enclosing search on the same grid with the same options,
+  // whose grid-wide state this one shares (ReasoningModule::for_sub_search()); null: made from the options.
   Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
-         NodeObserver* observer = nullptr, SearchScratch* scratch = nullptr, Corridors* corridors = nullptr);
+         NodeObserver* observer = nullptr, SearchScratch* scratch = nullptr,
+         const ReasoningModules* enclosing = nullptr);
   ~Search();
   Search(const Search&) = delete;
   Search& operator=(const Search&) = delete;
@@ -90,15 +92,17 @@ class Search {
   std::unique_ptr<CTNode> make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,
                                      const Conflict& conflict, int side,
                                      const LowLevelMemo::Versions* versions = nullptr);
+  // The module that splits conflicts marked `reasoning`; null for None.
+  ReasoningModule* owner(Reasoning reasoning) const;
   // The constraints child `side` of `conflict` adds, by the conflict's reasoning.
   ConstraintList split(Worker& w, const Conflict& conflict, int side, const std::vector<const AgentState*>& view);
   // A conflict copied to a node where its agents' constraints differ from where it was classified: its class is
-  // unknown again, and a corridor conflict split there as a plain one is a corridor conflict again.
+  // unknown again, and the reasoning modules may mark it again (reclassify()).
   void reclassify(Conflict& c, const std::vector<const AgentState*>& view) const;
   // What make_child did to an agent: gave it a new constraint, and replanned it (its path changed).
   static constexpr char kConstrained = 1, kReplanned = 2;
   // Appends the conflicts of every replanned agent (changed[agent] & kReplanned; its new path in `states`, the
-  // child's) against all others (a pair of two replanned agents once); marks them for the reasoning modules on.
+  // child's) against all others (a pair of two replanned agents once); the reasoning modules mark them.
   void find_replanned_conflicts(const std::vector<char>& changed, const std::vector<const AgentState*>& view,
                                 const std::vector<AgentState>& states, std::vector<Conflict>& out) const;
   void classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
@@ -128,13 +132,8 @@ class Search {
   std::unique_ptr<Heuristic> heuristic_;  // null: none (h is the pathmax bound)
   ConflictAvoidanceTable& avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
-  bool classify_all_;             // every conflict needs its cardinality (heuristic, selector or recorder)
-  bool target_;                   // target reasoning (target_reasoning.hpp)
-  bool corridor_;                 // corridor reasoning (corridor_reasoning.hpp)
-  std::unique_ptr<Corridors> own_corridors_;
-  Corridors* corridors_ = nullptr;  // set with corridor_
-  CorridorMemo corridor_memo_;
-  bool rectangle_;                // rectangle reasoning (rectangle_reasoning.hpp)
+  ReasoningModules reasoning_;    // those switched on, in the registry's order (reasoning.hpp)
+  bool classify_all_;             // every conflict needs its cardinality (heuristic, selector, recorder or reasoning)
   ResolutionCounts resolved_;     // conflicts split on so far (features 6-11)
   std::vector<int> individual_costs_;
   std::vector<std::unique_ptr<CTNode>> nodes_;

@@ -23,4 +23,22 @@ Cardinality classify_target(const Conflict& c, const Mdd& mdd2) {
   return mdd_visits_from(mdd2, c.loc1, c.t) ? Cardinality::Cardinal : Cardinality::SemiCardinal;
 }
 
+void TargetReasoning::mark(std::vector<Conflict>& conflicts, std::size_t from, const PathOf&) const {
+  apply_target_reasoning(conflicts, from);
+}
+
+bool TargetReasoning::classify(Conflict& c, const View&, const MddOf& mdd_of, const Deadline&) {
+  c.cardinality = classify_target(c, *mdd_of(c.a2));
+  return true;
+}
+
+std::optional<ConstraintList> TargetReasoning::split(const Conflict& c, int side, const View& view, const Deadline&,
+                                                     Profiler&) {
+  return target_split(c, side, view);
+}
+
+std::unique_ptr<ReasoningModule> TargetReasoning::for_sub_search() const {
+  return std::make_unique<TargetReasoning>(*this);
+}
+
 }  // namespace mlcbs

@@ -31,6 +31,7 @@ struct SolverOptions {
                                        // (what the authors' code did silently; off by default)
   const HeuristicType* heuristic = &default_heuristic();  // none | cg | dg | wdg
   bool bypass = true;
+  // The reasoning modules' switches, each named by its registry entry (reasoning_types() in reasoning.hpp).
   bool target = false;            // target reasoning: Target conflicts split by length constraints
                                   // (target_reasoning.hpp); off: split by vertex constraints as in the paper
   bool corridor = false;          // corridor reasoning: vertex and edge conflicts of agents crossing a corridor in
@@ -55,8 +56,8 @@ void validate_options(const SolverOptions& options);
 // (an unknown name lists the known ones).
 void set_named_options(SolverOptions& options, const std::string& heuristic, const std::string& selector);
 
-// A short name of the configuration: CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG, then "+T" with target reasoning, "+C"
-// with corridor reasoning, "+R" with rectangle reasoning,
+// A short name of the configuration: CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG, then each reasoning module's suffix in
+// the registry's order (reasoning.hpp: "+T" with target reasoning, "+C" with corridor, "+R" with rectangle),
 // "+selector" when it is not the configuration's usual one and "-nobypass" / "+bypass" when that differs from
 // its usual setting (CBSH2-WDG+T, CBSH2-WDG+C, CBSH2-WDG+T+C+o1, ...).
 std::string solver_name(const SolverOptions& options);

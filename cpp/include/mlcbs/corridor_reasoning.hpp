@@ -39,7 +39,6 @@
 // conflict. O0 orders corridor conflicts after target ones and before plain ones within a class (o0_key).
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -52,6 +51,7 @@
 #include "mlcbs/deadline.hpp"
 #include "mlcbs/grid.hpp"
 #include "mlcbs/mdd.hpp"
+#include "mlcbs/reasoning.hpp"
 
 namespace mlcbs {
 
@@ -93,9 +93,9 @@ class Corridors {
   // edge's cells) lies in a chain and the agents' stays in the chain there run in opposite directions; from the
   // paths alone.
   std::optional<CorridorSegment> find(const Conflict& c, const Path& p1, const Path& p2) const;
-  // Marks the corridor conflicts among conflicts[from..] (Reasoning::Corridor): plain vertex and edge conflicts for
-  // which find() has a segment. path_of(agent) is the agent's path at the node.
-  void mark(std::vector<Conflict>& conflicts, std::size_t from, const std::function<const Path&(int)>& path_of) const;
+  // Marks c as a corridor conflict (Reasoning::Corridor) when it is a plain vertex or edge conflict for which find()
+  // has a segment between these paths.
+  void mark(Conflict& c, const Path& p1, const Path& p2) const;
   // The split of a marked conflict at a node where the agents' states are s1 (of c.a1) and s2 (of c.a2); nullopt
   // when it would not forbid both current paths (the conflict is then split as a plain one). Polls the deadline.
   std::optional<CorridorSplit> resolve(const Conflict& c, const AgentState& s1, const AgentState& s2,
@@ -145,6 +145,26 @@ class CorridorMemo {
   };
   std::mutex mutex_;
   std::unordered_map<Key, std::optional<CorridorSplit>, KeyHash> entries_;
+};
+
+// The module (reasoning.hpp). It gives a conflict up, at a node, when resolve() has no split there; the conflict is
+// marked again where its agents' constraints differ.
+class CorridorReasoning : public ReasoningModule {
+ public:
+  explicit CorridorReasoning(const Grid& grid);   // with its own chains
+  explicit CorridorReasoning(Corridors& shared);  // with an enclosing search's
+  void mark(std::vector<Conflict>& conflicts, std::size_t from, const PathOf& path_of) const override;
+  void reclassify(Conflict& c, const Path& p1, const Path& p2) const override;
+  bool classify(Conflict& c, const View& view, const MddOf& mdd_of, const Deadline& deadline) override;
+  std::optional<ConstraintList> split(const Conflict& c, int side, const View& view, const Deadline& deadline,
+                                      Profiler& profiler) override;
+  // Shares the chains (built once per grid), not the memo (keyed by this search's state versions).
+  std::unique_ptr<ReasoningModule> for_sub_search() const override;
+
+ private:
+  std::unique_ptr<Corridors> own_corridors_;
+  Corridors& corridors_;
+  CorridorMemo memo_;
 };
 
 }  // namespace mlcbs

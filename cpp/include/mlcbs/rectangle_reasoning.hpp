@@ -57,6 +57,7 @@
 #include "mlcbs/conflict.hpp"
 #include "mlcbs/grid.hpp"
 #include "mlcbs/mdd.hpp"
+#include "mlcbs/reasoning.hpp"
 #include "mlcbs/solution.hpp"
 
 namespace mlcbs {
@@ -84,5 +85,23 @@ bool mdd_cut_by(const Mdd& mdd, const ConstraintList& barriers, int width);
 
 // The constraints of child `side` of a rectangle-reasoned conflict.
 inline const ConstraintList& rectangle_split(const Conflict& c, int side) { return c.rectangle->barriers.at(side); }
+
+// The module (reasoning.hpp): marks nothing when conflicts are found; it upgrades the candidates (above) when they are
+// classified, with the MDDs. A rectangle is found afresh at every classification: an inherited one may be stale (an
+// agent's constraints grew), so classify() drops it and the conflict is classified as a plain one again.
+class RectangleReasoning : public ReasoningModule {
+ public:
+  explicit RectangleReasoning(const Grid& grid) : ReasoningModule(Reasoning::Rectangle), grid_(grid) {}
+  void mark(std::vector<Conflict>&, std::size_t, const PathOf&) const override {}
+  bool classify(Conflict& c, const View& view, const MddOf& mdd_of, const Deadline& deadline) override;
+  bool upgrades() const override { return true; }
+  void upgrade(Conflict& c, const Path& p1, const Path& p2, const Mdd& mdd1, const Mdd& mdd2) const override;
+  std::optional<ConstraintList> split(const Conflict& c, int side, const View& view, const Deadline& deadline,
+                                      Profiler& profiler) override;
+  std::unique_ptr<ReasoningModule> for_sub_search() const override;
+
+ private:
+  const Grid& grid_;
+};
 
 }  // namespace mlcbs

@@ -33,6 +33,7 @@
 #include "mlcbs/conflict.hpp"
 #include "mlcbs/ct_node.hpp"
 #include "mlcbs/mdd.hpp"
+#include "mlcbs/reasoning.hpp"
 
 namespace mlcbs {
 
@@ -44,5 +45,16 @@ ConstraintList target_split(const Conflict& c, int side, const std::vector<const
 
 // Cardinal or SemiCardinal (see above), from the MDD of a2 at its current cost and constraints.
 Cardinality classify_target(const Conflict& c, const Mdd& mdd2);
+
+// The module (reasoning.hpp): marks, classifies and splits by the functions above; it never gives a conflict up.
+class TargetReasoning : public ReasoningModule {
+ public:
+  explicit TargetReasoning(const Grid&) : ReasoningModule(Reasoning::Target) {}
+  void mark(std::vector<Conflict>& conflicts, std::size_t from, const PathOf& path_of) const override;
+  bool classify(Conflict& c, const View& view, const MddOf& mdd_of, const Deadline& deadline) override;
+  std::optional<ConstraintList> split(const Conflict& c, int side, const View& view, const Deadline& deadline,
+                                      Profiler& profiler) override;
+  std::unique_ptr<ReasoningModule> for_sub_search() const override;
+};
 
 }  // namespace mlcbs

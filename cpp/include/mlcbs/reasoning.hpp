@@ -1,0 +1,77 @@
+#pragma once
+// The symmetry-reasoning interface and the registry of modules. A module marks the conflicts it splits
+// (Conflict::reasoning), classifies them and gives their children's constraints; the search runs the modules its
+// options switch on, in the registry's order. Adding one: its own file pair (a class deriving from
+// ReasoningModule), its Reasoning value (conflict.hpp), its option (SolverOptions) and one line in
+// reasoning_types() (reasoning.cpp).
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mlcbs/conflict.hpp"
+#include "mlcbs/ct_node.hpp"
+#include "mlcbs/deadline.hpp"
+#include "mlcbs/grid.hpp"
+#include "mlcbs/mdd.hpp"
+#include "mlcbs/profiler.hpp"
+
+namespace mlcbs {
+
+// One search's instance of a module (a 2-agent WDG sub-search has its own, from for_sub_search()). Its hooks may
+// run on several lookahead threads at once: what it memoises must be thread-safe.
+class ReasoningModule {
+ public:
+  using View = std::vector<const AgentState*>;  // every agent's state at the node
+  using PathOf = std::function<const Path&(int agent)>;
+  using MddOf = std::function<std::shared_ptr<const Mdd>(int agent)>;  // the agent's MDD at the node
+
+  explicit ReasoningModule(Reasoning owns) : owns_(owns) {}
+  virtual ~ReasoningModule() = default;
+  // The mark of the conflicts it splits.
+  Reasoning owns() const { return owns_; }
+
+  // Marks those of conflicts[from..], just found between the node's paths (path_of), that it splits.
+  virtual void mark(std::vector<Conflict>& conflicts, std::size_t from, const PathOf& path_of) const = 0;
+  // A conflict copied to a node where its agents' constraints differ (same paths): whatever classification decided
+  // at the other node no longer holds.
+  virtual void reclassify(Conflict&, const Path& /*p1*/, const Path& /*p2*/) const {}
+  // Classifies a conflict it marked. False: it gives the conflict up at this node (marks it None), and the search
+  // classifies it as a plain one.
+  virtual bool classify(Conflict& c, const View& view, const MddOf& mdd_of, const Deadline& deadline) = 0;
+  // Whether it takes plain conflicts when they are classified (upgrade()): the search then classifies every node.
+  virtual bool upgrades() const { return false; }
+  // May take a plain conflict (None) just classified from its agents' MDDs at their paths.
+  virtual void upgrade(Conflict&, const Path& /*p1*/, const Path& /*p2*/, const Mdd& /*mdd1*/,
+                       const Mdd& /*mdd2*/) const {}
+  // The constraints of child `side` of a conflict it marked; nullopt: it is split as a plain one. `profiler` is the
+  // calling worker's.
+  virtual std::optional<ConstraintList> split(const Conflict& c, int side, const View& view, const Deadline& deadline,
+                                              Profiler& profiler) = 0;
+  // The module of a 2-agent sub-search of this one on the same grid: shares what depends on the grid alone.
+  virtual std::unique_ptr<ReasoningModule> for_sub_search() const = 0;
+
+ private:
+  Reasoning owns_;
+};
+
+struct SolverOptions;  // cbs.hpp
+
+// A module by name: its option, its part of the solver's name and what makes it for a search on a grid.
+struct ReasoningType {
+  const char* name;              // "target", "corridor", "rectangle"
+  const char* suffix;            // "+T", "+C", "+R" (solver_name() in cbs.hpp)
+  bool SolverOptions::*option;   // switches it on
+  std::unique_ptr<ReasoningModule> (*make)(const Grid& grid);
+};
+// Every module, in the order the search runs them and the solver's name lists them: target, corridor, rectangle.
+// The order is part of the outputs: target marks first (corridor marks only unmarked conflicts), and rectangle
+// takes only the conflicts the others leave plain once classified.
+const std::vector<ReasoningType>& reasoning_types();
+
+using ReasoningModules = std::vector<std::unique_ptr<ReasoningModule>>;
+// The modules the options switch on, in the registry's order, for a search on `grid`.
+ReasoningModules make_reasoning(const SolverOptions& options, const Grid& grid);
+
+}  // namespace mlcbs
