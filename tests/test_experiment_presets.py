@@ -10,8 +10,10 @@ import subprocess
 import sys
 
 import pandas as pd
+import pytest
 from hydra import compose, initialize_config_dir
 
+import mlcbs
 from conftest import REPO
 from mlcbs import experiment as app
 from mlcbs import protocol
@@ -153,3 +155,14 @@ def test_the_slurm_launcher_preset_takes_its_time_from_the_limits():
         assert launcher._target_.endswith("SlurmLauncher")
         assert (launcher.timeout_min, launcher.partition, launcher.array_parallelism) == (70, "cpu", 64)
         assert json.loads(json.dumps(launcher.mem_gb)) == 8
+
+
+def test_the_cbsh2_suite_runs_reasoning_on_either_clock_and_keeps_a_csv_to_one(tmp_path):
+    from mlcbs.runs import run_jobs
+    jobs = cbsh2_suite.jobs(REPO / "maps" / "movingai", 5, ["CBSH2-WDG+T+C+R"], ["warehouse-10-20-10-2-1"], "cpu")
+    assert {j.options["clock"] for j in jobs} == {"cpu"} and all(j.options["rectangle"] for j in jobs)
+    csv = tmp_path / "suite.csv"
+    assert len(list(run_jobs(jobs[:1], csv))) == 1  # one solve, its row written
+    cbsh2_suite.check_one_clock(csv, "cpu")
+    with pytest.raises(mlcbs.InputError, match="suite.csv: its runs are on the cpu clock, not wall"):
+        cbsh2_suite.check_one_clock(csv, "wall")

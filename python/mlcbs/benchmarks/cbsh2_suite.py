@@ -1,6 +1,12 @@
 """CBS, ICBS, CBSH-CG, CBSH-DG and CBSH2-WDG on the CBSH2 issue's suite, 60 s limit, one command:
 
     python -m mlcbs.benchmarks.cbsh2_suite [--csv results/cbsh2_suite.csv] [--workers 2] [--time-limit 60]
+                                           [--configs NAME ...] [--clock wall|cpu]
+
+--configs also takes the reasoning configurations (CBSH2-WDG+T+C+R, ...; mlcbs.configs.REASONING), for the
+symmetry-reasoning issue's check on this suite: the same optimal costs and more solved. --clock cpu counts the
+limit in CPU seconds of the solving process (the figures do not depend on the machine's load); the clock is part
+of each run's key; a CSV holds runs of one clock (another is refused, naming the file).
 
 Rows are appended to the CSV as runs finish; run the same command again to resume. Prints one table per
 (map, k): solved, median/mean runtime and CT nodes expanded on the instances solved by all configurations,
@@ -12,12 +18,15 @@ The frontier suite of the symmetry-reasoning issue is mlcbs.benchmarks.frontier.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
 import pandas as pd
 
-from ..configs import CONFIGS
+from ..configs import CONFIGS, REASONING
+from ..errors import reports_input_errors
+from ..files import InputError
 from .report import commonly_solved_table, cost_disagreements, node_ratio
 from ..runs import Job, default_workers, run_with_progress
 
@@ -32,28 +41,50 @@ SUITE = [
 ]
 
 
-def jobs(maps: Path, time_limit: float, configs: list[str], maps_only: list[str] | None = None) -> list[Job]:
-    # CBSH2-WDG and its ICBS baseline first, so that an interrupted run already has the main comparison.
-    priority = ["CBSH2-WDG", "ICBS", "CBSH-DG", "CBSH-CG", "CBS"]
+SUITE_CONFIGS = {**CONFIGS, **REASONING}
+
+
+def jobs(maps: Path, time_limit: float, configs: list[str], maps_only: list[str] | None = None,
+         clock: str = "wall") -> list[Job]:
+    # CBSH2-WDG and its ICBS baseline first, so that an interrupted run already has the main comparison; the
+    # reasoning configurations next to it.
+    priority = ["CBSH2-WDG", *REASONING, "ICBS", "CBSH-DG", "CBSH-CG", "CBS"]
     instances = [(map_name, k, i) for map_name, scens, ks in SUITE for k in ks for i in scens
                  if not maps_only or map_name in maps_only]
     return [Job(str(maps / f"{map_name}.map"), str(maps / f"{map_name}-random-{i}.scen"), k, c,
-                {**CONFIGS[c], "time_limit": time_limit})
+                {**SUITE_CONFIGS[c], "time_limit": time_limit, "clock": clock})
             for c in sorted(configs, key=priority.index) for map_name, k, i in instances]
 
 
+def check_one_clock(csv_path: Path, clock: str) -> None:
+    """Refuses to add runs on `clock` to a CSV of runs on the other (their tables would mix the two)."""
+    if not csv_path.is_file():
+        return
+    df = pd.read_csv(csv_path, usecols=lambda c: c == "job")
+    if "job" not in df:
+        return  # written before the job keys: the runner refuses to append to it
+    clocks = {json.loads(j).get("options", {}).get("clock", "wall") for j in df["job"].dropna()}
+    if clocks - {clock}:
+        raise InputError(f"{csv_path}: its runs are on the {', '.join(sorted(clocks))} clock, not {clock}; "
+                         "give another --csv")
+
+
+@reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", type=Path, default=Path("maps/movingai"))
     p.add_argument("--csv", type=Path, default=Path("results/cbsh2_suite.csv"))
     p.add_argument("--time-limit", type=float, default=60.0)
     p.add_argument("--workers", type=int, default=default_workers())
-    p.add_argument("--configs", nargs="+", choices=list(CONFIGS), default=list(CONFIGS))
+    p.add_argument("--configs", nargs="+", choices=list(SUITE_CONFIGS), default=list(CONFIGS))
+    p.add_argument("--clock", choices=["wall", "cpu"], default="wall", help="what the limit counts (default wall)")
     p.add_argument("--maps-only", nargs="+", metavar="MAP", help="only these maps of the suite")
     a = p.parse_args(argv)
-    run_with_progress(jobs(a.maps, a.time_limit, a.configs, a.maps_only), a.csv, a.workers)
+    check_one_clock(a.csv, a.clock)
+    run_with_progress(jobs(a.maps, a.time_limit, a.configs, a.maps_only, a.clock), a.csv, a.workers)
     df = pd.read_csv(a.csv)
-    print(f"\nresults: {a.csv} ({a.time_limit:g} s limit; times and nodes on instances solved by all)")
+    print(f"\nresults: {a.csv} ({a.time_limit:g} s limit on the {a.clock} clock; times and nodes on instances solved "
+          "by all)")
     print(commonly_solved_table(df, a.configs))
     if {"ICBS", "CBSH2-WDG"} <= set(a.configs):
         ratio, n = node_ratio(df, "ICBS", "CBSH2-WDG")
