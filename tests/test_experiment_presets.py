@@ -69,10 +69,11 @@ def test_main_sweeps_the_stated_k_per_map_on_the_protocol_s_evaluation_instances
     grid = {}
     for j in jobs:
         grid.setdefault(j["map"], set()).add(int(j["k"]))
-    assert grid == {"warehouse-31x79": {30, 40, 48}, "room-32-32-4": {22, 26, 30}, "maze-128-128-2": {15, 20, 25},
-                    "random-20-20-25-v1": {18, 22, 26}, "Paris_1_256": {180, 220, 260}, "lak503d": {100, 120, 130}}
-    for m in protocol.MAPS:  # the protocol's collection k is the smallest, except on maze (nothing solves it in 60 s)
-        if m.short != "maze":
+    assert grid == {"warehouse-31x79": {30, 40, 48}, "room-32-32-4": {22, 26, 30}, "maze-128-128-2": {15, 17, 20},
+                    "random-20-20-25-v1": {18, 22, 26}, "Paris_1_256": {180, 220, 260}, "lak503d": {35, 45, 55}}
+    # The protocol's collection k is the smallest, except on maze and game (nothing solves it in 60 s).
+    for m in protocol.MAPS:
+        if m.short not in ("maze", "game"):
             assert min(grid[{"31x79-w5": "warehouse-31x79"}.get(m.stem, m.stem)]) == m.k
     assert len(jobs) == 6 * 3 * 2 and {j["instance"] for j in jobs} == {"0", "1"}
     # the maps are the protocol's six

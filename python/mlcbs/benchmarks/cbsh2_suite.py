@@ -46,14 +46,14 @@ SUITE_CONFIGS = {**CONFIGS, **REASONING}
 
 def jobs(maps: Path, time_limit: float, configs: list[str], maps_only: list[str] | None = None,
          clock: str = "wall") -> list[Job]:
-    # CBSH2-WDG and its ICBS baseline first, so that an interrupted run already has the main comparison; the
-    # reasoning configurations next to it.
+    # Instance by instance, every configuration of an instance in turn, CBSH2-WDG first, so that an interrupted run
+    # compares them all on the instances it reached.
     priority = ["CBSH2-WDG", *REASONING, "ICBS", "CBSH-DG", "CBSH-CG", "CBS"]
     instances = [(map_name, k, i) for map_name, scens, ks in SUITE for k in ks for i in scens
                  if not maps_only or map_name in maps_only]
     return [Job(str(maps / f"{map_name}.map"), str(maps / f"{map_name}-random-{i}.scen"), k, c,
                 {**SUITE_CONFIGS[c], "time_limit": time_limit, "clock": clock})
-            for c in sorted(configs, key=priority.index) for map_name, k, i in instances]
+            for map_name, k, i in instances for c in sorted(configs, key=priority.index)]
 
 
 def check_one_clock(csv_path: Path, clock: str) -> None:
