@@ -12,9 +12,9 @@
 # (README) and the paper's table. Measured at 60 s on the CPU clock (results/main), CBSH2's success: random
 # 100/84/56%, warehouse 96/72/36%, room 88/68/28% (calibrated); random's third k would need to be above the paper's
 # range (29) to reach 20%. Maze and lak503d: at 60 s no solver solves the paper's range (maze k = 30: 0 of 8;
-# lak503d k = 100: 0 of 8, results/main-wall), so maze's grid is below it, picked from the frontier suite (30 s:
-# CBSH2-WDG solves 3 of 5 at k = 20, 0 of 3 at 30); lak503d's is still the paper's and needs lowering by
-# measurement.
+# lak503d k = 100: 0 of 8, results/main-wall), so their grids are below it, by measurement at 60 s on the CPU
+# clock: maze CBSH2 solves 9/8/4 of 10 at k = 15/17/20 (0 of 4 at 25); lak503d 2 of 4 at k = 50, 0 of 4 at 65
+# and 80 (results/calibration/lak503d_runs.csv). City (the paper's 180..260) is harder than meant: 6/3/1 of 10.
 defaults:
   - override /solver: cbsh2
 
