@@ -13,7 +13,7 @@
 # 100/84/56%, warehouse 96/72/36%, room 88/68/28% (calibrated); random's third k would need to be above the paper's
 # range (29) to reach 20%. Maze and lak503d: at 60 s no solver solves the paper's range (maze k = 30: 0 of 8;
 # lak503d k = 100: 0 of 8, results/main-wall), so their grids are below it, by measurement at 60 s on the CPU
-# clock: maze CBSH2 solves 9/8/4 of 10 at k = 15/17/20 (0 of 4 at 25); lak503d 2 of 4 at k = 50, 0 of 4 at 65
+# clock: maze CBSH2 solves 18/16/7 of 20 at k = 15/17/20 (0 of 4 at 25); lak503d 2 of 4 at k = 50, 0 of 4 at 65
 # and 80 (results/calibration/lak503d_runs.csv). City (the paper's 180..260) is harder than meant: 6/3/1 of 10.
 defaults:
   - override /solver: cbsh2
