@@ -1,6 +1,7 @@
 #include "mlcbs/configurations.hpp"
 
 #include "mlcbs/error.hpp"
+#include "mlcbs/named.hpp"
 
 namespace mlcbs {
 
@@ -33,12 +34,8 @@ const std::vector<Configuration>& configurations() {
 }
 
 const Configuration& configuration(const std::string& name) {
-  std::string known;
-  for (const Configuration& c : configurations()) {
-    if (c.name == name) return c;
-    known += (known.empty() ? "" : ", ") + c.name;
-  }
-  throw InputError("", 0, "unknown configuration '" + name + "': one of " + known);
+  if (const Configuration* c = find_named(configurations(), name)) return *c;
+  throw InputError("", 0, "unknown configuration '" + name + "': one of " + names_of(configurations()));
 }
 
 void apply(const Configuration& c, SolverOptions& o) {

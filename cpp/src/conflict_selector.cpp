@@ -5,6 +5,7 @@
 
 #include "mlcbs/error.hpp"
 #include "mlcbs/features.hpp"
+#include "mlcbs/named.hpp"
 #include "mlcbs/oracle.hpp"
 
 namespace mlcbs {
@@ -74,11 +75,8 @@ const std::vector<SelectorType>& selector_types() {
 }
 
 const SelectorType& selector_type(const std::string& name) {
-  for (const SelectorType& type : selector_types())
-    if (name == type.name) return type;
-  std::string known;
-  for (const SelectorType& type : selector_types()) known += (known.empty() ? "" : ", ") + std::string(type.name);
-  throw InputError("", 0, "unknown conflict selector '" + name + "' (known: " + known + ")");
+  if (const SelectorType* type = find_named(selector_types(), name)) return *type;
+  throw InputError("", 0, "unknown conflict selector '" + name + "' (known: " + names_of(selector_types()) + ")");
 }
 
 const SelectorType& default_selector() {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <limits>
 
 #include "mlcbs/rectangle_reasoning.hpp"
 
@@ -82,14 +81,6 @@ int cells_of(const Conflict& c, int out[2]) {
 
 int location_at(const Path& p, int t) { return p[std::min<std::size_t>(t, p.size() - 1)]; }
 
-// A lower bound of the grid distance (4-neighbour moves) from v to the nearest of the cells.
-int manhattan_to(const Grid& grid, int v, const int* cells, int count) {
-  int best = std::numeric_limits<int>::max();
-  for (int i = 0; i < count; ++i)
-    best = std::min(best, std::abs(grid.x(v) - grid.x(cells[i])) + std::abs(grid.y(v) - grid.y(cells[i])));
-  return best;
-}
-
 }  // namespace
 
 int num_features_of_schema(int version) { return version == 1 ? 67 : version == 2 ? kNumFeatures : 0; }
@@ -164,10 +155,13 @@ Eigen::MatrixXd conflict_features(const FeatureInput& in) {
       const int dt = time_expanded_distance(d, std::abs(other.t - t));
       if (dt <= kRadius) row(33 + dt) += 1;
     }
+    // An agent whose grid distance at t from the cells is over 2 * kRadius is too far at every tau: a step changes
+    // the distance by at most one, so within kRadius steps of t it stays over kRadius. The Manhattan distance to
+    // cells[0] bounds it (an edge conflict's second cell is one step further at most, hence the + 1).
+    const int cx = in.grid->x(cells[0]), cy = in.grid->y(cells[0]), far = 2 * kRadius + (num_cells - 1);
     for (int a = 0; a < k; ++a) {
-      // An agent whose grid distance at t from the cells is over 2 * kRadius is too far at every tau: a step
-      // changes the distance by at most one, so within kRadius steps of t it stays over kRadius.
-      if (manhattan_to(*in.grid, location_at(*in.paths[a], t), cells, num_cells) > 2 * kRadius) continue;
+      const int v = location_at(*in.paths[a], t);
+      if (std::abs(in.grid->x(v) - cx) + std::abs(in.grid->y(v) - cy) > far) continue;
       bool at[kRadius + 1] = {};
       for (int tau = std::max(0, t - kRadius); tau <= t + kRadius; ++tau) {
         const int dt = time_expanded_distance(near[location_at(*in.paths[a], tau)], std::abs(tau - t));

@@ -3,6 +3,7 @@
 #include "mlcbs/cg_heuristic.hpp"
 #include "mlcbs/dg_heuristic.hpp"
 #include "mlcbs/error.hpp"
+#include "mlcbs/named.hpp"
 #include "mlcbs/wdg_heuristic.hpp"
 
 namespace mlcbs {
@@ -25,11 +26,8 @@ const std::vector<HeuristicType>& heuristic_types() {
 }
 
 const HeuristicType& heuristic_type(const std::string& name) {
-  for (const HeuristicType& type : heuristic_types())
-    if (name == type.name) return type;
-  std::string known;
-  for (const HeuristicType& type : heuristic_types()) known += (known.empty() ? "" : ", ") + std::string(type.name);
-  throw InputError("", 0, "unknown heuristic '" + name + "' (known: " + known + ")");
+  if (const HeuristicType* type = find_named(heuristic_types(), name)) return *type;
+  throw InputError("", 0, "unknown heuristic '" + name + "' (known: " + names_of(heuristic_types()) + ")");
 }
 
 const HeuristicType& default_heuristic() {

@@ -40,25 +40,25 @@ _REASONING_ORDER = {"target": 0, "corridor": 1, "rectangle": 2, "none": 2}
 _TARGET_FEATURE, _CORRIDOR_FEATURE = 68, 69  # is_target_reasoning, is_corridor (feature schema 2, 1-based)
 
 
-def _reasoning_rank(df, test: Path):
+def _reasoning_rank(df, test: Path, data=None):
     """Each conflict's place in O0's order within its class: from the sidecar's `reasoning` column, or, for a
     sidecar written before it, from the test set's reasoning features. Those are normalised per node, so a
     feature equal on all of a node's conflicts reads 0 there; the rank is then equal within the node too, and
     O0's order over the node is the same."""
     if "reasoning" in df:
         return df["reasoning"].map(_REASONING_ORDER)
-    data = load_svmrank(test)
+    data = data if data is not None else load_svmrank(test)
     if len(data.qid) != len(df):
         raise InputError(f"{test.with_suffix('.csv')}: {len(df)} rows, but {test} has {len(data.qid)} conflicts")
     target, corridor = data.x[:, _TARGET_FEATURE - 1] > 0, data.x[:, _CORRIDOR_FEATURE - 1] > 0
     return np.where(target, 0, np.where(corridor, 1, 2))
 
 
-def references(test: Path) -> dict:
+def references(test: Path, data=None) -> dict:
     """What a ranking gets without learning, on a test set (its sidecar CSV): the mean share of a node's conflicts
     labelled 1 (a random pick's top-pick accuracy) and the top-pick accuracy of O0's order (cardinal, then
     semi-cardinal; within a class target conflicts, then corridor ones, then the rest; then the earliest, then the
-    first listed)."""
+    first listed). `data`: the test set already loaded (load_svmrank), if it is."""
     import pandas as pd
 
     sidecar = test.with_suffix(".csv")
@@ -66,7 +66,7 @@ def references(test: Path) -> dict:
         return {}
     df = pd.read_csv(sidecar, usecols=lambda c: c in {"qid", "conflict", "cardinality", "t", "label", "reasoning"})
     df["order"] = df["cardinality"].map(_CARDINALITY_ORDER)
-    df["reasoning_order"] = _reasoning_rank(df, test)
+    df["reasoning_order"] = _reasoning_rank(df, test, data)
     o0_pick = df.sort_values(["qid", "order", "reasoning_order", "t", "conflict"]).groupby("qid").head(1)
     return {"labelled_share": float(df.groupby("qid")["label"].mean().mean()),
             "o0_top_pick": float(o0_pick["label"].mean())}
@@ -77,7 +77,8 @@ def table(data: Path, maps: list[str], models_dir: Path | None, reasoning: bool 
     for short in maps:
         m = protocol.get(short)
         test = data / f"{m.model('test', reasoning)}.svmrank"
-        refs = references(test) if test.is_file() else {}
+        test_data = load_svmrank(test) if test.is_file() else None  # once, for the references and both models
+        refs = references(test, test_data) if test_data is not None else {}
         for kind, name in (("ML-S", m.model("ml-s", reasoning)), ("ML-O", m.model("ml-o", reasoning))):
             row = {"map": short, "model": kind, "paper_swapped": PAPER_SWAPPED[short],
                    "paper_top_pick": PAPER_TOP_PICK[short], **refs}
@@ -87,10 +88,10 @@ def table(data: Path, maps: list[str], models_dir: Path | None, reasoning: bool 
             except ValueError:
                 rows.append({**row, "missing": f"no model {name}"})
                 continue
-            if not test.is_file():
+            if test_data is None:
                 rows.append({**row, "missing": f"no test set {test}"})
                 continue
-            found = metrics(load_svmrank(test), load_model(ref), instance_of_qid(test))
+            found = metrics(test_data, load_model(ref), instance_of_qid(test))
             rows.append({**row, **found})
     return rows
 
