@@ -35,9 +35,12 @@ def test_the_seed_sets_are_disjoint_and_fixed():
 
 
 def test_the_six_maps_with_their_k_and_model_names():
-    expected = {"game": ("lak503d", 100), "random": ("random-20-20-25-v1", 18), "maze": ("maze-128-128-2", 30),
+    expected = {"game": ("lak503d", 55), "random": ("random-20-20-25-v1", 18), "maze": ("maze-128-128-2", 20),
                 "room": ("room-32-32-4", 22), "warehouse": ("31x79-w5", 30), "city": ("Paris_1_256", 180)}
     assert {m.short: (m.stem, m.k) for m in protocol.MAPS} == expected
+    # Scaled down from the paper's k where no solver gets through it here (maze 30, lak503d 100), and said so.
+    assert {m.short: m.paper_k for m in protocol.MAPS if m.paper_k} == {"maze": 30, "game": 100}
+    assert all(m.k < m.larger_k and (m.paper_k is None or m.k < m.paper_k) for m in protocol.MAPS)
     for m in protocol.MAPS:
         assert m.map_file(REPO).is_file()
         assert protocol.get(m.stem) is m and protocol.get(m.short) is m
@@ -168,6 +171,33 @@ def test_merge_refuses_bad_input_and_never_overwrites(tmp_path):
     sidecar.write_text("\n".join(line.rsplit(",", 1)[0] for line in sidecar.read_text().splitlines()) + "\n")
     with pytest.raises(mlcbs.InputError, match="q.csv: its columns differ"):
         merge([older], tmp_path / "older-merged")
+
+
+def without_reasoning_column(folder):
+    for sidecar in folder.glob("*.csv"):
+        if sidecar.name != "manifest.csv":
+            sidecar.write_text("".join(line.rsplit(",", 1)[0] + "\n" for line in sidecar.read_text().splitlines()))
+    return folder
+
+
+def test_a_folder_from_before_the_reasoning_column_merges_with_newer_ones(tmp_path):
+    # Collected without reasoning, every conflict was split plainly: the merge fills the column with 'none',
+    # and the merged set is the one of two folders that both had it.
+    new, old = fake_folder(tmp_path / "new", {"a": 3}), without_reasoning_column(fake_folder(tmp_path / "old", {"b": 2}))
+    assert merge([new, old], tmp_path / "mixed") == 5
+    both = [new, fake_folder(tmp_path / "old-with-column", {"b": 2})]
+    merge(both, tmp_path / "reference")
+    mixed, reference = pd.read_csv(tmp_path / "mixed.csv"), pd.read_csv(tmp_path / "reference.csv")
+    assert list(mixed.columns) == SIDECAR.split(",") and (mixed["reasoning"] == "none").all()
+    pd.testing.assert_frame_equal(mixed, reference)
+    # Alone, an old folder keeps its columns; collected with reasoning, its splits are unknown: refused.
+    merge([old], tmp_path / "old-alone")
+    assert "reasoning" not in pd.read_csv(tmp_path / "old-alone.csv").columns
+    tcr = without_reasoning_column(fake_folder(tmp_path / "tcr", {"c": 2}))
+    (tcr / "manifest.csv").write_text("".join(line + (",reasoning\n" if i == 0 else ",True\n")
+                                              for i, line in enumerate((tcr / "manifest.csv").read_text().splitlines())))
+    with pytest.raises(mlcbs.InputError, match="tcr: its sidecar columns differ"):
+        merge([new, tcr], tmp_path / "refused")
 
 
 def test_ml_s_and_ml_o_are_built_from_the_protocol(tmp_path, monkeypatch):

@@ -204,6 +204,20 @@ def _read_folder(folder: Path) -> tuple[list[tuple[str, list]], list[str] | None
     return instances, header, rows
 
 
+REASONING_COLUMN = "reasoning"  # the sidecar's last column since it was added: how each conflict is split
+
+
+def _with_reasoning_column(folder: Path, instances: list, header: list[str], rows: list[dict]) -> tuple:
+    """A folder recorded before the sidecar had its `reasoning` column, merged with newer ones: collected without
+    symmetry reasoning, every conflict was split plainly, so the column is 'none' on every row. Collected with
+    reasoning, the split is not in the sidecar: left as it is (the merge then refuses the mix)."""
+    if REASONING_COLUMN in header or any(row.get("reasoning") == "True" for row in rows):
+        return instances, header, rows
+    upgraded = [(name, [(lines, [[*r, "none"] for r in sidecar]) for lines, sidecar in nodes])
+                for name, nodes in instances]
+    return upgraded, [*header, REASONING_COLUMN], rows
+
+
 def _check_one_label_rule(rows_by_folder: list[tuple[Path, list[dict]]]) -> None:
     """A merged set must have one labelling: refuses folders whose manifests name different label rules or
     fractions (rows of older versions, without these columns, used the paper's rule)."""
@@ -265,8 +279,10 @@ def merge(sources: list[Path], into: Path, max_nodes: int | None = None, seed: i
     found: list[Share] = []
     header = None
     manifests = []
-    for index, folder in enumerate(sources):
-        instances, folder_header, rows = _read_folder(Path(folder))
+    read = [_read_folder(Path(folder)) for folder in sources]
+    if len({tuple(h) for _, h, _ in read}) > 1:
+        read = [_with_reasoning_column(Path(folder), *r) for folder, r in zip(sources, read)]
+    for index, (folder, (instances, folder_header, rows)) in enumerate(zip(sources, read)):
         manifests.append((Path(folder), rows))
         if header is not None and folder_header != header:
             raise InputError(f"{folder}: its sidecar columns differ from those of {sources[0]}")

@@ -71,9 +71,10 @@ _SOURCE_ROOT = Path(__file__).resolve().parents[2]  # the repository when runnin
 class ProtocolMap:
     short: str   # the paper's name for the map: game, random, maze, room, warehouse, city
     path: str    # the map file, relative to the repository root
-    k: int       # agents in the collected (training and test) instances, the paper's Table 2
-    larger_k: int  # the second k of the ML-S / ML-O evaluation (the first is k), from the paper's Table 3 range
+    k: int       # agents in the collected (training and test) instances: the paper's (Table 2), or scaled (paper_k)
+    larger_k: int  # the second k of the ML-S / ML-O evaluation (the first is k)
     reasoning_k: int  # agents in the instances collected with symmetry reasoning: the top of the paper's range
+    paper_k: int | None = None  # the paper's collection k, where k is scaled down from it (see SCALED below)
 
     @property
     def stem(self) -> str:
@@ -118,13 +119,18 @@ class ProtocolMap:
 
 
 # In the paper's order (Section 6): warehouse, room, maze, random, city, game.
+# Scaled collection k (paper_k set): on this machine's 60 s, maze at the paper's k = 30 and lak503d at 100 are out of
+# reach of every solver (0 of 8 each in 60 s), and a 60 s collection there records a handful of nodes per instance
+# (maze 1,038, lak503d 243 nodes from 30 instances): models too thin to learn from, and learned where nothing is
+# evaluated. Their collections use the top of the `main` preset's scaled grid instead (maze 20, lak503d 55), where
+# CBSH2 solves about a third to a half of the instances in 60 s and O1 is still stopped by the cap on the hard ones.
 MAPS: tuple[ProtocolMap, ...] = (
     ProtocolMap("warehouse", "maps/paper/31x79-w5.map", 30, 40, 54),
     ProtocolMap("room", "maps/movingai/room-32-32-4.map", 22, 26, 34),
-    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 30, 34, 46),
+    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 20, 25, 46, paper_k=30),
     ProtocolMap("random", "maps/paper/random-20-20-25-v1.map", 18, 22, 29),
     ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180, 220, 290),
-    ProtocolMap("game", "maps/paper/lak503d.map", 100, 120, 130),
+    ProtocolMap("game", "maps/paper/lak503d.map", 55, 65, 130, paper_k=100),
 )
 SHORT_NAMES = tuple(m.short for m in MAPS)
 
