@@ -15,6 +15,13 @@
 # lak503d k = 100: 0 of 8, results/main-wall), so their grids are below it, by measurement at 60 s on the CPU
 # clock: maze CBSH2 solves 18/16/7 of 20 at k = 15/17/20 (0 of 4 at 25); lak503d 2 of 4 at k = 50, 0 of 4 at 65
 # and 80 (results/calibration/lak503d_runs.csv). City (the paper's 180..260) is harder than meant: 6/3/1 of 10.
+# Maze's and lak503d's models are collected at the top of these grids (mlcbs.protocol: k 20 and 55, scaled from
+# the paper's 30 and 100), so there the grid's last k is the collection k. On lak503d, ML-S runs with
+# solver.o0_when_cardinals=true (O0's pick when a node has two or more cardinal conflicts), chosen on the
+# protocol's validation instances (k = 55, 20 s): O0 3 of 10, the learned order 4 (3.1x O0's CT nodes on the 3 all
+# solve), with the option 4 (O0's nodes). Run its ML-S apart, so that CBSH2's and ML-O's jobs keep their keys:
+#   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 solver=cbsh2,ml-o
+#   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 solver=ml-s solver.o0_when_cardinals=true
 defaults:
   - override /solver: cbsh2
 

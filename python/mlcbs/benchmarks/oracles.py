@@ -1,6 +1,7 @@
 """CBSH2-WDG following the conflict-selection oracles O0, O1, O2 (and O1 with O2 tie-breaking), as in
 Table 1 of the paper: the 20x20 random maps with k = 18 (50 instances: random-20-20-25-v1..v5, tests 1-10)
-and lak503d with k = 100 (50 instances), in one command:
+and lak503d (50 instances) with the protocol's game k (mlcbs.protocol: 55, scaled from the paper's 100, where
+no solver gets through in 60 s here; the first k agents of each 100-agent scenario), in one command:
 
     python -m mlcbs.benchmarks.oracles [--sets random lak503d] [--time-limit 60] [--workers 2]
                                        [--csv results/oracles.csv]
@@ -20,15 +21,16 @@ from pathlib import Path
 
 import pandas as pd
 
+from .. import protocol
 from .report import cost_disagreements
 from ..runs import Job, default_workers, run_with_progress
 
 SELECTORS = ["o0", "o1", "o2", "o1o2"]
 # set name -> (k, [(map file, scenario file)])
 SETS = {
-    "random": (18, [(f"random-20-20-25-v{v}.map", f"random-20-20-25-v{v}-test{i}.scen")
+    "random": (protocol.get("random").k, [(f"random-20-20-25-v{v}.map", f"random-20-20-25-v{v}-test{i}.scen")
                     for v in range(1, 6) for i in range(1, 11)]),
-    "lak503d": (100, [("lak503d.map", f"lak503d-100agents-{i}.scen") for i in range(50)]),
+    "lak503d": (protocol.get("game").k, [("lak503d.map", f"lak503d-100agents-{i}.scen") for i in range(50)]),
 }
 
 
