@@ -4,11 +4,13 @@ both criteria. Other label fractions relabel the collected data from the O1 scor
 (mlcbs.ranker.relabel), with the collection's own labelling function; the test set is relabelled alike.
 
     python -m mlcbs.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--label-fractions 0.1 0.2 0.5]
-                                 [--time-limit 20] [--out DIR]
+                                 [--time-limit 20] [--k K] [--o0-when-cardinals] [--out DIR]
 
 The training set is `<data>/<map>-ml-s` (`python -m mlcbs.collect --protocol MAP --training-set ml-s`) and the
 imitation metrics come from `<data>/<map>-test`. The validation instances are the protocol's validation seeds
-(disjoint from training, test and evaluation) at the map's collection k. For each C it prints the test set's
+(disjoint from training, test and evaluation) at the map's collection k (or --k), each solve limited to
+--time-limit CPU seconds. With --o0-when-cardinals, every model is also tried with that option (O0 picks at the
+nodes with two or more cardinal conflicts), a second policy to choose from. For each C it prints the test set's
 swapped pairs and top-pick accuracy (imitation), and the solved count and mean CT nodes expanded on the
 validation instances solved by every model and by CBSH2-WDG (search); the chosen C is the one with the fewest
 mean CT nodes among the models that solve the most. Models are written to --out as `<map>-ml-s-C<C>-f<fraction>.json`.
@@ -29,11 +31,13 @@ from .model_files import Provenance, save_model
 from .ranker import instance_of_qid, load_svmrank, metrics, relabel, train
 
 
-def search_figures(map_path: Path, k: int, weights: list | None, time_limit: float) -> list[dict]:
-    """One validated solve per validation instance (the runner's run_job), CBSH2-WDG or the linear model."""
-    options = {"time_limit": time_limit}
+def search_figures(map_path: Path, k: int, weights: list | None, time_limit: float,
+                   o0_when_cardinals: bool = False) -> list[dict]:
+    """One validated solve per validation instance (the runner's run_job), CBSH2-WDG or the linear model, on the
+    CPU clock (the choice does not depend on what else the machine runs)."""
+    options = {"time_limit": time_limit, "clock": "cpu"}
     if weights is not None:
-        options.update(selector="linear", linear_weights=weights)
+        options.update(selector="linear", linear_weights=weights, o0_when_cardinals=o0_when_cardinals)
     rows = [run_job(Job(str(map_path), f"random:{s}", k, "validation", options)) for s in protocol.seeds("validation")]
     return [{"solved": r["status"] == "optimal", "nodes": r["hl_expanded"], "runtime_s": r["runtime_s"]} for r in rows]
 
@@ -51,13 +55,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--label-fractions", type=float, nargs="+", default=[0.2],
                    help="label fractions to try (the data are relabelled from their O1 scores; collected with 0.2)")
     p.add_argument("--data", type=Path, default=Path("data"))
-    p.add_argument("--time-limit", type=float, default=20.0)
+    p.add_argument("--time-limit", type=float, default=20.0, help="CPU seconds per validation solve")
+    p.add_argument("--k", type=int, help="agents in the validation instances (default: the map's collection k)")
+    p.add_argument("--o0-when-cardinals", action="store_true",
+                   help="also try every model with o0_when_cardinals (O0's pick at nodes with >= 2 cardinal conflicts)")
     p.add_argument("--out", type=Path, default=Path("data/models"))
     a = p.parse_args(argv)
     m = protocol.get(a.protocol)
     train_path, test_path = a.data / f"{m.ml_s}.svmrank", a.data / f"{m.stem}-test.svmrank"
     collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
-    results = {"CBSH2-WDG": search_figures(m.map_file(), m.k, None, a.time_limit)}
+    k = a.k or m.k
+    policies = [False, True] if a.o0_when_cardinals else [False]
+    results = {"CBSH2-WDG": search_figures(m.map_file(), k, None, a.time_limit)}
     imitation = {}
     for fraction in a.label_fractions:
         train_data = relabel(collected_train, train_path, fraction)
@@ -68,7 +77,9 @@ def main(argv: list[str] | None = None) -> int:
         for c in a.C:
             weights, settings = train(train_data, c=c)
             imitation[(fraction, c)] = metrics(test_data, weights, instance_of_qid(test_path))
-            results[(fraction, c)] = search_figures(m.map_file(), m.k, [float(w) for w in weights], a.time_limit)
+            for hybrid in policies:
+                results[(fraction, c, hybrid)] = search_figures(m.map_file(), k, [float(w) for w in weights],
+                                                                a.time_limit, hybrid)
             out = a.out / f"{m.ml_s}-C{c:g}-f{fraction:g}.json"
             if not out.exists():
                 save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[(fraction, c)]},
@@ -76,25 +87,26 @@ def main(argv: list[str] | None = None) -> int:
                                                  label_fraction=fraction))
     n = len(protocol.seeds("validation"))
     common = [i for i in range(n) if all(runs[i]["solved"] for runs in results.values())]
-    print(f"{m.short} k={m.k}: {n} validation instances, {len(common)} solved by every model")
-    print(f"{'model':<18} {'test swapped %':>14} {'test top pick %':>15} {'solved':>7} {'mean CT nodes':>14} "
+    print(f"{m.short} k={k}: {n} validation instances, {len(common)} solved by every model")
+    print(f"{'model':<26} {'test swapped %':>14} {'test top pick %':>15} {'solved':>7} {'mean CT nodes':>14} "
           f"{'mean runtime s':>14}")
     best = None
     for name, runs in results.items():
         solved = sum(r["solved"] for r in runs)
         nodes = float(np.mean([runs[i]["nodes"] for i in common])) if common else float("nan")
         secs = float(np.mean([runs[i]["runtime_s"] for i in common])) if common else float("nan")
-        im = imitation.get(name)
+        im = imitation.get(name[:2]) if not isinstance(name, str) else None
         sw = f"{100 * im['swapped_pairs']:.2f}" if im else "-"
         tp = f"{100 * im['top_pick_accuracy']:.2f}" if im else "-"
-        label = name if isinstance(name, str) else f"f={name[0]:g} C={name[1]:g}"
-        print(f"{label:<18} {sw:>14} {tp:>15} {solved:>3}/{len(runs):<3} {nodes:>14.1f} {secs:>14.3f}")
+        label = name if isinstance(name, str) else f"f={name[0]:g} C={name[1]:g}" + (" o0cardinals" if name[2] else "")
+        print(f"{label:<26} {sw:>14} {tp:>15} {solved:>3}/{len(runs):<3} {nodes:>14.1f} {secs:>14.3f}")
         if not isinstance(name, str) and (best is None or (solved, -nodes) > best[0]):
             best = ((solved, -nodes), name)
     if best is not None:
         by_imitation = min(imitation, key=lambda key: imitation[key]["swapped_pairs"])
-        print(f"chosen by search: label fraction {best[1][0]:g}, C={best[1][1]:g}; by imitation (fewest swapped "
-              f"pairs): label fraction {by_imitation[0]:g}, C={by_imitation[1]:g}")
+        print(f"chosen by search: label fraction {best[1][0]:g}, C={best[1][1]:g}"
+              f"{', o0_when_cardinals' if best[1][2] else ''}; by imitation (fewest swapped pairs): label fraction "
+              f"{by_imitation[0]:g}, C={by_imitation[1]:g}")
     return 0
 
 

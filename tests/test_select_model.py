@@ -1,0 +1,26 @@
+"""Model selection by search (mlcbs.select_model) on a real collection: both policies are tried and reported."""
+from __future__ import annotations
+
+from conftest import REPO
+from mlcbs import select_model
+from mlcbs.collect import CollectJob, collect, merge
+
+RANDOM_MAP = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+
+
+def test_select_model_tries_each_c_with_and_without_o0_when_cardinals(tmp_path, capsys):
+    folder, data = tmp_path / "random-train", tmp_path / "data"
+    list(collect([CollectJob(RANDOM_MAP, 18, s) for s in (1, 2, 3)], folder, workers=1, time_limit=30,
+                 max_nodes_per_instance=40))
+    for name in ("random-20-20-25-v1-ml-s", "random-20-20-25-v1-test"):
+        assert merge([folder], data / name) > 0
+    args = ["--protocol", "random", "--data", str(data), "--C", "0.01", "1", "--k", "10", "--time-limit", "5",
+            "--o0-when-cardinals", "--out", str(tmp_path / "models")]
+    assert select_model.main(args) == 0
+    out = capsys.readouterr().out
+    assert "random k=10: 10 validation instances" in out
+    labels = [line[:26].strip() for line in out.splitlines() if line.startswith("f=0.2")]
+    assert labels == ["f=0.2 C=0.01", "f=0.2 C=0.01 o0cardinals", "f=0.2 C=1", "f=0.2 C=1 o0cardinals"]
+    assert "chosen by search: label fraction 0.2, C=" in out
+    assert sorted(p.name for p in (tmp_path / "models").iterdir()) == [
+        "random-20-20-25-v1-ml-s-C0.01-f0.2.json", "random-20-20-25-v1-ml-s-C1-f0.2.json"]
