@@ -207,7 +207,7 @@ def _read_folder(folder: Path) -> tuple[list[tuple[str, list]], list[str] | None
 REASONING_COLUMN = "reasoning"  # the sidecar's last column since it was added: how each conflict is split
 
 
-def _with_reasoning_column(folder: Path, instances: list, header: list[str], rows: list[dict]) -> tuple:
+def _with_reasoning_column(instances: list, header: list[str], rows: list[dict]) -> tuple:
     """A folder recorded before the sidecar had its `reasoning` column, merged with newer ones: collected without
     symmetry reasoning, every conflict was split plainly, so the column is 'none' on every row. Collected with
     reasoning, the split is not in the sidecar: left as it is (the merge then refuses the mix)."""
@@ -281,7 +281,7 @@ def merge(sources: list[Path], into: Path, max_nodes: int | None = None, seed: i
     manifests = []
     read = [_read_folder(Path(folder)) for folder in sources]
     if len({tuple(h) for _, h, _ in read}) > 1:
-        read = [_with_reasoning_column(Path(folder), *r) for folder, r in zip(sources, read)]
+        read = [_with_reasoning_column(*r) for r in read]
     for index, (folder, (instances, folder_header, rows)) in enumerate(zip(sources, read)):
         manifests.append((Path(folder), rows))
         if header is not None and folder_header != header:

@@ -74,7 +74,7 @@ class ProtocolMap:
     k: int       # agents in the collected (training and test) instances: the paper's (Table 2), or scaled (paper_k)
     larger_k: int  # the second k of the ML-S / ML-O evaluation (the first is k)
     reasoning_k: int  # agents in the instances collected with symmetry reasoning: the top of the paper's range
-    paper_k: int | None = None  # the paper's collection k, where k is scaled down from it (see SCALED below)
+    paper_k: int | None = None  # the paper's collection k, where k is scaled down from it (the comment above MAPS says why)
 
     @property
     def stem(self) -> str:
