@@ -67,3 +67,45 @@ def test_ml_s_with_reasoning_from_the_tcr_folders(tmp_path, capsys):
     assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(tmp_path),
                  "--reasoning"]) == 2
     assert "reasoning=False" in capsys.readouterr().err
+
+
+def test_ml_s_with_the_states_its_model_reaches(tmp_path, capsys):
+    """DAgger: the training instances collected again following the model (selector 'linear'), still labelled by
+    O1, and ML-S trained on both folders; the followed model, by name and content hash, is in the provenance."""
+    data, out = tmp_path / "data", tmp_path / "models"
+    out.mkdir()
+    collect_into(data / "random-train", [1, 5])
+    collect_into(data / "random-test", [29])
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out)]) == 0
+    first = out / "random-20-20-25-v1-ml-s.json"
+    rows = list(collect([CollectJob(MAP, 18, s) for s in [1, 5]], data / "random-train-follow",
+                        time_limit=SAFETY_TIME_LIMIT, max_nodes_per_instance=30, selector="linear", follow=str(first)))
+    weights = mlcbs.load_model(first)
+    assert [row["status"] for row in rows] == ["optimal", "optimal"]
+    for row in rows:   # the trajectory is the model's: the same search as solving with it
+        alone = mlcbs.solve(mlcbs.Instance.random(mlcbs.Grid.load(MAP), 18, row["seed"]), selector="linear",
+                            linear_weights=weights, seed=row["seed"], time_limit=SAFETY_TIME_LIMIT)
+        assert (row["status"], row["hl_expanded"], row["cost"]) == (alone.status, alone.stats["hl_expanded"], alone.cost)
+        assert row["selector"] == "linear" and row["follow"].startswith(f"{first}@")
+    second = tmp_path / "second"
+    second.mkdir()
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(second),
+                 "--followed"]) == 0
+    p = mlcbs.read_model(second / first.name).provenance
+    assert p.oracle == "o1" and p.followed == [rows[0]["follow"]]
+    assert p.train.path.endswith("random-20-20-25-v1-ml-s-dagger.svmrank")
+    assert p.train.nodes > mlcbs.read_model(first).provenance.train.nodes
+    # A folder that follows a model is not resumed without it, nor with a retrained model of the same name.
+    with pytest.raises(mlcbs.InputError, match="selector=linear"):
+        list(collect([CollectJob(MAP, 18, 9)], data / "random-train-follow", time_limit=SAFETY_TIME_LIMIT,
+                     max_nodes_per_instance=30))
+    first.write_bytes((second / first.name).read_bytes())   # retrained in place (a test's file)
+    with pytest.raises(mlcbs.InputError, match="follow="):
+        list(collect([CollectJob(MAP, 18, 9)], data / "random-train-follow", time_limit=SAFETY_TIME_LIMIT,
+                     max_nodes_per_instance=30, selector="linear", follow=str(first)))
+    with pytest.raises(mlcbs.InputError, match="only it"):
+        list(collect([CollectJob(MAP, 18, 9)], tmp_path / "x", time_limit=SAFETY_TIME_LIMIT, selector="linear"))
+    # Only ML-S is trained on its own states.
+    with pytest.raises(SystemExit):
+        main(["--protocol", "random", "--kinds", "ml-o", "--data", str(data), "--out", str(second), "--followed"])
+    assert "--followed trains ML-S only" in capsys.readouterr().err

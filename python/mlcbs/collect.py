@@ -15,6 +15,12 @@ The paper's protocol (mlcbs.protocol: maps, k, seeds, caps and quotas in one pla
     python -m mlcbs.collect --protocol random --training-set ml-o                 # the five other maps
     python -m mlcbs.collect --protocol random --training-set test                 # data/<stem>-test
     python -m mlcbs.collect --protocol random --set train --reasoning             # data/random-train-tcr
+    python -m mlcbs.collect --protocol random --set train --follow random-20-20-25-v1-ml-s
+                                                                       # data/random-train-follow (DAgger)
+
+`--follow MODEL` solves following a learned model instead of the oracle; every conflict is still scored and
+labelled by O1, so the data show what O1 would pick in the states the model reaches (mlcbs.protocol_models
+--followed trains on both). The manifest names the model and its content's hash.
 
 Instances are the paper's: k start/goal pairs drawn at random in the map's largest connected component,
 one per seed. Each instance writes `<name>.svmrank` and `<name>.csv` in the output folder; they appear
@@ -50,7 +56,8 @@ from typing import Iterable, Iterator, TextIO
 
 import mlcbs
 
-from .runs import run_in_pool
+from .model_files import load_model, model_path
+from .runs import run_in_pool, sha256_bytes
 from .errors import reports_input_errors
 from . import protocol
 from .files import InputError, publish, read_rows, read_text
@@ -68,23 +75,35 @@ class CollectJob:
 
 
 # The settings a manifest row records; a folder is resumed only with the same ones.
-SETTINGS = ("selector", "label_rule", "label_fraction", "time_limit", "max_nodes_per_instance", "reasoning", "clock")
+SETTINGS = ("selector", "label_rule", "label_fraction", "time_limit", "max_nodes_per_instance", "reasoning", "clock",
+            "follow")
 # Their values when not given, and in rows written before the setting existed.
 DEFAULTS = {"selector": "o1", "label_rule": "paper", "label_fraction": 0.2, "time_limit": 60.0,
-            "max_nodes_per_instance": 0, "reasoning": False, "clock": "wall"}
-LATER_SETTINGS = ("reasoning", "clock")  # rows written before these existed had their defaults
+            "max_nodes_per_instance": 0, "reasoning": False, "clock": "wall", "follow": ""}
+LATER_SETTINGS = ("reasoning", "clock", "follow")  # rows written before these existed had their defaults
+
+
+def followed(model: str) -> str:
+    """How a manifest names a followed model: its reference and its content's hash (a retrained model of the same
+    name is another trajectory)."""
+    return f"{model}@{sha256_bytes(model_path(model).read_bytes())[:12]}"
 
 
 def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, selector: str = "o1",
                      label_fraction: float = 0.2, label_rule: str = "paper", max_nodes_per_instance: int = 0,
-                     threads: int = 0, reasoning: bool = False, clock: str = "wall") -> dict:
-    """Solves one instance following `selector`, recording it, and returns its manifest row. With
+                     threads: int = 0, reasoning: bool = False, clock: str = "wall", follow: str = "") -> dict:
+    """Solves one instance following `selector`, recording it, and returns its manifest row. `follow` (a model's
+    name or file) follows that linear ranker instead (selector 'linear'): the data of the states the learned
+    selector reaches, still labelled by O1's scores (DAgger's aggregation step; see mlcbs.dagger). With
     max_nodes_per_instance > 0, at most that many nodes are written and the solve stops once they are
     (status node_limit). `threads` score each node's children (0: all cores); the data do not depend on it.
     With `reasoning`, the search (and the lookahead that scores the conflicts) uses target, corridor and rectangle
     reasoning (protocol.REASONING). `clock` is the time limit's ("cpu": the process's CPU seconds, all threads, so
     that what an instance records does not depend on the machine's load; best with threads=1)."""
     instance = mlcbs.Instance.random(mlcbs.Grid.load(job.map_path), job.k, job.seed)
+    if (selector == "linear") != bool(follow):
+        raise InputError("selector 'linear' is followed with a model (follow=...), and only it")
+    choice = {"selector": selector, "linear_weights": load_model(follow)} if follow else {"selector": selector}
     final = {ext: out_dir / f"{job.name}.{ext}" for ext in ("svmrank", "csv")}
     unfinished = {ext: out_dir / f"{job.name}.{ext}.partial" for ext in final}
     for p in unfinished.values():  # left by an interrupted run of this same job
@@ -92,7 +111,7 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
     with mlcbs.DatasetWriter(str(unfinished["svmrank"]), str(unfinished["csv"]), job.name,
                              label_fraction=label_fraction, label_rule=label_rule,
                              max_nodes=max_nodes_per_instance) as writer:
-        result = mlcbs.solve(instance, time_limit=time_limit, selector=selector, recorder=writer, seed=job.seed,
+        result = mlcbs.solve(instance, time_limit=time_limit, **choice, recorder=writer, seed=job.seed,
                              threads=threads, clock=clock, **(protocol.REASONING if reasoning else {}))
         written, skipped = writer.nodes_written, writer.nodes_skipped
     if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
@@ -104,7 +123,8 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
             "hl_expanded": result.stats["hl_expanded"], "runtime_s": result.stats["runtime_s"],
             "time_oracle_s": result.stats["time_oracle_s"], "selector": selector, "label_rule": label_rule,
             "label_fraction": label_fraction, "time_limit": time_limit,
-            "max_nodes_per_instance": max_nodes_per_instance, "reasoning": reasoning, "clock": clock}
+            "max_nodes_per_instance": max_nodes_per_instance, "reasoning": reasoning, "clock": clock,
+            "follow": followed(follow) if follow else ""}
 
 
 def done_names(out_dir: Path) -> set[str]:
@@ -121,6 +141,8 @@ def check_settings(out_dir: Path, options: dict) -> None:
     if not manifest.exists():
         return
     wanted = {key: str(options.get(key, DEFAULTS[key])) for key in SETTINGS}
+    if options.get("follow"):
+        wanted["follow"] = followed(options["follow"])
     for row in read_rows(manifest):
         for key, value in wanted.items():
             if key in LATER_SETTINGS and key not in row:  # written before the setting existed: its default
@@ -345,6 +367,9 @@ def print_shares(shares: list[Share], out: TextIO, quota: int | None = None) -> 
                   "per-instance cap)", file=out)
 
 
+DAGGER_SUFFIX = "-dagger"  # the merged ML-S set with the followed model's states
+
+
 def protocol_jobs(name: str, which: str, root: os.PathLike | str | None = None,
                   reasoning: bool = False) -> list[CollectJob]:
     """The collection jobs of a protocol map's training or test set (mlcbs.protocol), at the k of the collections
@@ -366,17 +391,24 @@ def protocol_options() -> dict:
 def build_training_set(name: str, kind: str, data: os.PathLike | str = "data", into: Path | None = None,
                        seed: int = protocol.MERGE_SEED, max_per_instance: int | None = None,
                        log: TextIO | None = None, shares: list[Share] | None = None,
-                       reasoning: bool = False) -> tuple[Path, int]:
+                       reasoning: bool = False, followed: bool = False) -> tuple[Path, int]:
     """Merges a protocol data set from the collected folders under `data` (`<data>/<short>-train`, ...):
     kind 'ml-s': ML_S_NODES nodes from the map's own training set; 'ml-o': ML_O_NODES_PER_MAP from each of the
     five other maps' training sets; 'test': the map's whole test set. Each with the protocol's per-instance
     cap unless `max_per_instance` is given. Written to `into` (default `<data>/<model name>` or
     `<data>/<stem>-test`); returns (into, nodes). With `reasoning`, the folders and the set of the collections with
-    symmetry reasoning (`-tcr`, mlcbs.protocol)."""
+    symmetry reasoning (`-tcr`, mlcbs.protocol). `followed` (ML-S only): also ML_S_NODES nodes of the training
+    instances collected following the learned model (`<short>-train-follow`, DAgger's aggregated set), into
+    `<data>/<model name>-dagger`."""
     m = protocol.get(name)
     default = m.model(kind, reasoning)
+    if followed and kind != "ml-s":
+        raise InputError(f"{kind}: only ML-S is trained on the states its own model reaches (followed)")
     if kind == "ml-s":
         sources, quota = [m.folder("train", data, reasoning)], protocol.ML_S_NODES
+        if followed:
+            sources.append(m.folder("train", data, reasoning, follow=True))
+            default += DAGGER_SUFFIX
         cap = max_per_instance or protocol.ML_S_MAX_PER_INSTANCE
     elif kind == "ml-o":
         sources = [o.folder("train", data, reasoning) for o in protocol.others(name)]
@@ -422,7 +454,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--max-nodes-per-instance", type=_count,
                    help="stop recording and solving an instance once it has written this many nodes (0: no cap; "
                         f"default 0, {protocol.COLLECT_MAX_NODES_PER_INSTANCE} with --protocol)")
-    p.add_argument("--selector", default="o1")
+    p.add_argument("--selector", help="the selector followed (default o1)")
+    p.add_argument("--follow", metavar="MODEL", default="",
+                   help="follow this model (a shipped name or a .json file) instead of --selector: the states the "
+                        "learned selector reaches, labelled by O1 (DAgger); with --protocol, into <folder>-follow")
     p.add_argument("--label-fraction", type=float, default=0.2)
     p.add_argument("--label-rule", choices=["paper", "authors"], default="paper",
                    help="paper: top label-fraction with ties (default); authors: top 10%% with ties, capped at "
@@ -458,15 +493,18 @@ def main(argv: list[str] | None = None) -> int:
         n = merge(a.merge, a.into, a.max_nodes, a.sample_seed, a.max_per_instance, a.quota, log=sys.stdout)
         print(f"{a.into}.svmrank, {a.into}.csv: {n} nodes")
         return 0
-    options = {"selector": a.selector, "label_fraction": a.label_fraction, "label_rule": a.label_rule,
-               "reasoning": a.reasoning, "clock": a.clock}
+    if a.follow and a.selector not in (None, "linear"):
+        p.error("--follow follows a model: it needs no --selector")
+    selector = "linear" if a.follow else a.selector or "o1"
+    options = {"selector": selector, "label_fraction": a.label_fraction, "label_rule": a.label_rule,
+               "reasoning": a.reasoning, "clock": a.clock, "follow": a.follow}
     if a.protocol is not None:
         if a.set is None:
             p.error("--protocol needs --set (to collect) or --training-set (to merge)")
         if a.map is not None or a.k is not None or a.seeds is not None:
             p.error("--protocol sets the map, --k and --seeds itself")
         jobs = protocol_jobs(a.protocol, a.set, reasoning=a.reasoning)
-        out = a.out or protocol.get(a.protocol).folder(a.set, a.data, a.reasoning)
+        out = a.out or protocol.get(a.protocol).folder(a.set, a.data, a.reasoning, follow=bool(a.follow))
         options.update(protocol_options())
     else:
         if a.map is None or a.k is None or a.out is None:

@@ -74,6 +74,7 @@ class Provenance:
     k: Any = None                          # agents per instance: an int, or {map: k} for several maps
     seeds: Any = None                      # instance seeds: a list, or {map: [seeds]}
     oracle: Optional[str] = None           # the selector followed while collecting (o1, o1o2, ...)
+    followed: Optional[list] = None        # models also followed while collecting (DAgger), labelled by the oracle
     time_limit_s: Optional[float] = None   # collection time limit per instance
     clock: Optional[str] = None            # the time limit's clock, wall or cpu (None: not recorded; wall)
     node_limit: Optional[int] = None       # collection CT-node cap per instance (None: none)

@@ -58,6 +58,7 @@ MERGE_SEED = 0
 
 REASONING = {"target": True, "corridor": True, "rectangle": True}  # mlcbs.solve options
 REASONING_SUFFIX = "-tcr"
+FOLLOW_SUFFIX = "-follow"
 
 
 def suffix(reasoning: bool) -> str:
@@ -112,10 +113,12 @@ class ProtocolMap:
         raise InputError(f"{self.path}: the {self.short} map is not under {' or '.join(str(r) for r in roots)} "
                          "(run from the repository root or pass its path)")
 
-    def folder(self, which: str, data: os.PathLike | str = "data", reasoning: bool = False) -> Path:
-        """Where the collection of set `which` lives: `<data>/<short>-<which>[-tcr]`."""
+    def folder(self, which: str, data: os.PathLike | str = "data", reasoning: bool = False,
+               follow: bool = False) -> Path:
+        """Where the collection of set `which` lives: `<data>/<short>-<which>[-tcr]`; `follow`: the one collected
+        following a learned model (`<data>/<short>-<which>[-tcr]-follow`, DAgger's data)."""
         seeds(which)
-        return Path(data) / f"{self.short}-{which}{suffix(reasoning)}"
+        return Path(data) / f"{self.short}-{which}{suffix(reasoning)}{FOLLOW_SUFFIX if follow else ''}"
 
 
 # In the paper's order (Section 6): warehouse, room, maze, random, city, game.

@@ -2,7 +2,7 @@
 
     python -m mlcbs.protocol_models --protocol random [--kinds ml-s ml-o] [--data data]
                                     [--out python/mlcbs/shipped_models] [--C 0.01] [--label-fraction 0.2]
-                                    [--reasoning]
+                                    [--reasoning] [--followed]
 
 For each kind it merges the training set (`<data>/<map>-ml-s` from the map's own `<data>/<map>-train`, or
 `-ml-o` from the five other maps' training folders, with the protocol's quotas and caps) and the map's test
@@ -13,6 +13,12 @@ collection's oracle, time limit, node cap and label fraction from the manifests 
 merged from (which must agree). An existing model file is never overwritten. With --reasoning, from the
 collections with target, corridor and rectangle reasoning (`<data>/<map>-train-tcr`, ...), into
 `<model name>-tcr.json` (mlcbs.protocol), for solving with that reasoning on.
+
+DAgger (--followed, ML-S): a model imitates O1 on the states O1 visits, but searches through the states it
+reaches itself, where its mistakes compound. Collecting the training instances again following the model
+(`python -m mlcbs.collect --protocol MAP --set train --follow <stem>-ml-s`, into `<data>/<map>-train-follow`;
+every conflict still labelled by O1's scores) and training on both folders (ML_S_NODES nodes from each) teaches it
+what O1 would do where it goes. The model file keeps its name; its provenance lists the followed model.
 """
 
 from __future__ import annotations
@@ -24,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
-from .collect import DEFAULTS, LATER_SETTINGS, SETTINGS, build_training_set
+from .collect import DAGGER_SUFFIX, DEFAULTS, LATER_SETTINGS, SETTINGS, build_training_set
 from .errors import reports_input_errors
 from .files import InputError, read_rows
 from .model_files import Provenance, save_model
@@ -33,8 +39,26 @@ from .ranker import data_set, instance_of_qid, load_svmrank, metrics, relabel, t
 SHIPPED = Path(__file__).resolve().parent / "shipped_models"
 
 
-def collection_settings(folders: list[Path]) -> dict:
-    """The settings every instance of these collected folders was recorded with (their manifests)."""
+TRAJECTORY = ("selector", "follow")  # what a followed-model (DAgger) folder differs in from the oracle's
+
+
+def collection_settings(folders: list[Path], followed: list[Path] = ()) -> dict:
+    """The settings every instance of these collected folders was recorded with (their manifests). The `followed`
+    folders (collected following a learned model) must agree in all but the trajectory; their models are listed
+    under 'followed'."""
+    one = _one_setting_each(folders)
+    if followed:
+        theirs = _one_setting_each(list(followed))
+        differ = {key: (one.get(key), theirs.get(key)) for key in SETTINGS
+                  if key not in TRAJECTORY and one.get(key) != theirs.get(key)}
+        if differ:
+            raise InputError(f"{', '.join(map(str, followed))}: collected with other settings than "
+                             f"{', '.join(map(str, folders))}: {differ}")
+        one["followed"] = [theirs["follow"]]
+    return one
+
+
+def _one_setting_each(folders: list[Path]) -> dict:
     seen: dict[str, set] = {key: set() for key in SETTINGS}
     for folder in folders:
         manifest = folder / "manifest.csv"
@@ -54,22 +78,24 @@ def collection_settings(folders: list[Path]) -> dict:
 
 
 def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fraction: float | None,
-                reasoning: bool = False) -> Path:
+                reasoning: bool = False, followed: bool = False) -> Path:
     m = protocol.get(name)
     model_name = m.model(kind, reasoning)
     target = out / f"{model_name}.json"
     if target.exists():
         raise InputError(f"{target}: already exists; refusing to overwrite it")
     sources = [m] if kind == "ml-s" else protocol.others(name)
-    settings = collection_settings([s.folder("train", data, reasoning) for s in sources])
+    settings = collection_settings([s.folder("train", data, reasoning) for s in sources],
+                                   [m.folder("train", data, reasoning, follow=True)] if followed else [])
     if settings.get("reasoning", "False") != str(reasoning):
         raise InputError(f"{m.folder('train', data, reasoning)}: collected with reasoning={settings['reasoning']}")
     collected_fraction = float(settings["label_fraction"])
     paths = {}
     for which in (kind, "test"):
-        merged = data / f"{m.model(which, reasoning)}.svmrank"
+        dagger = followed and which == kind
+        merged = data / f"{m.model(which, reasoning)}{DAGGER_SUFFIX if dagger else ''}.svmrank"
         if not merged.is_file():
-            build_training_set(name, which, data, reasoning=reasoning)
+            build_training_set(name, which, data, reasoning=reasoning, followed=dagger)
         paths[which] = merged
     fraction = collected_fraction if label_fraction is None else label_fraction
     train_data, test_data = load_svmrank(paths[kind]), load_svmrank(paths["test"])
@@ -83,9 +109,9 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
         maps=[s.stem for s in sources],
         k=m.collected_k(reasoning) if kind == "ml-s" else {s.stem: s.collected_k(reasoning) for s in sources},
         seeds=protocol.seeds("train") if kind == "ml-s" else {s.stem: protocol.seeds("train") for s in sources},
-        oracle=settings["selector"], time_limit_s=float(settings["time_limit"]), clock=settings["clock"],
+        oracle=settings["selector"], followed=settings.get("followed"), time_limit_s=float(settings["time_limit"]), clock=settings["clock"],
         node_limit=int(settings["max_nodes_per_instance"]) or None, label_fraction=fraction, C=c,
-        sampling={"max_nodes": protocol.ML_S_NODES if kind == "ml-s" else None,
+        sampling={"max_nodes": (2 if followed else 1) * protocol.ML_S_NODES if kind == "ml-s" else None,
                   "per_map": protocol.ML_O_NODES_PER_MAP if kind == "ml-o" else None,
                   "max_per_instance": protocol.ML_S_MAX_PER_INSTANCE if kind == "ml-s" else protocol.ML_O_MAX_PER_INSTANCE,
                   "pairs_per_query": training["pairs_per_query"], "seed": protocol.MERGE_SEED},
@@ -108,9 +134,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--C", type=float, default=0.01)
     p.add_argument("--label-fraction", type=float, help="default: the collected one")
     p.add_argument("--reasoning", action="store_true", help="from the collections with symmetry reasoning (-tcr)")
+    p.add_argument("--followed", action="store_true",
+                   help="ML-S: also from the training instances collected following the current model "
+                        "(<map>-train-follow: mlcbs.collect --follow), DAgger's aggregated set (<stem>-ml-s-dagger)")
     a = p.parse_args(argv)
+    if a.followed and a.kinds != ["ml-s"]:
+        p.error("--followed trains ML-S only: give --kinds ml-s")
     for kind in a.kinds:
-        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction, a.reasoning)
+        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction, a.reasoning, a.followed)
     return 0
 
 

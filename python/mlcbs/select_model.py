@@ -4,10 +4,10 @@ both criteria. Other label fractions relabel the collected data from the O1 scor
 (mlcbs.ranker.relabel), with the collection's own labelling function; the test set is relabelled alike.
 
     python -m mlcbs.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--label-fractions 0.1 0.2 0.5]
-                                 [--time-limit 20] [--k K] [--o0-when-cardinals] [--out DIR]
+                                 [--time-limit 20] [--k K] [--o0-when-cardinals] [--followed] [--out DIR]
 
-The training set is `<data>/<map>-ml-s` (`python -m mlcbs.collect --protocol MAP --training-set ml-s`) and the
-imitation metrics come from `<data>/<map>-test`. The validation instances are the protocol's validation seeds
+The training set is `<data>/<map>-ml-s` (`python -m mlcbs.collect --protocol MAP --training-set ml-s`), or with
+--followed DAgger's `<data>/<map>-ml-s-dagger` (mlcbs.protocol_models), and the imitation metrics come from `<data>/<map>-test`. The validation instances are the protocol's validation seeds
 (disjoint from training, test and evaluation) at the map's collection k (or --k), each solve limited to
 --time-limit CPU seconds. With --o0-when-cardinals, every model is also tried with that option (O0 picks at the
 nodes with two or more cardinal conflicts), a second policy to choose from. For each C it prints the test set's
@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
+from .collect import DAGGER_SUFFIX
 from .runs import Job, run_job
 from .errors import reports_input_errors
 from .model_files import Provenance, save_model
@@ -59,10 +60,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--k", type=int, help="agents in the validation instances (default: the map's collection k)")
     p.add_argument("--o0-when-cardinals", action="store_true",
                    help="also try every model with o0_when_cardinals (O0's pick at nodes with >= 2 cardinal conflicts)")
+    p.add_argument("--followed", action="store_true",
+                   help="train on the set with the followed model's states (<map>-ml-s-dagger, mlcbs.protocol_models)")
     p.add_argument("--out", type=Path, default=Path("data/models"))
     a = p.parse_args(argv)
     m = protocol.get(a.protocol)
-    train_path, test_path = a.data / f"{m.ml_s}.svmrank", a.data / f"{m.stem}-test.svmrank"
+    train_set = m.ml_s + (DAGGER_SUFFIX if a.followed else "")
+    train_path, test_path = a.data / f"{train_set}.svmrank", a.data / f"{m.stem}-test.svmrank"
     collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
     k = a.k or m.k
     policies = [False, True] if a.o0_when_cardinals else [False]
@@ -80,7 +84,7 @@ def main(argv: list[str] | None = None) -> int:
             for hybrid in policies:
                 results[(fraction, c, hybrid)] = search_figures(m.map_file(), k, [float(w) for w in weights],
                                                                 a.time_limit, hybrid)
-            out = a.out / f"{m.ml_s}-C{c:g}-f{fraction:g}.json"
+            out = a.out / f"{train_set}-C{c:g}-f{fraction:g}.json"
             if not out.exists():
                 save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[(fraction, c)]},
                            provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c,
