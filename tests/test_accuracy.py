@@ -56,3 +56,10 @@ def test_references_read_the_reasoning_from_the_features_of_an_older_sidecar(tmp
         "2,x,1,1,1,0,2,vertex,6,-1,3,semi,10,1,1\n")
     (tmp_path / "t.svmrank").write_text("0 qid:1 1:0.5\n1 qid:1 68:1\n0 qid:2 1:1\n1 qid:2 1:0\n")
     assert accuracy.references(tmp_path / "t.svmrank")["o0_top_pick"] == 0.5
+
+
+def test_an_existing_output_is_refused_before_any_work(tmp_path, capsys):
+    out = tmp_path / "table2.md"
+    out.write_text("kept\n")
+    assert accuracy.main(["--data", str(tmp_path / "nothing"), "--out", str(out)]) == 2
+    assert "already exists" in capsys.readouterr().err and out.read_text() == "kept\n"

@@ -123,6 +123,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, help="also write the table (Markdown) here; refuses an existing file")
     p.add_argument("--reasoning", action="store_true", help="the models and test sets with symmetry reasoning (-tcr)")
     a = p.parse_args(argv)
+    if a.out is not None and a.out.exists():   # before the work, not after it
+        raise InputError(f"{a.out}: already exists; refusing to overwrite it (move it or give another --out)")
     text = markdown(table(a.data, a.maps, a.models, a.reasoning))
     print(text)
     if a.out is not None:

@@ -83,7 +83,7 @@ DEFAULTS = {"selector": "o1", "label_rule": "paper", "label_fraction": 0.2, "tim
 LATER_SETTINGS = ("reasoning", "clock", "follow")  # rows written before these existed had their defaults
 
 
-def followed(model: str) -> str:
+def followed_name(model: str) -> str:
     """How a manifest names a followed model: its reference and its content's hash (a retrained model of the same
     name is another trajectory)."""
     return f"{model}@{sha256_bytes(model_path(model).read_bytes())[:12]}"
@@ -94,7 +94,7 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
                      threads: int = 0, reasoning: bool = False, clock: str = "wall", follow: str = "") -> dict:
     """Solves one instance following `selector`, recording it, and returns its manifest row. `follow` (a model's
     name or file) follows that linear ranker instead (selector 'linear'): the data of the states the learned
-    selector reaches, still labelled by O1's scores (DAgger's aggregation step; see mlcbs.dagger). With
+    selector reaches, still labelled by O1's scores (DAgger's data; mlcbs.protocol_models --followed). With
     max_nodes_per_instance > 0, at most that many nodes are written and the solve stops once they are
     (status node_limit). `threads` score each node's children (0: all cores); the data do not depend on it.
     With `reasoning`, the search (and the lookahead that scores the conflicts) uses target, corridor and rectangle
@@ -124,7 +124,7 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
             "time_oracle_s": result.stats["time_oracle_s"], "selector": selector, "label_rule": label_rule,
             "label_fraction": label_fraction, "time_limit": time_limit,
             "max_nodes_per_instance": max_nodes_per_instance, "reasoning": reasoning, "clock": clock,
-            "follow": followed(follow) if follow else ""}
+            "follow": followed_name(follow) if follow else ""}
 
 
 def done_names(out_dir: Path) -> set[str]:
@@ -142,7 +142,7 @@ def check_settings(out_dir: Path, options: dict) -> None:
         return
     wanted = {key: str(options.get(key, DEFAULTS[key])) for key in SETTINGS}
     if options.get("follow"):
-        wanted["follow"] = followed(options["follow"])
+        wanted["follow"] = followed_name(options["follow"])
     for row in read_rows(manifest):
         for key, value in wanted.items():
             if key in LATER_SETTINGS and key not in row:  # written before the setting existed: its default

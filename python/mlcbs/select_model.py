@@ -6,9 +6,10 @@ both criteria. Other label fractions relabel the collected data from the O1 scor
     python -m mlcbs.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--label-fractions 0.1 0.2 0.5]
                                  [--time-limit 20] [--k K] [--o0-when-cardinals] [--followed] [--out DIR]
 
-The training set is `<data>/<map>-ml-s` (`python -m mlcbs.collect --protocol MAP --training-set ml-s`), or with
---followed DAgger's `<data>/<map>-ml-s-dagger` (mlcbs.protocol_models), and the imitation metrics come from `<data>/<map>-test`. The validation instances are the protocol's validation seeds
-(disjoint from training, test and evaluation) at the map's collection k (or --k), each solve limited to
+The training set is `<data>/<map>-ml-s`, or with --followed DAgger's `<data>/<map>-ml-s-dagger`
+(mlcbs.protocol_models), merged from the collected folders when not there yet, and the imitation metrics come
+from `<data>/<map>-test`. The validation instances are the protocol's validation seeds (disjoint from
+training, test and evaluation) at the map's collection k (or --k), each solve limited to
 --time-limit CPU seconds. With --o0-when-cardinals, every model is also tried with that option (O0 picks at the
 nodes with two or more cardinal conflicts), a second policy to choose from. For each C it prints the test set's
 swapped pairs and top-pick accuracy (imitation), and the solved count and mean CT nodes expanded on the
@@ -25,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
-from .collect import DAGGER_SUFFIX
+from .collect import DAGGER_SUFFIX, build_training_set
 from .runs import Job, run_job
 from .errors import reports_input_errors
 from .model_files import Provenance, save_model
@@ -67,6 +68,9 @@ def main(argv: list[str] | None = None) -> int:
     m = protocol.get(a.protocol)
     train_set = m.ml_s + (DAGGER_SUFFIX if a.followed else "")
     train_path, test_path = a.data / f"{train_set}.svmrank", a.data / f"{m.stem}-test.svmrank"
+    for path, kind, followed in ((train_path, "ml-s", a.followed), (test_path, "test", False)):
+        if not path.is_file():   # merged from the collected folders, as protocol_models does
+            build_training_set(a.protocol, kind, a.data, followed=followed)
     collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
     k = a.k or m.k
     policies = [False, True] if a.o0_when_cardinals else [False]
