@@ -420,6 +420,22 @@ def build_training_set(name: str, kind: str, data: os.PathLike | str = "data", i
     return into, n
 
 
+def training_set(name: str, kind: str, data: os.PathLike | str = "data", reasoning: bool = False,
+                 followed: bool = False) -> Path:
+    """The merged protocol set's .svmrank (build_training_set's default place), merged first if it is not there. A
+    merge is deterministic, so one published meanwhile by another process (two model searches started at once)
+    is the same set and is taken."""
+    m = protocol.get(name)
+    path = Path(data) / f"{m.model(kind, reasoning)}{DAGGER_SUFFIX if followed else ''}.svmrank"
+    if not path.is_file():
+        try:
+            build_training_set(name, kind, data, reasoning=reasoning, followed=followed)
+        except InputError:
+            if not path.is_file():
+                raise
+    return path
+
+
 def parse_seeds(text: str) -> list[int]:
     """'1-30' or '1,4,9' or a mix: '1-5,9'."""
     seeds = []

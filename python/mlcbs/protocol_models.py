@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
-from .collect import DAGGER_SUFFIX, DEFAULTS, LATER_SETTINGS, SETTINGS, build_training_set
+from .collect import DEFAULTS, LATER_SETTINGS, SETTINGS, training_set
 from .errors import reports_input_errors
 from .files import InputError, read_rows
 from .model_files import Provenance, save_model
@@ -90,13 +90,7 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
     if settings.get("reasoning", "False") != str(reasoning):
         raise InputError(f"{m.folder('train', data, reasoning)}: collected with reasoning={settings['reasoning']}")
     collected_fraction = float(settings["label_fraction"])
-    paths = {}
-    for which in (kind, "test"):
-        dagger = followed and which == kind
-        merged = data / f"{m.model(which, reasoning)}{DAGGER_SUFFIX if dagger else ''}.svmrank"
-        if not merged.is_file():
-            build_training_set(name, which, data, reasoning=reasoning, followed=dagger)
-        paths[which] = merged
+    paths = {which: training_set(name, which, data, reasoning, followed and which == kind) for which in (kind, "test")}
     fraction = collected_fraction if label_fraction is None else label_fraction
     train_data, test_data = load_svmrank(paths[kind]), load_svmrank(paths["test"])
     if fraction != collected_fraction:
@@ -109,7 +103,8 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
         maps=[s.stem for s in sources],
         k=m.collected_k(reasoning) if kind == "ml-s" else {s.stem: s.collected_k(reasoning) for s in sources},
         seeds=protocol.seeds("train") if kind == "ml-s" else {s.stem: protocol.seeds("train") for s in sources},
-        oracle=settings["selector"], followed=settings.get("followed"), time_limit_s=float(settings["time_limit"]), clock=settings["clock"],
+        oracle=settings["selector"], followed=settings.get("followed"), time_limit_s=float(settings["time_limit"]),
+        clock=settings["clock"],
         node_limit=int(settings["max_nodes_per_instance"]) or None, label_fraction=fraction, C=c,
         sampling={"max_nodes": (2 if followed else 1) * protocol.ML_S_NODES if kind == "ml-s" else None,
                   "per_map": protocol.ML_O_NODES_PER_MAP if kind == "ml-o" else None,

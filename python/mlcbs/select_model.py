@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
-from .collect import DAGGER_SUFFIX, build_training_set
+from .collect import DAGGER_SUFFIX, training_set
 from .runs import Job, run_job
 from .errors import reports_input_errors
 from .model_files import Provenance, save_model
@@ -67,10 +67,8 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     m = protocol.get(a.protocol)
     train_set = m.ml_s + (DAGGER_SUFFIX if a.followed else "")
-    train_path, test_path = a.data / f"{train_set}.svmrank", a.data / f"{m.stem}-test.svmrank"
-    for path, kind, followed in ((train_path, "ml-s", a.followed), (test_path, "test", False)):
-        if not path.is_file():   # merged from the collected folders, as protocol_models does
-            build_training_set(a.protocol, kind, a.data, followed=followed)
+    train_path = training_set(a.protocol, "ml-s", a.data, followed=a.followed)
+    test_path = training_set(a.protocol, "test", a.data)
     collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
     k = a.k or m.k
     policies = [False, True] if a.o0_when_cardinals else [False]
