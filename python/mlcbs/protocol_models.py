@@ -90,7 +90,8 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
     if settings.get("reasoning", "False") != str(reasoning):
         raise InputError(f"{m.folder('train', data, reasoning)}: collected with reasoning={settings['reasoning']}")
     collected_fraction = float(settings["label_fraction"])
-    paths = {which: training_set(name, which, data, reasoning, followed and which == kind) for which in (kind, "test")}
+    paths = {which: training_set(name, which, data, reasoning, followed=followed and which == kind)
+             for which in (kind, "test")}
     fraction = collected_fraction if label_fraction is None else label_fraction
     train_data, test_data = load_svmrank(paths[kind]), load_svmrank(paths["test"])
     if fraction != collected_fraction:
