@@ -370,6 +370,14 @@ def print_shares(shares: list[Share], out: TextIO, quota: int | None = None) -> 
 DAGGER_SUFFIX = "-dagger"  # the merged ML-S set with the followed model's states
 
 
+def set_name(name: str, kind: str, reasoning: bool = False, followed: bool = False) -> str:
+    """A merged protocol set's name under the data folder: the model's (`<stem>-ml-s[-tcr]`, ...), `-dagger` added
+    for ML-S with the followed model's states."""
+    if followed and kind != "ml-s":
+        raise InputError(f"{kind}: only ML-S is trained on the states its own model reaches (followed)")
+    return protocol.get(name).model(kind, reasoning) + (DAGGER_SUFFIX if followed else "")
+
+
 def protocol_jobs(name: str, which: str, root: os.PathLike | str | None = None,
                   reasoning: bool = False) -> list[CollectJob]:
     """The collection jobs of a protocol map's training or test set (mlcbs.protocol), at the k of the collections
@@ -401,14 +409,11 @@ def build_training_set(name: str, kind: str, data: os.PathLike | str = "data", i
     instances collected following the learned model (`<short>-train-follow`, DAgger's aggregated set), into
     `<data>/<model name>-dagger`."""
     m = protocol.get(name)
-    default = m.model(kind, reasoning)
-    if followed and kind != "ml-s":
-        raise InputError(f"{kind}: only ML-S is trained on the states its own model reaches (followed)")
+    default = set_name(name, kind, reasoning, followed)
     if kind == "ml-s":
         sources, quota = [m.folder("train", data, reasoning)], protocol.ML_S_NODES
         if followed:
             sources.append(m.folder("train", data, reasoning, follow=True))
-            default += DAGGER_SUFFIX
         cap = max_per_instance or protocol.ML_S_MAX_PER_INSTANCE
     elif kind == "ml-o":
         sources = [o.folder("train", data, reasoning) for o in protocol.others(name)]
@@ -425,8 +430,7 @@ def training_set(name: str, kind: str, data: os.PathLike | str = "data", reasoni
     """The merged protocol set's .svmrank (build_training_set's default place), merged first if it is not there. A
     merge is deterministic, so one published meanwhile by another process (two model searches started at once)
     is the same set and is taken."""
-    m = protocol.get(name)
-    path = Path(data) / f"{m.model(kind, reasoning)}{DAGGER_SUFFIX if followed else ''}.svmrank"
+    path = Path(data) / f"{set_name(name, kind, reasoning, followed)}.svmrank"
     if not path.is_file():
         try:
             build_training_set(name, kind, data, reasoning=reasoning, followed=followed)

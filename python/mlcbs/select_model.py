@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
-from .collect import DAGGER_SUFFIX, training_set
+from .collect import training_set
 from .runs import Job, run_job
 from .errors import reports_input_errors
 from .model_files import Provenance, save_model
@@ -66,7 +66,6 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=Path("data/models"))
     a = p.parse_args(argv)
     m = protocol.get(a.protocol)
-    train_set = m.ml_s + (DAGGER_SUFFIX if a.followed else "")
     train_path = training_set(a.protocol, "ml-s", a.data, followed=a.followed)
     test_path = training_set(a.protocol, "test", a.data)
     collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
@@ -86,7 +85,7 @@ def main(argv: list[str] | None = None) -> int:
             for hybrid in policies:
                 results[(fraction, c, hybrid)] = search_figures(m.map_file(), k, [float(w) for w in weights],
                                                                 a.time_limit, hybrid)
-            out = a.out / f"{train_set}-C{c:g}-f{fraction:g}.json"
+            out = a.out / f"{train_path.stem}-C{c:g}-f{fraction:g}.json"
             if not out.exists():
                 save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[(fraction, c)]},
                            provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c,
