@@ -110,9 +110,12 @@ bool Grid::adjacent(int u, int v) const {
   return false;
 }
 
-std::vector<int> Grid::distances_from(int source) const {
+std::vector<int> Grid::distances_from(int source) const { return distances_from(source, {}); }
+
+std::vector<int> Grid::distances_from(int source, const std::vector<int>& avoided) const {
   std::vector<int> dist(num_cells(), kUnreachable);
   if (!passable(source)) return dist;
+  for (const int v : avoided) dist[v] = -1;  // never entered
   std::vector<int> queue{source};
   queue.reserve(num_passable_);
   dist[source] = 0;
@@ -124,6 +127,7 @@ std::vector<int> Grid::distances_from(int source) const {
         queue.push_back(*n);
       }
   }
+  for (const int v : avoided) dist[v] = kUnreachable;
   return dist;
 }
 

@@ -64,10 +64,12 @@ ConstraintSetPtr set_of(const std::vector<Constraint>& cs) {
   return s;
 }
 
-Path astar(const Grid& g, int start, int goal, const std::vector<Constraint>& cs) {
+// `tie_break_budget`: 1 makes every search give up fewest conflicts first at once and search depth first.
+Path astar(const Grid& g, int start, int goal, const std::vector<Constraint>& cs, std::uint64_t tie_break_budget = 0) {
   const ConstraintTable table = set_of(cs)->table(g.width(), goal);
   const std::vector<int> h = g.distances_from(goal);
   SpaceTimeAStar search(g);
+  if (tie_break_budget > 0) search.set_tie_break_budget(tie_break_budget);
   return search.find_path({start, goal, &h, &table, nullptr, nullptr}, Deadline(10));
 }
 
@@ -172,18 +174,16 @@ TEST(low_level_optimum_equals_the_direct_optimum_for_random_constraints) {
       if (!(c.kind == ConstraintKind::Vertex && c.loc == start && c.t == 0)) cs.push_back(c);
     }
     const int best = direct_optimum(g, start, goal, cs);
-    const Path p = astar(g, start, goal, cs);
-    if (best >= 0) {
-      ++feasible;
-      CHECK_EQ(path_cost(p), best);
-    } else {
-      ++infeasible;
-      CHECK(p.empty() || path_cost(p) > kHorizon - 1);  // nothing within the horizon, so nothing short
-    }
-    if (!p.empty()) {
-      CHECK(p.front() == start && p.back() == goal && valid_walk(g, p));
-      CHECK(satisfies_all(p, cs));
-      CHECK_EQ(path_cost(p), static_cast<int>(p.size()) - 1);  // never ends by waiting at the goal
+    best >= 0 ? ++feasible : ++infeasible;
+    for (const std::uint64_t budget : {std::uint64_t(0), std::uint64_t(1)}) {  // as usual, and depth first
+      const Path p = astar(g, start, goal, cs, budget);
+      if (best >= 0) CHECK_EQ(path_cost(p), best);
+      else CHECK(p.empty() || path_cost(p) > kHorizon - 1);  // nothing within the horizon, so nothing short
+      if (!p.empty()) {
+        CHECK(p.front() == start && p.back() == goal && valid_walk(g, p));
+        CHECK(satisfies_all(p, cs));
+        CHECK_EQ(path_cost(p), static_cast<int>(p.size()) - 1);  // never ends by waiting at the goal
+      }
     }
   }
   CHECK(feasible > 200 && infeasible > 10);  // both outcomes exercised

@@ -68,6 +68,46 @@ TEST(astar_prefers_the_path_with_fewer_conflicts) {
   for (int v : p) CHECK(v != g.id(1, 0));
 }
 
+TEST(astar_sees_at_once_that_a_cell_closing_too_early_cuts_off_the_goal) {
+  // A 300-cell corridor whose cell 250 is closed from t = 200 on (another agent's goal): the agent cannot pass it
+  // in time. Without the bound of closing_cells.hpp the search visited every (cell, t) up to t = 200 to know.
+  const Grid g = Grid::from_rows({std::string(300, '.')});
+  ConstraintTable table(g.width(), 299);
+  table.add({0, ConstraintKind::VertexFrom, 250, -1, 200});
+  const std::vector<int> h = g.distances_from(299);
+  SpaceTimeAStar astar(g);
+  CHECK(astar.find_path({0, 299, &h, &table, nullptr, nullptr}, Deadline(10)).empty());
+  CHECK(astar.expanded() < 10);
+  // Closing later than the agent can be there, the cell is no obstacle.
+  ConstraintTable later(g.width(), 299);
+  later.add({0, ConstraintKind::VertexFrom, 250, -1, 251});
+  CHECK_EQ(path_cost(astar.find_path({0, 299, &h, &later, nullptr, nullptr}, Deadline(10))), 299);
+}
+
+TEST(astar_past_its_tie_break_budget_searches_depth_first_and_stays_optimal) {
+  // A long wait (the path must end after t = 150) on an open 12 x 12 grid, and another agent crossing the goal at
+  // t = 160: every shortest path then has one conflict (resting there), so fewest conflicts first visits every
+  // conflict-free (cell, t) of the plateau f = 151 before it accepts one.
+  const Grid g = Grid::from_rows(std::vector<std::string>(12, std::string(12, '.')));
+  const int start = g.id(0, 0), goal = g.id(11, 11);
+  ConstraintTable table(g.width(), goal);
+  table.add({0, ConstraintKind::LengthMoreThan, goal, -1, 150});
+  Path other(162, g.id(11, 10));  // next to the goal, on it at t = 160 only
+  other[160] = goal;
+  ConflictAvoidanceTable avoid(g, 2);
+  avoid.set_path(1, &other);
+  const std::vector<int> h = g.distances_from(goal);
+  const PathRequest request{start, goal, &h, &table, &avoid, nullptr};
+  SpaceTimeAStar unbounded(g), bounded(g);
+  unbounded.set_tie_break_budget(~std::uint64_t(0));
+  bounded.set_tie_break_budget(1000);
+  const Path exact = unbounded.find_path(request, Deadline(10)), quick = bounded.find_path(request, Deadline(10));
+  CHECK_EQ(path_cost(exact), 151);
+  CHECK_EQ(path_cost(quick), 151);
+  CHECK(unbounded.expanded() > 10000);
+  CHECK(bounded.expanded() < 3000);
+}
+
 TEST(conflicts_vertex_edge_and_target) {
   std::vector<Conflict> out;
   find_conflicts(0, {0, 1, 2}, 1, {2, 1, 0}, out);  // meet at cell 1 at t = 1

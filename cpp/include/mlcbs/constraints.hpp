@@ -116,6 +116,8 @@ class ConstraintTable {
   bool infeasible() const { return goal_holding_time() > latest_arrival_; }
   // The largest time step of any constraint (-1 when there are none).
   int latest_time() const { return latest_; }
+  // VertexFrom constraints: (cell, the earliest time it is forbidden from on).
+  const std::vector<std::pair<int, int>>& closed_from() const { return blocked_from_; }
 
  private:
   // Whether bit t is set: the times at which some constraint of the kind exists. The low level asks about every

@@ -37,6 +37,8 @@ class Grid {
   // Exact 4-connected distances from `source` to every cell; kUnreachable where there is no path.
   static constexpr int kUnreachable = 1 << 29;
   std::vector<int> distances_from(int source) const;
+  // The same in the grid without the cells `avoided` (the source must not be one of them).
+  std::vector<int> distances_from(int source, const std::vector<int>& avoided) const;
   // Cells of the largest 4-connected component of passable cells (ties: the one with the smallest id).
   std::vector<int> largest_component() const;
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mlcbs/closing_cells.hpp"
 #include "mlcbs/conflict_avoidance.hpp"
 #include "mlcbs/constraints.hpp"
 #include "mlcbs/deadline.hpp"
@@ -23,14 +24,17 @@ struct PathRequest {
 
 class SpaceTimeAStar {
  public:
-  explicit SpaceTimeAStar(const Grid& grid) : grid_(grid) {}
+  explicit SpaceTimeAStar(const Grid& grid) : grid_(grid), closing_(grid) {}
 
-  // A shortest path that respects the constraints and, among those, has the fewest conflicts in `avoid`.
-  // Empty when the agent cannot reach its goal. Polls the deadline (throws TimeLimitReached).
+  // A shortest path that respects the constraints and, among those, has the fewest conflicts in `avoid` (unless
+  // the tie-break budget runs out, see find_path). Empty when the agent cannot reach its goal. Polls the deadline
+  // (throws TimeLimitReached).
   Path find_path(const PathRequest& request, const Deadline& deadline);
 
   std::uint64_t expanded() const { return expanded_; }
   std::uint64_t generated() const { return generated_; }
+  // Expansions a search spends with fewest conflicts first before it starts again depth first.
+  void set_tie_break_budget(std::uint64_t expansions) { tie_break_budget_ = expansions; }
 
  private:
   struct Node {
@@ -40,15 +44,19 @@ class SpaceTimeAStar {
   struct Entry {
     int f, conflicts, t, node;
   };
+  static constexpr std::uint64_t kTieBreakBudget = 250000, kNoBudget = ~std::uint64_t(0);
+  // `budget`: expansions left, counted down (kNoBudget: unlimited); at 0 the search gives up and returns no path.
   template <bool kExtended>
-  Path search(const PathRequest& request, const Deadline& deadline);
+  Path search(const PathRequest& request, const Deadline& deadline, bool depth_first, std::uint64_t& budget);
 
   const Grid& grid_;
   std::uint64_t expanded_ = 0, generated_ = 0;
+  std::uint64_t tie_break_budget_ = kTieBreakBudget;
   // Reused between calls to avoid reallocation.
   std::vector<Node> nodes_;
   std::vector<Entry> open_;
   FlatMap closed_;
+  ClosingCells closing_;  // extended searches: the bound under VertexFrom constraints, its distance maps cached
 };
 
 }  // namespace mlcbs
