@@ -107,7 +107,7 @@ def test_report_fails_criteria_and_lists_cost_disagreements(tmp_path):
 def test_run_resumes_and_refuses_other_settings(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(frontier, "SUITE", [("empty-16-16", [2])])
     monkeypatch.setattr(frontier, "SCENARIOS", range(1, 3))
-    monkeypatch.setattr(frontier, "ML_MODELS", {"empty-16-16": "room-32-32-4-ml-o"})
+    monkeypatch.setattr(frontier, "ML_MODEL", "room-32-32-4-ml-o")
     csv = tmp_path / "f.csv"
     args = ["--maps", str(MAPS), "--csv", str(csv), "--time-limit", "5", "--exe", EXE,
             "--reference", str(tmp_path / "none.csv")]
@@ -146,3 +146,18 @@ def test_speed_check_reruns_the_p1_instances_cbsh2_rtc_wdg_solved(tmp_path):
     ref = write_reference(tmp_path / "ref.csv", REFERENCE)
     assert [(r.solver, r.scen_path.name, r.k) for r in frontier.speed_runs(MAPS, ref)] == [
         ("CBSH2-WDG", "room-32-32-4-random-1.scen", 25)]
+
+
+def test_validation_scenarios_with_one_model_compare_no_reference(tmp_path, monkeypatch, capsys):
+    # Scenarios away from the reference's 1-5 validate a model choice: no reference, no speed check.
+    monkeypatch.setattr(frontier, "SUITE", [("empty-16-16", [2])])
+    monkeypatch.setattr(frontier, "ML_MODEL", "room-32-32-4-ml-o")
+    ref = write_reference(tmp_path / "ref.csv", REFERENCE)
+    csv = tmp_path / "v.csv"
+    assert frontier.main(["--maps", str(MAPS), "--csv", str(csv), "--time-limit", "5", "--exe", EXE,
+                          "--reference", str(ref), "--scenarios", "6", "7", "--model", "room-32-32-4-ml-s-tcr",
+                          "--configs", "CBSH2-WDG", ML]) == 0
+    assert capsys.readouterr().out.startswith("4 runs to do")
+    assert [(r["scen"], r["solver"]) for r in read_rows(csv)] == [
+        (f"empty-16-16-random-{s}.scen", c) for s in (6, 7) for c in ("CBSH2-WDG", f"{ML}:room-32-32-4-ml-s-tcr")]
+    assert "CBSH2-RTC" not in (tmp_path / "v_table.txt").read_text()

@@ -2,10 +2,12 @@
 
     python -m mlcbs.benchmarks.frontier [--csv results/frontier.csv] [--time-limit 30] [--clock cpu] [--workers 1]
         [--configs CBSH2-WDG CBSH2-WDG+T+C+R CBSH2-WDG+T+C CBSH2-WDG+T+C+R+ML] [--maps-only MAP ...] [--exe mlcbs]
+        [--model NAME] [--scenarios N ...]
 
 random-32-32-20 k = 45, 50, 55; room-32-32-4 k = 30, 35; maze-128-128-2 k = 20, 30; warehouse-10-20-10-2-1 k = 60,
 80; scenarios 1-5 (45 instances); 30 s on the CPU clock. Configurations are names of mlcbs.configs.REGISTRY; the
-learned one takes, per map, a shipped model not trained on that map (ML_MODELS). Every configuration runs in the
+learned one takes a shipped model trained on a map outside the suite (ML_MODEL, or --model); --scenarios other than
+1-5 (the reference's) validate that choice away from the suite, without reference. Every configuration runs in the
 same command, instance by instance in the order given, so that a partial run has every configuration of the
 instances it reached and the machine's speed cancels in the ratios. Each run is a process of the executable of its
 own (its memory capped by --memory-limit), its stats row appended to the CSV as it finishes with the clock and the
@@ -38,23 +40,21 @@ SUITE = [
 SCENARIOS = range(1, 6)
 # In priority order: the baseline rerun first, then the strongest reasoning, then the learned selector.
 DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML"]
-# Per map, a shipped model trained on another map (the paper's ML-O setting). These v1 models were trained on
-# CBSH2-WDG without reasoning.
-ML_MODELS = {
-    "random-32-32-20": "random-20-20-25-v1-ml-o",
-    "room-32-32-4": "room-32-32-4-ml-o",
-    "maze-128-128-2": "maze-128-128-2-ml-o",
-    "warehouse-10-20-10-2-1": "31x79-w5-ml-o",
-}
+# The learned configuration's model on every map: trained with target, corridor and rectangle reasoning on (schema 2)
+# on a map outside the suite (31x79-w5, the paper's warehouse). Chosen by validation on scenarios 6-10 of the suite's
+# (map, k) (results/frontier_validation/): it solved 37 of 45, random-20-20-25-v1-ml-s-tcr 36 (the O0 order 38).
+# Before it, one v1 model per map, trained without reasoning (results/frontier-superseded/).
+ML_MODEL = "31x79-w5-ml-s-tcr"
 # Written beside the executable's stats columns: what the row was measured with.
 SETTINGS = ["clock", "time_limit"]
 REFERENCE = Path(__file__).resolve().parents[3] / ".." / "shared" / "reference" / "cbsh2rtc.csv"
 
 
 class Run:
-    def __init__(self, config: str, maps: Path, map_name: str, k: int, scen: int):
+    def __init__(self, config: str, maps: Path, map_name: str, k: int, scen: int, model: str | None = None):
+        """`model`: the learned configurations' model (default ML_MODEL)."""
         self.config, self.map_name, self.k, self.scen = config, map_name, k, scen
-        self.model = ML_MODELS[map_name] if configs.needs_model(config) else None
+        self.model = (model or ML_MODEL) if configs.needs_model(config) else None
         self.solver = configs.solver_name(config, self.model)
         self.map_path = maps / f"{map_name}.map"
         self.scen_path = maps / f"{map_name}-random-{scen}.scen"
@@ -63,9 +63,10 @@ class Run:
         return self.map_path.name, self.scen_path.name, self.k, self.solver
 
 
-def runs(maps: Path, config_names: list[str], maps_only: list[str] | None = None) -> list[Run]:
-    return [Run(c, maps, map_name, k, scen) for map_name, ks in SUITE if not maps_only or map_name in maps_only
-            for k in ks for scen in SCENARIOS for c in config_names]
+def runs(maps: Path, config_names: list[str], maps_only: list[str] | None = None, scenarios=SCENARIOS,
+         model: str | None = None) -> list[Run]:
+    return [Run(c, maps, map_name, k, scen, model) for map_name, ks in SUITE if not maps_only or map_name in maps_only
+            for k in ks for scen in scenarios for c in config_names]
 
 
 def speed_runs(maps: Path, reference: Path) -> list[Run]:
@@ -133,6 +134,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--configs", nargs="+", default=DEFAULT_CONFIGS, choices=list(configs.REGISTRY), metavar="NAME",
                    help=f"names of mlcbs.configs.REGISTRY, in priority order (default: {' '.join(DEFAULT_CONFIGS)})")
     p.add_argument("--maps-only", nargs="+", metavar="MAP", choices=[m for m, _ in SUITE])
+    p.add_argument("--scenarios", nargs="+", type=int, default=list(SCENARIOS), metavar="N",
+                   help="scenario numbers (default 1-5, the reference's; others, e.g. 6-10, validate a model choice "
+                        "away from the suite: the report then compares no reference)")
+    p.add_argument("--model", metavar="NAME|FILE.json",
+                   help=f"the learned configuration's model on every map (default {ML_MODEL})")
     p.add_argument("--memory-limit", type=float, default=4096, help="MB per run (the executable's --memoryLimit)")
     p.add_argument("--exe", default=shutil.which("mlcbs"), help="the executable (default: mlcbs on PATH)")
     p.add_argument("--reference", type=Path, default=REFERENCE)
@@ -141,11 +147,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--report-only", action="store_true", help="print and write the report of the CSV, run nothing")
     a = p.parse_args(argv)
     done = check_settings(a.csv, a.clock, a.time_limit)
+    # The reference measured scenarios 1-5 only.
+    compared = a.reference.exists() and set(a.scenarios) <= set(SCENARIOS)
     if not a.report_only:
         if a.exe is None:
             p.error("the mlcbs executable is not on PATH (pip install .); or give --exe")
-        planned = runs(a.maps, a.configs, a.maps_only)
-        if frontier_report.BASELINE in a.configs and a.reference.exists() and not a.no_speed_check:
+        planned = runs(a.maps, a.configs, a.maps_only, a.scenarios, a.model)
+        if frontier_report.BASELINE in a.configs and compared and not a.no_speed_check:
             planned += speed_runs(a.maps, a.reference)  # after the suite: it is short, and only a check
         todo = [r for r in planned if r.key() not in done]
         print(f"{len(todo)} runs to do ({len(done)} in {a.csv}), {a.time_limit:g} s ({a.clock} clock) each, "
@@ -158,7 +166,7 @@ def main(argv: list[str] | None = None) -> int:
                 append_row(a.csv, row)
                 print(f"{r.map_name} k={r.k} scen {r.scen} {r.solver}: {row['status']} {row['runtime_s'] or '-'} s",
                       flush=True)
-    text = frontier_report.report_file(a.csv, a.configs, a.reference if a.reference.exists() else None)
+    text = frontier_report.report_file(a.csv, a.configs, a.reference if compared else None)
     print()
     print(text)
     table = a.csv.with_name(f"{a.csv.stem}_table.txt")

@@ -237,8 +237,11 @@ def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], 
     lines = [title] if title else []
     if models:
         lines.append("models: " + ", ".join(models))
-    lines += _solved_table(f, width) + [""] + _common_table(f, width)
-    lines += [""] + _reference_table(f, 2 * width) + [""] + criteria(f) + [""]
+    lines += _solved_table(f, width) + [""] + _common_table(f, width) + [""]
+    if ref is not None:
+        lines += _reference_table(f, 2 * width) + [""] + criteria(f) + [""]
+    else:  # e.g. validation scenarios the reference did not measure: its counts and the criteria would be zeros
+        lines += ["no reference compared, so no criteria", ""]
     disagree = f.cost_disagreements()
     lines.append(f"optimal costs disagreeing between configurations or with the reference: {len(disagree)} instances")
     return "\n".join(lines + disagree)
