@@ -25,7 +25,7 @@ if EXE is None:
 def test_registry_holds_the_paper_reasoning_and_learned_configurations():
     assert list(configs.CONFIGS) == ["CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"]
     assert list(configs.REASONING) == [f"CBSH2-WDG+{r}" for r in ("T", "C", "R", "T+C", "T+R", "C+R", "T+C+R")]
-    assert list(configs.ML) == ["CBSH2-WDG+T+C+R+ML"]
+    assert list(configs.ML) == ["CBSH2-WDG+T+C+R+ML", "CBSH2-WDG+T+C+R+ML+o0cardinals"]
     assert configs.REGISTRY == {**configs.CONFIGS, **configs.REASONING, **configs.ML}
 
 
@@ -36,8 +36,8 @@ def test_name_is_the_solver_name_of_python_and_the_executable(name, tmp_path):
     assert executable_solver(tmp_path, configs.executable_args(name)) == name
 
 
-def test_learned_name_is_the_executables_with_the_model(tmp_path):
-    name = "CBSH2-WDG+T+C+R+ML"
+@pytest.mark.parametrize("name", list(configs.ML))
+def test_learned_name_is_the_executables_with_the_model(name, tmp_path):
     assert configs.solver_name(name, MODEL) == f"{name}:{MODEL}"
     assert executable_solver(tmp_path, configs.executable_args(name, MODEL)) == f"{name}:{MODEL}"
     assert configs.config_of(f"{name}:{MODEL}") == name and configs.config_of("CBSH2-WDG+T") == "CBSH2-WDG+T"

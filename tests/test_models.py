@@ -169,32 +169,47 @@ def read_paths_file(path: Path) -> list:
     return [[step[a] for step in steps] for a in range(len(steps[0]))]
 
 
+@pytest.mark.parametrize("o0_when_cardinals", [False, True])
 @pytest.mark.parametrize("scen,k", [(1, 16), (3, 16), (7, 16), (2, 18)])
-def test_model_in_the_executable_matches_the_python_linear_selector(tmp_path, scen, k):
+def test_model_in_the_executable_matches_the_python_linear_selector(tmp_path, scen, k, o0_when_cardinals):
     weights = mlcbs.load_model(SHIPPED)
     inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
-    res = mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000)
+    res = mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000,
+                      o0_when_cardinals=o0_when_cardinals)
     paths = tmp_path / "paths.txt"
     # The paper's baseline with the model, as Python's solve() (whose default has no reasoning).
+    hybrid = ["--o0WhenCardinals", "1"] if o0_when_cardinals else []
     done = run("-m", RMAP, "-a", rscen(scen), "-k", k, "--model", SHIPPED, "--nodeLimit", 20000, "--outputPaths", paths,
-               "--config", "CBSH2-WDG")
+               "--config", "CBSH2-WDG", *hybrid)
     assert done.returncode == 0, done.stderr
     s = summary(done.stdout)
-    assert done.stdout.startswith(res.status) and s["solver"] == f"CBSH2-WDG+ML:{SHIPPED}"
+    name = "CBSH2-WDG+ML+o0cardinals" if o0_when_cardinals else "CBSH2-WDG+ML"
+    assert done.stdout.startswith(res.status) and s["solver"] == f"{name}:{SHIPPED}"
     assert (int(s["hl_expanded"]), int(s["hl_generated"]), int(s["ll_expanded"])) == \
            (res.stats["hl_expanded"], res.stats["hl_generated"], res.stats["ll_expanded"])
     assert int(s["cost"]) == res.cost and read_paths_file(paths) == padded(res.paths)
     # a model file gives the same run, named after the file
     done = run("-m", RMAP, "-a", rscen(scen), "-k", k, "--model", mlcbs.read_model(SHIPPED).path, "--nodeLimit", 20000,
-               "--config", "CBSH2-WDG")
+               "--config", "CBSH2-WDG", *hybrid)
     assert summary(done.stdout)["hl_expanded"] == s["hl_expanded"]
-    assert summary(done.stdout)["solver"] == f"CBSH2-WDG+ML:{SHIPPED}"
+    assert summary(done.stdout)["solver"] == f"{name}:{SHIPPED}"
+
+
+def test_o0_when_cardinals_changes_the_search():
+    # so that the executable's match above with the option is a check that it passes it on
+    weights = mlcbs.load_model(SHIPPED)
+    inst = mlcbs.Instance.load(RMAP, rscen(2), 18)
+    runs = [mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000, o0_when_cardinals=h)
+            for h in (False, True)]
+    assert runs[0].stats["hl_expanded"] != runs[1].stats["hl_expanded"]
 
 
 def test_model_options_are_checked(tmp_path):
     base = ["-m", RMAP, "-a", rscen(2), "-k", 10]
     for extra, message in [(["--model", SHIPPED, "--selector", "o1"], "cannot be combined with --selector o1"),
                            (["--selector", "linear"], "needs weights"),
+                           (["--o0WhenCardinals", "1"], "it needs --model"),
+                           (["--model", SHIPPED, "--o0WhenCardinals", "2"], "--o0WhenCardinals"),
                            (["--model", "nowhere-ml-s"], "nowhere-ml-s: no shipped model"),
                            (["--model", str(tmp_path / "absent.json")], "absent.json: cannot open"),
                            (["--model", str(tmp_path)], "not a model file|is a directory"),

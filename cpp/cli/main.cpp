@@ -30,7 +30,7 @@ const char* kUsage =
     "             [--config NAME] [--clock wall|cpu] [--heuristic none|cg|dg|wdg]\n"
     "             [--selector o0|earliest|random|o1|o2|o1o2]\n"
     "             [--bypass 0|1] [--target 0|1] [--corridor 0|1] [--rectangle 0|1] [--nodeLimit N]\n"
-    "             [--model NAME|FILE.json] [--collect PREFIX [--labelFraction F]]\n"
+    "             [--model NAME|FILE.json [--o0WhenCardinals 0|1]] [--collect PREFIX [--labelFraction F]]\n"
     "  -m, --map          MovingAI .map file\n"
     "  -a, --agents       MovingAI .scen file; the first N rows are the agents\n"
     "  -k, --agentNum     number of agents N (>= 1)\n"
@@ -52,6 +52,8 @@ const char* kUsage =
     "                     <map>-ml-o) or a model FILE (a path with a '/' or ending in .json); replaces\n"
     "                     --selector. Shipped models are looked up in $MLCBS_MODELS_DIR if set, else in\n"
     "                     <executable's folder>/../share/mlcbs/models (where pip install puts them)\n"
+    "  --o0WhenCardinals  with --model: O0's pick at nodes with two or more cardinal conflicts, the model's\n"
+    "                     elsewhere (default 0; +o0cardinals in the solver name)\n"
     "  --collect          record every CT node of the run as training data: PREFIX.svmrank (SVMrank, the\n"
     "                     O1 labels) and PREFIX.csv (sidecar); the search follows --selector or --model.\n"
     "                     Existing files are refused\n"
@@ -82,13 +84,14 @@ struct Arguments {
   double label_fraction = 0.2;
   std::string svmrank_out() const { return collect_prefix + ".svmrank"; }
   std::string sidecar_out() const { return collect_prefix + ".csv"; }
-  // solver_name() of the options, with the model named: CBSH2-WDG+ML:<model> instead of CBSH2-WDG+linear.
+  // solver_name() of the options, with the model named last: CBSH2-WDG+ML:<model> instead of CBSH2-WDG+linear
+  // (CBSH2-WDG+ML+o0cardinals:<model> with --o0WhenCardinals 1).
   std::string solver() const {
     std::string name = mlcbs::solver_name(options);
     if (model_name.empty()) return name;
     const std::size_t at = name.find("+linear");
-    const std::string ml = "+ML:" + model_name;
-    return at == std::string::npos ? name + ml : name.replace(at, 7, ml);
+    if (at != std::string::npos) name.replace(at, 7, "+ML");
+    return name + ":" + model_name;
   }
 };
 
@@ -173,6 +176,7 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--nodeLimit") args.options.node_limit = parse_number<std::uint64_t>(flag, value());
     else if (flag == "--selector") selector = value(), have_selector = true;
     else if (flag == "--model") model_ref = value();
+    else if (flag == "--o0WhenCardinals") args.options.o0_when_cardinals = parse_flag(flag, value());
     else if (flag == "--config") value();  // applied above
     else if (flag == "--collect") args.collect_prefix = value();
     else if (flag == "--labelFraction")
@@ -201,6 +205,8 @@ Arguments parse(int argc, char** argv) {
     selector = "linear";
     args.options.linear_weights = std::move(model.weights);
     args.model_name = model.name;
+  } else if (args.options.o0_when_cardinals) {
+    throw mlcbs::InputError("", 0, "--o0WhenCardinals 1 is an option of the learned selector: it needs --model");
   } else if (selector == "linear") {
     throw mlcbs::InputError("", 0, "--selector linear needs weights: use --model NAME|FILE.json");
   }

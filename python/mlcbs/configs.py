@@ -22,7 +22,10 @@ REASONING = {name: options for name, options in _ENGINE.items() if name not in C
 
 # The learned selector on top of all three reasonings; the model is chosen per run (a shipped name or a file).
 ML_SUFFIX = "+ML"
-ML = {"CBSH2-WDG+T+C+R+ML": {**REASONING["CBSH2-WDG+T+C+R"], "selector": "linear"}}
+# With +o0cardinals, O0 picks at nodes with two or more cardinal conflicts (the model elsewhere).
+ML = {"CBSH2-WDG+T+C+R+ML": {**REASONING["CBSH2-WDG+T+C+R"], "selector": "linear"},
+      "CBSH2-WDG+T+C+R+ML+o0cardinals": {**REASONING["CBSH2-WDG+T+C+R"], "selector": "linear",
+                                         "o0_when_cardinals": True}}
 
 REGISTRY = {**CONFIGS, **REASONING, **ML}
 
@@ -50,6 +53,8 @@ def executable_args(name: str, model: str | None = None) -> list[str]:
     if needs_model(name):
         solver_name(name, model)  # checks the model is given
         args += ["--model", model]  # --model is the linear selector, and excludes --selector
+        if o.get("o0_when_cardinals"):
+            args += ["--o0WhenCardinals", "1"]
     else:
         args += ["--selector", o["selector"]]
     for option in _MODULES.values():

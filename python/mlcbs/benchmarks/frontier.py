@@ -1,7 +1,8 @@
 """The frontier suite of issue 9, where symmetry reasoning decides, run with the executable, one command:
 
     python -m mlcbs.benchmarks.frontier [--csv results/frontier.csv] [--time-limit 30] [--clock cpu] [--workers 1]
-        [--configs CBSH2-WDG CBSH2-WDG+T+C+R CBSH2-WDG+T+C CBSH2-WDG+T+C+R+ML] [--maps-only MAP ...] [--exe mlcbs]
+        [--configs CBSH2-WDG CBSH2-WDG+T+C+R CBSH2-WDG+T+C CBSH2-WDG+T+C+R+ML CBSH2-WDG+T+C+R+ML+o0cardinals]
+        [--maps-only MAP ...] [--exe mlcbs]
         [--model NAME] [--scenarios N ...]
 
 random-32-32-20 k = 45, 50, 55; room-32-32-4 k = 30, 35; maze-128-128-2 k = 20, 30; warehouse-10-20-10-2-1 k = 60,
@@ -39,7 +40,7 @@ SUITE = [
 ]
 SCENARIOS = range(1, 6)
 # In priority order: the baseline rerun first, then the strongest reasoning, then the learned selector.
-DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML"]
+DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML", "CBSH2-WDG+T+C+R+ML+o0cardinals"]
 # The learned configuration's model on every map: trained with target, corridor and rectangle reasoning on (schema 2)
 # on a map outside the suite (31x79-w5, the paper's warehouse). Chosen by validation on scenarios 6-10 of the suite's
 # (map, k) (results/frontier_validation/): it solved 37 of 45, random-20-20-25-v1-ml-s-tcr 36 (the O0 order 38).
