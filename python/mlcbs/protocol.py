@@ -29,7 +29,9 @@ corridor and rectangle reasoning on (REASONING), everything named with REASONING
 model is for solving with the same reasoning on. These collections use `reasoning_k`, the largest k of the paper's
 range for the map (its Table 3): at the collection k, reasoning leaves almost nothing to search (measured: 1,077
 recorded nodes on room's 30 training instances against 17,322 without reasoning, 104 against 6,465 on
-warehouse, 2,888 against 13,941 on random).
+warehouse, 2,888 against 13,941 on random). Maze's is its paper k, 30, not the range's top, 46: at 46 the O1
+lookahead records a handful of nodes per instance in 60 s (165, 3, 52 and 0 on training seeds 1, 2 and test seeds
+1001, 1002), while at 30 no solver finishes the frontier suite's maze instances in 30 s either.
 """
 
 from __future__ import annotations
@@ -130,7 +132,7 @@ class ProtocolMap:
 MAPS: tuple[ProtocolMap, ...] = (
     ProtocolMap("warehouse", "maps/paper/31x79-w5.map", 30, 40, 54),
     ProtocolMap("room", "maps/movingai/room-32-32-4.map", 22, 26, 34),
-    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 20, 25, 46, paper_k=30),
+    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 20, 25, 30, paper_k=30),
     ProtocolMap("random", "maps/paper/random-20-20-25-v1.map", 18, 22, 29),
     ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180, 220, 290),
     ProtocolMap("game", "maps/paper/lak503d.map", 55, 65, 130, paper_k=100),
