@@ -33,8 +33,9 @@ class SpaceTimeAStar {
 
   std::uint64_t expanded() const { return expanded_; }
   std::uint64_t generated() const { return generated_; }
-  // Expansions a search spends with fewest conflicts first before it starts again depth first.
-  void set_tie_break_budget(std::uint64_t expansions) { tie_break_budget_ = expansions; }
+  // Expansions a search spends with fewest conflicts first before it starts again depth first (at least 1;
+  // ~0 never gives up).
+  void set_tie_break_budget(std::uint64_t expansions) { tie_break_budget_ = expansions > 0 ? expansions : 1; }
 
  private:
   struct Node {
