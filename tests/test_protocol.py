@@ -51,8 +51,8 @@ def test_the_six_maps_with_their_k_and_model_names():
     with pytest.raises(mlcbs.InputError, match="unknown protocol map"):
         protocol.get("paris")
     assert [j.seed for j in protocol_jobs("room", "test", REPO)] == list(range(1001, 1021))
-    # With symmetry reasoning, the top of the paper's range (its Table 3), above the collection k (maze: its paper k).
-    assert {m.short: m.reasoning_k for m in protocol.MAPS} == {"game": 130, "random": 29, "maze": 30, "room": 34,
+    # With symmetry reasoning, the top of the paper's range (its Table 3), above the collection k (maze: its paper k; game: its evaluation k).
+    assert {m.short: m.reasoning_k for m in protocol.MAPS} == {"game": 65, "random": 29, "maze": 30, "room": 34,
                                                                "warehouse": 54, "city": 290}
     assert {j.k for j in protocol_jobs("room", "train", REPO, reasoning=True)} == {34}
     with pytest.raises(mlcbs.InputError, match="not collected"):

@@ -31,7 +31,9 @@ range for the map (its Table 3): at the collection k, reasoning leaves almost no
 recorded nodes on room's 30 training instances against 17,322 without reasoning, 104 against 6,465 on
 warehouse, 2,888 against 13,941 on random). Maze's is its paper k, 30, not the range's top, 46: at 46 the O1
 lookahead records a handful of nodes per instance in 60 s (165, 3, 52 and 0 on training seeds 1, 2 and test seeds
-1001, 1002), while at 30 no solver finishes the frontier suite's maze instances in 30 s either.
+1001, 1002), while at 30 no solver finishes the frontier suite's maze instances in 30 s either. Game's is 65 (its
+larger evaluation k), not 130: at 130 the root under O1 does not finish in 60 s (0 nodes on training seeds 1, 2 and
+test seeds 1001, 1002); at 65 O1 records 466 nodes on seed 1 in 60 s and O0 does not solve it in 30 s.
 """
 
 from __future__ import annotations
@@ -135,7 +137,7 @@ MAPS: tuple[ProtocolMap, ...] = (
     ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 20, 25, 30, paper_k=30),
     ProtocolMap("random", "maps/paper/random-20-20-25-v1.map", 18, 22, 29),
     ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180, 220, 290),
-    ProtocolMap("game", "maps/paper/lak503d.map", 55, 65, 130, paper_k=100),
+    ProtocolMap("game", "maps/paper/lak503d.map", 55, 65, 65, paper_k=100),
 )
 SHORT_NAMES = tuple(m.short for m in MAPS)
 
