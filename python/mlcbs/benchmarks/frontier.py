@@ -40,7 +40,8 @@ SUITE = [
 ]
 SCENARIOS = range(1, 6)
 # In priority order: the baseline rerun first, then the strongest reasoning, then the learned selector.
-DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML", "CBSH2-WDG+T+C+R+ML+o0cardinals"]
+DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML",
+                   "CBSH2-WDG+T+C+R+ML+o0cardinals"]
 # The learned configuration's model on every map: trained with target, corridor and rectangle reasoning on (schema 2)
 # on a map outside the suite (31x79-w5, the paper's warehouse). Chosen by validation on scenarios 6-10 of the suite's
 # (map, k) (results/frontier_validation/): it solved 37 of 45, random-20-20-25-v1-ml-s-tcr 36 (the O0 order 38).
@@ -138,8 +139,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--scenarios", nargs="+", type=int, default=list(SCENARIOS), metavar="N",
                    help="scenario numbers (default 1-5, the reference's; others, e.g. 6-10, validate a model choice "
                         "away from the suite: the report then compares no reference)")
-    p.add_argument("--model", metavar="NAME|FILE.json",
-                   help=f"the learned configuration's model on every map (default {ML_MODEL})")
+    p.add_argument("--model", metavar="NAME",
+                   help=f"the learned configurations' shipped model on every map (default {ML_MODEL})")
     p.add_argument("--memory-limit", type=float, default=4096, help="MB per run (the executable's --memoryLimit)")
     p.add_argument("--exe", default=shutil.which("mlcbs"), help="the executable (default: mlcbs on PATH)")
     p.add_argument("--reference", type=Path, default=REFERENCE)
