@@ -81,7 +81,7 @@ def test_schema_1_data_trains_a_schema_2_model_with_zero_reasoning_weights(tmp_p
     x = rng.random((60, 67))
     qid = np.repeat(np.arange(1, 13), 5)
     y = (x[:, 2] > 0.7).astype(float)
-    dump_svmlight_file(x, y, str(tmp_path / "v1.svmrank"), query_id=qid)
+    dump_svmlight_file(x, y, str(tmp_path / "v1.svmrank"), query_id=qid, zero_based=False)
     data = ranker.load_svmrank(tmp_path / "v1.svmrank")
     assert data.x.shape[1] == 72
     weights, _ = ranker.train(data, c=1.0)

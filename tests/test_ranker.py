@@ -94,6 +94,43 @@ def test_collect_train_and_solve_with_the_model(tmp_path, capsys):
     assert learned.cost == base.cost
 
 
+def test_the_core_reader_reads_what_sklearn_reads(tmp_path):
+    """load_svmrank (the C++ reader) against sklearn's load_svmlight_file on a real collection's dump, and on a
+    sparse file in sklearn's own syntax (header comment, omitted zeros, trailing comments, CRLF)."""
+    from sklearn.datasets import dump_svmlight_file, load_svmlight_file
+
+    m = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+    rows = list(collect([CollectJob(m, 18, 5)], tmp_path / "d", time_limit=SAFETY_TIME_LIMIT))
+    assert rows[0]["status"] == "optimal"
+    sparse = tmp_path / "sparse.svmrank"
+    rng = np.random.default_rng(1)
+    x = rng.random((40, NF)) * (rng.random((40, NF)) < 0.3)
+    dump_svmlight_file(x, rng.integers(0, 2, 40), str(sparse), query_id=np.repeat(np.arange(1, 9), 5),
+                       zero_based=False, comment="a header")
+    crlf = tmp_path / "crlf.svmrank"
+    crlf.write_bytes(sparse.read_bytes().replace(b"\n", b" # a comment\r\n"))
+    for path in [next((tmp_path / "d").glob("*.svmrank")), sparse, crlf]:
+        ours = load_svmrank(path)
+        x, y, qid = load_svmlight_file(str(path), n_features=NF, query_id=True, zero_based=False)
+        assert len(ours.y) > 20
+        assert np.array_equal(ours.x, x.toarray()) and np.array_equal(ours.y, y.astype(int))
+        assert np.array_equal(ours.qid, qid)
+
+
+@pytest.mark.parametrize("line, problem", [
+    ("1 1:0.5", "expected qid"), ("x qid:1 1:0.5", "label 'x' is not a number"), ("1 qid:1 1:abc", "expected <index>"),
+    ("1 qid:1 2:1 2:1", "not above the previous one"), (f"1 qid:1 {NF + 1}:1", f"above the {NF} features"),
+    ("1 qid:1 0:1", "not above the previous one"), ("1 qid:1 1:nan", "not finite"), ("1 qid:q 1:1", "expected qid")])
+def test_the_core_reader_names_the_file_and_line_of_bad_data(tmp_path, line, problem):
+    path = tmp_path / "bad.svmrank"
+    path.write_text(f"0 qid:1 1:1\n\n{line}\n")
+    with pytest.raises(mlcbs.InputError, match="not SVMrank data") as e:
+        load_svmrank(path)
+    assert f"{path}:3: " in str(e.value) and problem in str(e.value)
+    with pytest.raises(mlcbs.InputError, match="cannot open"):
+        load_svmrank(tmp_path / "missing.svmrank")
+
+
 # O1 scores mostly take two values per node (the best group, which is always labelled, and the rest), so most
 # fractions give the collected labels again; 1.0 labels everything and must differ.
 @pytest.mark.parametrize("fraction, rule, differs", [(1.0, "paper", True), (0.3, "authors", False)])

@@ -6,5 +6,6 @@ namespace mlcbs::python {
 
 void bind_instance(pybind11::module_& m);
 void bind_solver(pybind11::module_& m);
+void bind_svmrank(pybind11::module_& m);
 
 }  // namespace mlcbs::python

@@ -7,4 +7,5 @@ PYBIND11_MODULE(_core, m) {
   pybind11::register_exception<mlcbs::InputError>(m, "InputError", PyExc_ValueError);
   mlcbs::python::bind_instance(m);
   mlcbs::python::bind_solver(m);
+  mlcbs::python::bind_svmrank(m);
 }

@@ -33,10 +33,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from sklearn.datasets import load_svmlight_file
 from sklearn.svm import LinearSVC
 
 import mlcbs
+from mlcbs import _core
 from mlcbs.errors import reports_input_errors
 from mlcbs.collect import parse_seeds
 from mlcbs.files import InputError, read_text
@@ -56,11 +56,13 @@ class RankData:
 
 
 def load_svmrank(path: Path) -> RankData:
+    """A data set in SVMrank format (1-based indices, as SVMrank and mlcbs.collect write them), read by the C++
+    core (about 14x sklearn's load_svmlight_file, which took minutes on the big maps' sets)."""
     try:
-        x, y, qid = load_svmlight_file(str(path), n_features=len(mlcbs.feature_names()), query_id=True)
+        x, y, qid = _core.read_svmrank(path, len(mlcbs.feature_names()))
     except (ValueError, OSError) as e:
         raise InputError(f"{path}: not SVMrank data with {len(mlcbs.feature_names())} features ({e})") from None
-    return RankData(np.asarray(x.todense()), y.astype(int), qid)
+    return RankData(x, y.astype(int), qid)
 
 
 def relabel(data: RankData, svmrank: Path, label_fraction: float, label_rule: str = "paper") -> RankData:
