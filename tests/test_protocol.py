@@ -190,14 +190,15 @@ def test_a_folder_from_before_the_reasoning_column_merges_with_newer_ones(tmp_pa
     mixed, reference = pd.read_csv(tmp_path / "mixed.csv"), pd.read_csv(tmp_path / "reference.csv")
     assert list(mixed.columns) == SIDECAR.split(",") and (mixed["reasoning"] == "none").all()
     pd.testing.assert_frame_equal(mixed, reference)
-    # Alone, an old folder keeps its columns; collected with reasoning, its splits are unknown: refused.
+    # Alone, an old folder keeps its columns; collected with reasoning, its splits are not recorded: 'unknown'.
     merge([old], tmp_path / "old-alone")
     assert "reasoning" not in pd.read_csv(tmp_path / "old-alone.csv").columns
     tcr = without_reasoning_column(fake_folder(tmp_path / "tcr", {"c": 2}))
     (tcr / "manifest.csv").write_text("".join(line + (",reasoning\n" if i == 0 else ",True\n")
                                               for i, line in enumerate((tcr / "manifest.csv").read_text().splitlines())))
-    with pytest.raises(mlcbs.InputError, match="tcr: its sidecar columns differ"):
-        merge([new, tcr], tmp_path / "refused")
+    assert merge([new, tcr], tmp_path / "with-tcr") == 5
+    splits = pd.read_csv(tmp_path / "with-tcr.csv").groupby("instance")["reasoning"].unique()
+    assert splits.map(list).to_dict() == {"a": ["none"], "c": ["unknown"]}
 
 
 def test_ml_s_and_ml_o_are_built_from_the_protocol(tmp_path, monkeypatch):

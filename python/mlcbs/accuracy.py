@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from . import protocol
+from .collect import UNKNOWN_REASONING
 from .errors import reports_input_errors
 from .files import InputError
 from .model_files import load_model, model_path
@@ -44,14 +45,19 @@ def _reasoning_rank(df, test: Path, data=None):
     """Each conflict's place in O0's order within its class: from the sidecar's `reasoning` column, or, for a
     sidecar written before it, from the test set's reasoning features. Those are normalised per node, so a
     feature equal on all of a node's conflicts reads 0 there; the rank is then equal within the node too, and
-    O0's order over the node is the same."""
-    if "reasoning" in df:
+    O0's order over the node is the same. Rows whose column says 'unknown' (merged from such a sidecar,
+    mlcbs.collect) are ranked from the features too."""
+    known = df["reasoning"] != UNKNOWN_REASONING if "reasoning" in df else np.zeros(len(df), dtype=bool)
+    if known.all():
         return df["reasoning"].map(_REASONING_ORDER)
     data = data if data is not None else load_svmrank(test)
     if len(data.qid) != len(df):
         raise InputError(f"{test.with_suffix('.csv')}: {len(df)} rows, but {test} has {len(data.qid)} conflicts")
     target, corridor = data.x[:, _TARGET_FEATURE - 1] > 0, data.x[:, _CORRIDOR_FEATURE - 1] > 0
-    return np.where(target, 0, np.where(corridor, 1, 2))
+    from_features = np.where(target, 0, np.where(corridor, 1, 2))
+    if "reasoning" not in df:
+        return from_features
+    return np.where(known, df["reasoning"].map(_REASONING_ORDER).fillna(2).to_numpy(), from_features)
 
 
 def references(test: Path, data=None) -> dict:

@@ -229,13 +229,19 @@ def _read_folder(folder: Path) -> tuple[list[tuple[str, list]], list[str] | None
 REASONING_COLUMN = "reasoning"  # the sidecar's last column since it was added: how each conflict is split
 
 
+UNKNOWN_REASONING = "unknown"  # the column's value for a folder collected with reasoning before it existed
+
+
 def _with_reasoning_column(instances: list, header: list[str], rows: list[dict]) -> tuple:
     """A folder recorded before the sidecar had its `reasoning` column, merged with newer ones: collected without
     symmetry reasoning, every conflict was split plainly, so the column is 'none' on every row. Collected with
-    reasoning, the split is not in the sidecar: left as it is (the merge then refuses the mix)."""
-    if REASONING_COLUMN in header or any(row.get("reasoning") == "True" for row in rows):
+    reasoning, the split is not in the sidecar (the reasoning features, normalised per node, do not always tell
+    it), so the column says 'unknown' (mlcbs.accuracy then reads O0's order from the features, which is exact
+    within a node). Training does not read the column."""
+    if REASONING_COLUMN in header:
         return instances, header, rows
-    upgraded = [(name, [(lines, [[*r, "none"] for r in sidecar]) for lines, sidecar in nodes])
+    split = UNKNOWN_REASONING if any(row.get("reasoning") == "True" for row in rows) else "none"
+    upgraded = [(name, [(lines, [[*r, split] for r in sidecar]) for lines, sidecar in nodes])
                 for name, nodes in instances]
     return upgraded, [*header, REASONING_COLUMN], rows
 
