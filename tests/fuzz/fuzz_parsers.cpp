@@ -1,4 +1,4 @@
-// A seeded mutation fuzzer for the .map and .scen parsers, built with MLCBS_BUILD_FUZZ=ON and meant to run
+// A seeded mutation fuzzer for the .map, .scen and .svmrank parsers, built with MLCBS_BUILD_FUZZ=ON and meant to run
 // under ASan/UBSan (MLCBS_SANITIZE=ON). Every input must either load or throw mlcbs::InputError; any other
 // exception, a failed sanity check on what loaded, a crash or a sanitizer report fails the run.
 //
@@ -7,9 +7,10 @@
 // duplications, splices, truncation) and structural (header numbers swapped for extreme values, lines
 // duplicated, dropped, swapped or blanked, CR/LF rewrites, NUL bytes).
 //
-//   fuzz_parsers [--seed S] [--seconds T] [--iterations N] [--only I] [--workdir DIR] FILE.map|FILE.scen...
+//   fuzz_parsers [--seed S] [--seconds T] [--iterations N] [--only I] [--workdir DIR] FILE.map|FILE.scen|FILE.svmrank...
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,7 @@
 #include "mlcbs/grid.hpp"
 #include "mlcbs/instance.hpp"
 #include "mlcbs/rng.hpp"
+#include "mlcbs/svmrank_reader.hpp"
 
 #if defined(__SANITIZE_ADDRESS__) && __has_include(<sanitizer/common_interface_defs.h>)
 #include <sanitizer/common_interface_defs.h>
@@ -357,6 +359,17 @@ std::string check_scen_rows(const Bytes& bytes, const mlcbs::Instance& inst) {
   return "";
 }
 
+// Loaded SVMrank data must be whole rows of finite numbers.
+std::string check_svmrank(const mlcbs::SvmRankData& d, int n_features) {
+  if (d.x.size() != d.rows() * static_cast<std::size_t>(n_features) || d.qid.size() != d.rows())
+    return "loaded with " + std::to_string(d.x.size()) + " values for " + std::to_string(d.rows()) + " rows";
+  for (double v : d.x)
+    if (!std::isfinite(v)) return "loaded a non-finite feature value";
+  for (double v : d.label)
+    if (!std::isfinite(v)) return "loaded a non-finite label";
+  return "";
+}
+
 #ifdef MLCBS_FUZZ_DEATH_CALLBACK
 void on_sanitizer_death() {
   std::fprintf(stderr, "fuzz_parsers: sanitizer report on --seed %llu --only %llu (input left in %s)\n",
@@ -387,10 +400,12 @@ Options parse_options(int argc, char** argv) {
 int run(const Options& opt) {
   std::vector<Seed> maps;
   std::vector<ScenSeed> scens;
+  std::vector<Bytes> ranks;
   for (const auto& f : opt.files) {
     if (ends_with(f, ".map")) maps.push_back({f, read_file(f)});
     else if (ends_with(f, ".scen")) scens.push_back({{f, first_lines(read_file(f), 12)}, {}});
-    else throw std::runtime_error("corpus file is neither .map nor .scen: " + f);
+    else if (ends_with(f, ".svmrank")) ranks.push_back(first_lines(read_file(f), 6));
+    else throw std::runtime_error("corpus file is neither .map, .scen nor .svmrank: " + f);
   }
   // The seed maps that load give the grids scenarios are parsed against.
   std::vector<std::shared_ptr<const mlcbs::Grid>> grids;
@@ -406,11 +421,13 @@ int run(const Options& opt) {
       if (grids[g]->width() == w && grids[g]->height() == h) s.matching_grids.push_back(g);
   }
   if (maps.empty() || grids.empty()) throw std::runtime_error("the corpus needs at least one loadable .map");
-  std::vector<const Bytes*> map_bytes, scen_bytes;
+  std::vector<const Bytes*> map_bytes, scen_bytes, rank_bytes;
   for (const auto& m : maps) map_bytes.push_back(&m.bytes);
   for (const auto& s : scens) scen_bytes.push_back(&s.seed.bytes);
+  for (const auto& r : ranks) rank_bytes.push_back(&r);
 
-  const std::string map_file = opt.workdir + "/input.map", scen_file = opt.workdir + "/input.scen";
+  const std::string map_file = opt.workdir + "/input.map", scen_file = opt.workdir + "/input.scen",
+                    rank_file = opt.workdir + "/input.svmrank";
   std::map<std::string, std::uint64_t> outcomes;
   std::uint64_t iterations = 0;
   double slowest = 0;
@@ -423,13 +440,22 @@ int run(const Options& opt) {
     if (opt.only >= 0 ? iterations == 1 : (iterations >= opt.iterations || elapsed() >= opt.seconds)) break;
     // Iteration it's generator depends on (seed, it) only: replayable with --only.
     Mutator mut(opt.seed * 0x9E3779B97F4A7C15ULL ^ (it + 1) * 0xD1B54A32D192ED03ULL);
-    const bool fuzz_map = scens.empty() || mut.chance(50);
+    // A third of the iterations on SVMrank data when there is any; the rest split between maps and scenarios.
+    const bool fuzz_rank = !ranks.empty() && mut.chance(33);
+    const bool fuzz_map = !fuzz_rank && (scens.empty() || mut.chance(50));
+    const char* kind = fuzz_rank ? "svmrank: " : fuzz_map ? "map: " : "scen: ";
     g_iteration = it;
-    g_current_file = fuzz_map ? map_file : scen_file;
+    g_current_file = fuzz_rank ? rank_file : fuzz_map ? map_file : scen_file;
     std::string outcome, failure;
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      if (fuzz_map) {
+      if (fuzz_rank) {
+        static const int feature_counts[] = {72, 72, 72, 67, 3, 1};
+        const int n = feature_counts[mut.below(sizeof feature_counts / sizeof feature_counts[0])];
+        write_file(rank_file, mut.mutate(ranks[mut.below(ranks.size())], rank_bytes));
+        failure = check_svmrank(mlcbs::read_svmrank(rank_file, n), n);
+        outcome = "svmrank: loaded";
+      } else if (fuzz_map) {
         const Bytes input = mut.mutate(maps[mut.below(maps.size())].bytes, map_bytes);
         write_file(map_file, input);
         const mlcbs::Grid grid = mlcbs::Grid::load(map_file);
@@ -452,7 +478,7 @@ int run(const Options& opt) {
         outcome = "scen: loaded";
       }
     } catch (const mlcbs::InputError& e) {
-      outcome = std::string(fuzz_map ? "map: " : "scen: ") + outcome_kind(e.problem());
+      outcome = kind + outcome_kind(e.problem());
     } catch (const std::exception& e) {
       failure = std::string("unexpected exception (not mlcbs::InputError): ") + e.what();
     } catch (...) {
