@@ -90,7 +90,8 @@ def table(data: Path, maps: list[str], models_dir: Path | None, reasoning: bool 
                    "paper_top_pick": PAPER_TOP_PICK[short], **refs}
             ref = models_dir / f"{name}.json" if models_dir is not None else name
             try:
-                model_path(ref)
+                if not Path(model_path(ref)).is_file():  # a path is returned as it is, found or not
+                    raise InputError(f"{ref}: no such model file")
             except ValueError:
                 rows.append({**row, "missing": f"no model {name}"})
                 continue
