@@ -47,17 +47,18 @@ def _reasoning_rank(df, test: Path, data=None):
     feature equal on all of a node's conflicts reads 0 there; the rank is then equal within the node too, and
     O0's order over the node is the same. Rows whose column says 'unknown' (merged from such a sidecar,
     mlcbs.collect) are ranked from the features too."""
-    known = df["reasoning"] != UNKNOWN_REASONING if "reasoning" in df else np.zeros(len(df), dtype=bool)
-    if known.all():
-        return df["reasoning"].map(_REASONING_ORDER)
+    column = df["reasoning"] if "reasoning" in df else None
+    if column is not None and not (column == UNKNOWN_REASONING).any():
+        return column.map(_REASONING_ORDER)
     data = data if data is not None else load_svmrank(test)
     if len(data.qid) != len(df):
         raise InputError(f"{test.with_suffix('.csv')}: {len(df)} rows, but {test} has {len(data.qid)} conflicts")
     target, corridor = data.x[:, _TARGET_FEATURE - 1] > 0, data.x[:, _CORRIDOR_FEATURE - 1] > 0
     from_features = np.where(target, 0, np.where(corridor, 1, 2))
-    if "reasoning" not in df:
+    if column is None:
         return from_features
-    return np.where(known, df["reasoning"].map(_REASONING_ORDER).fillna(2).to_numpy(), from_features)
+    known = (column != UNKNOWN_REASONING).to_numpy()
+    return np.where(known, column.map(_REASONING_ORDER).fillna(2).to_numpy(), from_features)
 
 
 def references(test: Path, data=None) -> dict:
