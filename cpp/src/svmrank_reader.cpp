@@ -2,11 +2,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <memory>
+#include <limits>
 #include <string_view>
 
 #include "mlcbs/error.hpp"
+#include "text_input.hpp"
 
 namespace mlcbs {
 
@@ -78,31 +78,12 @@ class LineParser {
 
 SvmRankData read_svmrank(const std::string& path, int n_features) {
   if (n_features <= 0) throw InputError(path, 0, "the feature count must be positive");
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw InputError(path, 0, "cannot open the file");
   SvmRankData data;
   data.n_features = n_features;
   LineParser parser(path, data);
-  // Read in blocks; a line is parsed once its newline (or the end of the file) is in the buffer.
-  std::string buffer;
-  std::vector<char> block(1 << 22);
-  int line = 0;
-  size_t start = 0;
-  for (;;) {
-    const size_t n = std::fread(block.data(), 1, block.size(), file.get());
-    if (n == 0) {
-      if (std::ferror(file.get())) throw InputError(path, 0, "a read failed");
-      break;
-    }
-    buffer.erase(0, start);
-    start = 0;
-    buffer.append(block.data(), n);
-    for (size_t nl = buffer.find('\n', start); nl != std::string::npos; nl = buffer.find('\n', start)) {
-      parser.parse(std::string_view(buffer).substr(start, nl - start), ++line);
-      start = nl + 1;
-    }
-  }
-  if (start < buffer.size()) parser.parse(std::string_view(buffer).substr(start), ++line);
+  // Data sets outgrow the 1 GB bound of maps and scenarios: no bound on the file's size here.
+  detail::for_each_line(path, [&](std::string_view line, int number) { parser.parse(line, number); },
+                        std::numeric_limits<std::size_t>::max());
   return data;
 }
 

@@ -32,7 +32,8 @@ struct FileDescriptor {
 
 }  // namespace
 
-std::vector<std::string> read_lines(const std::string& path, const Deadline* deadline) {
+void for_each_line(const std::string& path, const std::function<void(std::string_view, int)>& on_line,
+                   std::size_t max_file_bytes, const Deadline* deadline) {
   if (path.find('\0') != std::string::npos) throw InputError(path, 0, "the file name contains a NUL byte");
   if (path.empty()) throw InputError("<empty file name>", 0, "no file given");
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
@@ -42,38 +43,43 @@ std::vector<std::string> read_lines(const std::string& path, const Deadline* dea
   if (::fstat(file.fd, &info) != 0) throw InputError(path, 0, std::string("cannot stat file: ") + std::strerror(errno));
   if (S_ISDIR(info.st_mode)) throw InputError(path, 0, "is a directory, not a file");
   if (!S_ISREG(info.st_mode)) throw InputError(path, 0, std::string("is ") + file_kind(info.st_mode) + ", not a regular file");
-  if (static_cast<std::uintmax_t>(info.st_size) > kMaxFileBytes)
+  if (static_cast<std::uintmax_t>(info.st_size) > max_file_bytes)
     throw InputError(path, 0, "is " + std::to_string(info.st_size) + " bytes, more than the " +
-                                  std::to_string(kMaxFileBytes) + " accepted");
-  std::vector<std::string> lines;
+                                  std::to_string(max_file_bytes) + " accepted");
   std::string line;
+  int number = 0;
+  const auto emit = [&] {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    on_line(line, ++number);
+    line.clear();
+  };
   std::size_t total = 0;
-  char buffer[1 << 16];
+  std::vector<char> buffer(1 << 16);
   while (true) {
     if (deadline != nullptr) deadline->check();
-    const ssize_t got = ::read(file.fd, buffer, sizeof buffer);
+    const ssize_t got = ::read(file.fd, buffer.data(), buffer.size());
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) throw InputError(path, 0, std::string("read error: ") + std::strerror(errno));
     if (got == 0) break;
-    if ((total += static_cast<std::size_t>(got)) > kMaxFileBytes)  // the file grew while being read
-      throw InputError(path, 0, "is more than the " + std::to_string(kMaxFileBytes) + " bytes accepted");
-    for (const char* p = buffer; p != buffer + got;) {
-      const char* end = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(buffer + got - p)));
-      line.append(p, static_cast<std::size_t>((end == nullptr ? buffer + got : end) - p));
+    if ((total += static_cast<std::size_t>(got)) > max_file_bytes)  // the file grew while being read
+      throw InputError(path, 0, "is more than the " + std::to_string(max_file_bytes) + " bytes accepted");
+    const char* const last = buffer.data() + got;
+    for (const char* p = buffer.data(); p != last;) {
+      const char* end = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(last - p)));
+      line.append(p, static_cast<std::size_t>((end == nullptr ? last : end) - p));
       if (line.size() > kMaxLineBytes)
-        throw InputError(path, static_cast<int>(lines.size()) + 1,
-                         "line is longer than " + std::to_string(kMaxLineBytes) + " bytes");
+        throw InputError(path, number + 1, "line is longer than " + std::to_string(kMaxLineBytes) + " bytes");
       if (end == nullptr) break;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      lines.push_back(std::move(line));
-      line.clear();
+      emit();
       p = end + 1;
     }
   }
-  if (!line.empty()) {
-    if (line.back() == '\r') line.pop_back();
-    lines.push_back(std::move(line));
-  }
+  if (!line.empty()) emit();
+}
+
+std::vector<std::string> read_lines(const std::string& path, const Deadline* deadline) {
+  std::vector<std::string> lines;
+  for_each_line(path, [&](std::string_view line, int) { lines.emplace_back(line); }, kMaxFileBytes, deadline);
   return lines;
 }
 

@@ -57,7 +57,7 @@ class RankData:
 
 def load_svmrank(path: Path) -> RankData:
     """A data set in SVMrank format (1-based indices, as SVMrank and mlcbs.collect write them), read by the C++
-    core (about 14x sklearn's load_svmlight_file, which took minutes on the big maps' sets)."""
+    core (about 11x sklearn's load_svmlight_file, which took minutes on the big maps' sets)."""
     try:
         x, y, qid = _core.read_svmrank(path, len(mlcbs.feature_names()))
     except (ValueError, OSError) as e:

@@ -1,4 +1,4 @@
-// The SVMrank reader: rows across the reader's 4 MB blocks, a last line without a newline, sparse rows.
+// The SVMrank reader: rows across the line reader's 64 KB blocks, a last line without a newline, sparse rows.
 #include <unistd.h>
 
 #include <cstdio>
@@ -24,7 +24,7 @@ fs::path write_temp(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST(svmrank_rows_survive_block_boundaries) {
-  // ~7 MB of rows of varying length, so that lines straddle the 4 MB block edge; no newline after the last.
+  // ~7 MB of rows of varying length, so that lines straddle the block edges; no newline after the last.
   std::string text;
   const int rows = 60000;
   for (int r = 0; r < rows; ++r) {
@@ -52,4 +52,5 @@ TEST(svmrank_bad_lines_name_the_file_and_line) {
   CHECK_THROWS_WITH(read_svmrank(path.string(), 0), InputError, "feature count must be positive");
   fs::remove(path);
   CHECK_THROWS_WITH(read_svmrank(path.string(), 3), InputError, "cannot open");
+  CHECK_THROWS_WITH(read_svmrank(fs::temp_directory_path().string(), 3), InputError, "is a directory");
 }
