@@ -3,13 +3,13 @@
 // itself: the chains and segments by hand, earliest arrivals against the walks, and the split's soundness (every
 // pair of conflict-free walks obeys one side) and classification on random small instances.
 #include <algorithm>
-#include <functional>
 #include <iostream>
 #include <set>
 #include <tuple>
 #include <utility>
 
 #include "check.hpp"
+#include "direct_check.hpp"
 #include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/constraint_set.hpp"
 #include "mlcbs/corridor_reasoning.hpp"
@@ -21,55 +21,12 @@
 #include "../../cpp/src/low_level_memo.hpp"  // the engine-internal memo of low-level searches
 
 using namespace mlcbs;
+using namespace mlcbs::direct_check;
 
 namespace {
 
 bool obeys(const Path& p, const std::vector<Constraint>& cs) {
   return std::all_of(cs.begin(), cs.end(), [&](const Constraint& c) { return satisfies(p, c); });
-}
-
-// Calls visit(walk) for every sequence of 1 .. horizon + 1 cells from `start` (moves or waits).
-void for_each_walk(const Grid& g, int start, int horizon, const std::function<void(const Path&)>& visit) {
-  Path p{start};
-  std::function<void()> extend = [&]() {
-    visit(p);
-    if (static_cast<int>(p.size()) > horizon) return;
-    const int u = p.back();
-    p.push_back(u);
-    extend();
-    p.pop_back();
-    for (const int* n = g.neighbours_begin(u); n != g.neighbours_end(u); ++n) {
-      p.push_back(*n);
-      extend();
-      p.pop_back();
-    }
-  };
-  extend();
-}
-
-ConstraintSetPtr set_of(const std::vector<Constraint>& cs) {
-  ConstraintSetPtr s = ConstraintSet::empty();
-  for (const Constraint& c : cs) s = s->with(c);
-  return s;
-}
-
-Path astar(const Grid& g, int start, int goal, const std::vector<Constraint>& cs) {
-  const ConstraintTable table = set_of(cs)->table(g.width(), goal);
-  const std::vector<int> h = g.distances_from(goal);
-  SpaceTimeAStar search(g);
-  return search.find_path({start, goal, &h, &table, nullptr, nullptr}, Deadline(10));
-}
-
-Mdd mdd(const Grid& g, int start, int goal, int cost, const std::vector<Constraint>& cs) {
-  MddBuilder builder(g);
-  return builder.build(start, goal, cost, g.distances_from(goal), set_of(cs)->table(g.width(), goal), Deadline(10));
-}
-
-std::vector<int> passable_cells(const Grid& g) {
-  std::vector<int> cells;
-  for (int v = 0; v < g.num_cells(); ++v)
-    if (g.passable(v)) cells.push_back(v);
-  return cells;
 }
 
 // A random constraint on `agent` (goal `goal`) among vertex, edge (never a move to the left: see

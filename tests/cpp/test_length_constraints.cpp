@@ -2,12 +2,12 @@
 // constraints: the low level, the MDDs and the constraint-set keys against a direct check, satisfies(), which
 // is the definition of each kind. The direct check enumerates every path of a tiny grid up to a horizon.
 #include <algorithm>
-#include <functional>
 #include <set>
 #include <tuple>
 #include <utility>
 
 #include "check.hpp"
+#include "direct_check.hpp"
 #include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/constraint_set.hpp"
 #include "mlcbs/ct_node.hpp"
@@ -18,6 +18,7 @@
 #include "mlcbs/target_reasoning.hpp"
 
 using namespace mlcbs;
+using namespace mlcbs::direct_check;
 
 namespace {
 
@@ -27,55 +28,16 @@ bool satisfies_all(const Path& p, const std::vector<Constraint>& cs) {
   return std::all_of(cs.begin(), cs.end(), [&](const Constraint& c) { return satisfies(p, c); });
 }
 
-// Calls visit(path) for every sequence of cells from `start` of 1 .. kHorizon + 1 cells (moves or waits).
-void for_each_walk(const Grid& g, int start, const std::function<void(const Path&)>& visit) {
-  Path p{start};
-  std::function<void()> extend = [&]() {
-    visit(p);
-    if (static_cast<int>(p.size()) > kHorizon) return;
-    const int u = p.back();
-    p.push_back(u);
-    extend();
-    p.pop_back();
-    for (const int* n = g.neighbours_begin(u); n != g.neighbours_end(u); ++n) {
-      p.push_back(*n);
-      extend();
-      p.pop_back();
-    }
-  };
-  extend();
-}
-
 // The cheapest cost (path_cost) of a walk ending at `goal` that satisfies every constraint; -1 if none within
 // the horizon.
 int direct_optimum(const Grid& g, int start, int goal, const std::vector<Constraint>& cs) {
   int best = -1;
-  for_each_walk(g, start, [&](const Path& p) {
+  for_each_walk(g, start, kHorizon, [&](const Path& p) {
     if (p.back() != goal || !satisfies_all(p, cs)) return;
     const int c = path_cost(p);
     if (best < 0 || c < best) best = c;
   });
   return best;
-}
-
-ConstraintSetPtr set_of(const std::vector<Constraint>& cs) {
-  ConstraintSetPtr s = ConstraintSet::empty();
-  for (const Constraint& c : cs) s = s->with(c);
-  return s;
-}
-
-// `tie_break_budget`: 1 makes every search give up fewest conflicts first at once and search depth first.
-Path astar(const Grid& g, int start, int goal, const std::vector<Constraint>& cs, std::uint64_t tie_break_budget = 0) {
-  const ConstraintTable table = set_of(cs)->table(g.width(), goal);
-  const std::vector<int> h = g.distances_from(goal);
-  SpaceTimeAStar search(g);
-  if (tie_break_budget > 0) search.set_tie_break_budget(tie_break_budget);
-  return search.find_path({start, goal, &h, &table, nullptr, nullptr}, Deadline(10));
-}
-
-Mdd mdd(const Grid& g, int start, int goal, int cost, const std::vector<Constraint>& cs) {
-  MddBuilder builder(g);
-  return builder.build(start, goal, cost, g.distances_from(goal), set_of(cs)->table(g.width(), goal), Deadline(10));
 }
 
 bool valid_walk(const Grid& g, const Path& p) {
@@ -87,9 +49,7 @@ bool valid_walk(const Grid& g, const Path& p) {
 // A random constraint on agent 0 (goal `goal`) among every kind, at times 0..5.
 Constraint random_constraint(Rng& rng, const Grid& g, int goal) {
   const int t = static_cast<int>(rng.below(6));
-  std::vector<int> cells;
-  for (int v = 0; v < g.num_cells(); ++v)
-    if (g.passable(v)) cells.push_back(v);
+  const std::vector<int> cells = passable_cells(g);
   const int v = cells[rng.below(cells.size())];
   switch (rng.below(5)) {
     case 0: return {0, ConstraintKind::Vertex, v, -1, t};
@@ -207,7 +167,7 @@ TEST(mdd_is_the_set_of_cost_minimal_paths_of_the_direct_check) {
     std::vector<std::set<int>> levels(cost + 1);
     std::set<std::pair<int, std::pair<int, int>>> edges;  // (level, (from, to))
     std::size_t paths = 0;
-    for_each_walk(g, start, [&](const Path& p) {
+    for_each_walk(g, start, kHorizon, [&](const Path& p) {
       if (static_cast<int>(p.size()) != cost + 1 || p.back() != goal || !satisfies_all(p, cs)) return;
       ++paths;
       for (int t = 0; t <= cost; ++t) levels[t].insert(p[t]);
@@ -241,7 +201,7 @@ TEST(mdd_is_the_set_of_cost_minimal_paths_of_the_direct_check) {
     for (int v : cells)
       for (int t = 0; t <= cost + 1; ++t) {
         bool all = true;
-        for_each_walk(g, start, [&](const Path& p) {
+        for_each_walk(g, start, kHorizon, [&](const Path& p) {
           if (static_cast<int>(p.size()) == cost + 1 && p.back() == goal && satisfies_all(p, cs) &&
               satisfies(p, {0, ConstraintKind::VertexFrom, v, -1, t}))
             all = false;

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "check.hpp"
+#include "direct_check.hpp"
 #include "mlcbs/conflict.hpp"
 #include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/constraint_set.hpp"
@@ -20,6 +21,7 @@
 #include "mlcbs/solution.hpp"
 
 using namespace mlcbs;
+using namespace mlcbs::direct_check;
 
 namespace {
 
@@ -27,50 +29,6 @@ constexpr ConstraintKind kBarrier = ConstraintKind::Barrier;
 
 bool satisfies_all(const Path& p, const std::vector<Constraint>& cs, int width) {
   return std::all_of(cs.begin(), cs.end(), [&](const Constraint& c) { return satisfies(p, c, width); });
-}
-
-// Calls visit(walk) for every sequence of cells from `start` of 1 .. horizon + 1 cells (moves or waits).
-void for_each_walk(const Grid& g, int start, int horizon, const std::function<void(const Path&)>& visit) {
-  Path p{start};
-  std::function<void()> extend = [&]() {
-    visit(p);
-    if (static_cast<int>(p.size()) > horizon) return;
-    const int u = p.back();
-    p.push_back(u);
-    extend();
-    p.pop_back();
-    for (const int* n = g.neighbours_begin(u); n != g.neighbours_end(u); ++n) {
-      p.push_back(*n);
-      extend();
-      p.pop_back();
-    }
-  };
-  extend();
-}
-
-ConstraintSetPtr set_of(const std::vector<Constraint>& cs) {
-  ConstraintSetPtr s = ConstraintSet::empty();
-  for (const Constraint& c : cs) s = s->with(c);
-  return s;
-}
-
-Path astar(const Grid& g, int start, int goal, const std::vector<Constraint>& cs) {
-  const ConstraintTable table = set_of(cs)->table(g.width(), goal);
-  const std::vector<int> h = g.distances_from(goal);
-  SpaceTimeAStar search(g);
-  return search.find_path({start, goal, &h, &table, nullptr, nullptr}, Deadline(10));
-}
-
-Mdd mdd(const Grid& g, int start, int goal, int cost, const std::vector<Constraint>& cs) {
-  MddBuilder builder(g);
-  return builder.build(start, goal, cost, g.distances_from(goal), set_of(cs)->table(g.width(), goal), Deadline(10));
-}
-
-std::vector<int> passable_cells(const Grid& g) {
-  std::vector<int> cells;
-  for (int v = 0; v < g.num_cells(); ++v)
-    if (g.passable(v)) cells.push_back(v);
-  return cells;
 }
 
 // A random barrier on agent 0 of the grid: a segment of 1 to 3 cells in a row or a column, ending at time 0..6.
