@@ -3,13 +3,18 @@
 // engine's low level and MDDs are run on the same constraints to compare with it.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <set>
+#include <tuple>
 #include <vector>
 
+#include "check.hpp"
 #include "mlcbs/constraint_set.hpp"
 #include "mlcbs/low_level.hpp"
 #include "mlcbs/mdd.hpp"
+#include "mlcbs/rng.hpp"
 #include "mlcbs/solution.hpp"
 
 namespace mlcbs::direct_check {
@@ -60,6 +65,96 @@ inline std::vector<int> passable_cells(const Grid& g) {
   for (int v = 0; v < g.num_cells(); ++v)
     if (g.passable(v)) cells.push_back(v);
   return cells;
+}
+
+inline bool valid_walk(const Grid& g, const Path& p) {
+  for (std::size_t t = 1; t < p.size(); ++t)
+    if (p[t] != p[t - 1] && !g.adjacent(p[t - 1], p[t])) return false;
+  return true;
+}
+
+using Obeys = std::function<bool(const Path&)>;
+
+// The cheapest cost (path_cost) of a walk of at most `horizon` steps from `start` to `goal` that `obeys` accepts;
+// -1 if there is none.
+inline int direct_optimum(const Grid& g, int start, int goal, int horizon, const Obeys& obeys) {
+  int best = -1;
+  for_each_walk(g, start, horizon, [&](const Path& p) {
+    if (p.back() == goal && obeys(p) && (best < 0 || path_cost(p) < best)) best = path_cost(p);
+  });
+  return best;
+}
+
+// Every walk of exactly `cost` steps from `start` to `goal` that `obeys` accepts.
+inline std::vector<Path> walks_of_cost(const Grid& g, int start, int goal, int cost, const Obeys& obeys) {
+  std::vector<Path> walks;
+  for_each_walk(g, start, cost, [&](const Path& p) {
+    if (static_cast<int>(p.size()) == cost + 1 && p.back() == goal && obeys(p)) walks.push_back(p);
+  });
+  return walks;
+}
+
+// An MDD of cost `cost` against the walks of that cost: at each time its cells are the walks' cells, its edges
+// are their moves, and it has as many root-to-goal paths as there are walks (the constraints are all of single
+// states or moves, so the walks are closed under splicing where they meet).
+inline void check_mdd_is_the_walks(const Mdd& m, int cost, const std::vector<Path>& walks) {
+  CHECK(!m.empty());
+  if (m.empty()) return;
+  CHECK_EQ(m.cost(), cost);
+  std::vector<std::set<int>> levels(cost + 1);
+  std::set<std::tuple<int, int, int>> edges;  // (time, from, to)
+  for (const Path& p : walks) {
+    for (int t = 0; t <= cost; ++t) levels[t].insert(p[t]);
+    for (int t = 1; t <= cost; ++t) edges.insert({t, p[t - 1], p[t]});
+  }
+  std::size_t mdd_edges = 0;
+  std::vector<double> paths_to(m.num_nodes(), 0);  // paths from the root to each node
+  paths_to[m.level_begin(0)] = 1;
+  for (int t = 0; t <= cost; ++t) {
+    std::set<int> at;
+    for (int i = m.level_begin(t); i < m.level_end(t); ++i) {
+      at.insert(m.loc(i));
+      if (t == cost) continue;
+      for (const int* c = m.children_begin(i); c != m.children_end(i); ++c) {
+        ++mdd_edges;
+        paths_to[*c] += paths_to[i];
+        CHECK(edges.count({t + 1, m.loc(i), m.loc(*c)}) == 1);
+      }
+    }
+    CHECK(at == levels[t]);
+  }
+  CHECK_EQ(mdd_edges, edges.size());
+  CHECK_EQ(paths_to[m.level_begin(cost)], static_cast<double>(walks.size()));
+}
+
+// Constraint sets as keys: each constraint of `universe` alone is a set with a hash of its own, and over random
+// pairs of small sets drawn from its first `draw_from` constraints, same_as is equality of the sets in any order
+// of insertion, and equal sets hash alike.
+inline void check_set_keys(const std::vector<Constraint>& universe, std::size_t draw_from, std::uint64_t seed) {
+  std::set<std::uint64_t> hashes;
+  for (const Constraint& c : universe) hashes.insert(ConstraintSet::empty()->with(c)->hash());
+  CHECK_EQ(hashes.size(), universe.size());
+  const auto sorted = [](const std::vector<Constraint>& v) {
+    std::vector<std::tuple<int, int, int, int>> k;
+    for (const Constraint& c : v) k.emplace_back(c.t, static_cast<int>(c.kind), c.loc, c.loc2);
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  Rng rng(seed);
+  int equal = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<Constraint> a, b;
+    for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) a.push_back(universe[rng.below(draw_from)]);
+    for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) b.push_back(universe[rng.below(draw_from)]);
+    std::vector<Constraint> shuffled = a;
+    rng.shuffle(shuffled);
+    CHECK(set_of(a)->same_as(*set_of(shuffled)) && set_of(a)->hash() == set_of(shuffled)->hash());
+    const bool same = sorted(a) == sorted(b);
+    equal += same;
+    CHECK_EQ(set_of(a)->same_as(*set_of(b)), same);
+    if (same) CHECK_EQ(set_of(a)->hash(), set_of(b)->hash());
+  }
+  CHECK(equal > 10);
 }
 
 }  // namespace mlcbs::direct_check

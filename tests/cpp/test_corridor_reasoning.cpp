@@ -54,12 +54,6 @@ Constraint random_constraint(Rng& rng, const Grid& g, int agent, int goal, int m
   }
 }
 
-bool valid_walk(const Grid& g, const Path& p) {
-  for (std::size_t t = 1; t < p.size(); ++t)
-    if (p[t] != p[t - 1] && !g.adjacent(p[t - 1], p[t])) return false;
-  return true;
-}
-
 // Whether two walks (each resting at its last cell afterwards) collide: a vertex or a swap conflict.
 bool collide(const Path& a, const Path& b) {
   const int end = static_cast<int>(std::max(a.size(), b.size()));
@@ -128,10 +122,7 @@ TEST(low_level_optimum_equals_the_direct_optimum_with_range_constraints) {
       if (c.kind == ConstraintKind::Range) ++ranges;
       if (satisfies(Path{start}, c) || c.loc != start || c.kind == ConstraintKind::VertexFrom) cs.push_back(c);
     }
-    int best = -1;
-    for_each_walk(g, start, kHorizon, [&](const Path& p) {
-      if (p.back() == goal && obeys(p, cs) && (best < 0 || path_cost(p) < best)) best = path_cost(p);
-    });
+    const int best = direct_optimum(g, start, goal, kHorizon, [&](const Path& p) { return obeys(p, cs); });
     const Path p = astar(g, start, goal, cs);
     if (best >= 0) {
       ++feasible;
@@ -155,37 +146,13 @@ TEST(mdd_with_range_constraints_is_the_set_of_cost_minimal_walks) {
     const int start = cells[rng.below(cells.size())], goal = cells[rng.below(cells.size())];
     std::vector<Constraint> cs;
     for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) cs.push_back(random_constraint(rng, g, 0, goal));
-    int cost = -1;
-    for_each_walk(g, start, kHorizon, [&](const Path& p) {
-      if (p.back() == goal && obeys(p, cs) && (cost < 0 || path_cost(p) < cost)) cost = path_cost(p);
-    });
+    const Obeys obeys_all = [&](const Path& p) { return obeys(p, cs); };
+    const int cost = direct_optimum(g, start, goal, kHorizon, obeys_all);
     if (cost < 0 || cost > kHorizon - 1) continue;
-    std::vector<std::set<int>> levels(cost + 1);
-    std::set<std::tuple<int, int, int>> edges;
-    std::vector<Path> walks;  // every walk of exactly `cost` steps to the goal obeying the constraints
-    for_each_walk(g, start, kHorizon, [&](const Path& p) {
-      if (static_cast<int>(p.size()) != cost + 1 || p.back() != goal || !obeys(p, cs)) return;
-      walks.push_back(p);
-      for (int t = 0; t <= cost; ++t) levels[t].insert(p[t]);
-      for (int t = 1; t <= cost; ++t) edges.insert({t, p[t - 1], p[t]});
-    });
+    const std::vector<Path> walks = walks_of_cost(g, start, goal, cost, obeys_all);
     const Mdd m = mdd(g, start, goal, cost, cs);
-    CHECK(!m.empty() && m.cost() == cost);
+    check_mdd_is_the_walks(m, cost, walks);
     if (m.empty()) continue;
-    std::size_t mdd_edges = 0;
-    for (int t = 0; t <= cost; ++t) {
-      std::set<int> at;
-      for (int i = m.level_begin(t); i < m.level_end(t); ++i) {
-        at.insert(m.loc(i));
-        if (t == cost) continue;
-        for (const int* c = m.children_begin(i); c != m.children_end(i); ++c) {
-          ++mdd_edges;
-          CHECK(edges.count({t + 1, m.loc(i), m.loc(*c)}) == 1);
-        }
-      }
-      CHECK(at == levels[t]);
-    }
-    CHECK_EQ(mdd_edges, edges.size());
     CHECK(mdd(g, start, goal, cost - 1, cs).empty());
     // mdd_visits_during against the walks, for every cell and range.
     for (int v : cells)

@@ -28,24 +28,6 @@ bool satisfies_all(const Path& p, const std::vector<Constraint>& cs) {
   return std::all_of(cs.begin(), cs.end(), [&](const Constraint& c) { return satisfies(p, c); });
 }
 
-// The cheapest cost (path_cost) of a walk ending at `goal` that satisfies every constraint; -1 if none within
-// the horizon.
-int direct_optimum(const Grid& g, int start, int goal, const std::vector<Constraint>& cs) {
-  int best = -1;
-  for_each_walk(g, start, kHorizon, [&](const Path& p) {
-    if (p.back() != goal || !satisfies_all(p, cs)) return;
-    const int c = path_cost(p);
-    if (best < 0 || c < best) best = c;
-  });
-  return best;
-}
-
-bool valid_walk(const Grid& g, const Path& p) {
-  for (std::size_t t = 1; t < p.size(); ++t)
-    if (p[t] != p[t - 1] && !g.adjacent(p[t - 1], p[t])) return false;
-  return true;
-}
-
 // A random constraint on agent 0 (goal `goal`) among every kind, at times 0..5.
 Constraint random_constraint(Rng& rng, const Grid& g, int goal) {
   const int t = static_cast<int>(rng.below(6));
@@ -133,7 +115,7 @@ TEST(low_level_optimum_equals_the_direct_optimum_for_random_constraints) {
       const Constraint c = random_constraint(rng, g, goal);
       if (!(c.kind == ConstraintKind::Vertex && c.loc == start && c.t == 0)) cs.push_back(c);
     }
-    const int best = direct_optimum(g, start, goal, cs);
+    const int best = direct_optimum(g, start, goal, kHorizon, [&](const Path& p) { return satisfies_all(p, cs); });
     best >= 0 ? ++feasible : ++infeasible;
     for (const std::uint64_t budget : {std::uint64_t(0), std::uint64_t(1)}) {  // as usual, and depth first
       const Path p = astar(g, start, goal, cs, budget);
@@ -161,40 +143,12 @@ TEST(mdd_is_the_set_of_cost_minimal_paths_of_the_direct_check) {
     std::vector<Constraint> cs;
     const int n = static_cast<int>(rng.below(4));
     for (int i = 0; i < n; ++i) cs.push_back(random_constraint(rng, g, goal));
-    const int cost = direct_optimum(g, start, goal, cs);
+    const Obeys obeys = [&](const Path& p) { return satisfies_all(p, cs); };
+    const int cost = direct_optimum(g, start, goal, kHorizon, obeys);
     if (cost < 0 || cost > kHorizon - 1) continue;
-    // Every walk of exactly cost steps to the goal that satisfies the constraints, by level.
-    std::vector<std::set<int>> levels(cost + 1);
-    std::set<std::pair<int, std::pair<int, int>>> edges;  // (level, (from, to))
-    std::size_t paths = 0;
-    for_each_walk(g, start, kHorizon, [&](const Path& p) {
-      if (static_cast<int>(p.size()) != cost + 1 || p.back() != goal || !satisfies_all(p, cs)) return;
-      ++paths;
-      for (int t = 0; t <= cost; ++t) levels[t].insert(p[t]);
-      for (int t = 1; t <= cost; ++t) edges.insert({t, {p[t - 1], p[t]}});
-    });
     const Mdd m = mdd(g, start, goal, cost, cs);
-    CHECK(!m.empty());
+    check_mdd_is_the_walks(m, cost, walks_of_cost(g, start, goal, cost, obeys));
     if (m.empty()) continue;
-    CHECK_EQ(m.cost(), cost);
-    std::size_t mdd_edges = 0;
-    std::vector<double> count(m.num_nodes(), 0);  // paths from the root to each node
-    count[m.level_begin(0)] = 1;
-    for (int t = 0; t <= cost; ++t) {
-      std::set<int> at;
-      for (int i = m.level_begin(t); i < m.level_end(t); ++i) {
-        at.insert(m.loc(i));
-        if (t == cost) continue;
-        for (const int* c = m.children_begin(i); c != m.children_end(i); ++c) {
-          ++mdd_edges;
-          count[*c] += count[i];
-          CHECK(edges.count({t + 1, {m.loc(i), m.loc(*c)}}) == 1);
-        }
-      }
-      CHECK(at == levels[t]);
-    }
-    CHECK_EQ(mdd_edges, edges.size());
-    CHECK_EQ(count[m.level_begin(cost)], static_cast<double>(paths));
     // A cost-minimal MDD cannot be built one step cheaper.
     CHECK(mdd(g, start, goal, cost - 1, cs).empty());
     // mdd_visits_from against the walks, for every cell and time.
@@ -224,31 +178,7 @@ TEST(constraint_set_keys_tell_every_kind_apart) {
       universe.push_back({0, ConstraintKind::LengthMoreThan, v, -1, t});
       universe.push_back({0, ConstraintKind::VertexFrom, v, -1, t});
     }
-  std::set<std::uint64_t> hashes;
-  for (const Constraint& c : universe) hashes.insert(ConstraintSet::empty()->with(c)->hash());
-  CHECK_EQ(hashes.size(), universe.size());
-  // Random pairs of sets: same_as is equality of the sets (compared directly), in any order of insertion.
-  Rng rng(99);
-  int equal = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    std::vector<Constraint> a, b;
-    for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) a.push_back(universe[rng.below(12)]);
-    for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) b.push_back(universe[rng.below(12)]);
-    std::vector<Constraint> shuffled = a;
-    rng.shuffle(shuffled);
-    CHECK(set_of(a)->same_as(*set_of(shuffled)) && set_of(a)->hash() == set_of(shuffled)->hash());
-    auto sorted = [](std::vector<Constraint> v) {
-      std::vector<std::tuple<int, int, int, int>> k;
-      for (const Constraint& c : v) k.emplace_back(c.t, static_cast<int>(c.kind), c.loc, c.loc2);
-      std::sort(k.begin(), k.end());
-      return k;
-    };
-    const bool same = sorted(a) == sorted(b);
-    equal += same;
-    CHECK_EQ(set_of(a)->same_as(*set_of(b)), same);
-    if (same) CHECK_EQ(set_of(a)->hash(), set_of(b)->hash());
-  }
-  CHECK(equal > 10);
+  check_set_keys(universe, 12, 99);
 }
 
 TEST(mdd_cache_keys_on_the_new_kinds) {

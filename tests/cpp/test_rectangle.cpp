@@ -67,12 +67,6 @@ const Grid& small_grid() {
   return g;
 }
 
-bool valid_walk(const Grid& g, const Path& p) {
-  for (std::size_t t = 1; t < p.size(); ++t)
-    if (p[t] != p[t - 1] && !g.adjacent(p[t - 1], p[t])) return false;
-  return true;
-}
-
 }  // namespace
 
 TEST(satisfies_defines_barrier_constraints) {
@@ -135,12 +129,7 @@ TEST(low_level_optimum_equals_the_direct_optimum_with_barriers) {
     const int start = cells[rng.below(cells.size())], goal = cells[rng.below(cells.size())];
     std::vector<Constraint> cs;
     for (int i = 0, n = 1 + static_cast<int>(rng.below(4)); i < n; ++i) cs.push_back(random_constraint(rng, g));
-    int best = -1;
-    for_each_walk(g, start, kHorizon, [&](const Path& p) {
-      if (p.back() != goal || !satisfies_all(p, cs, g.width())) return;
-      const int c = path_cost(p);
-      if (best < 0 || c < best) best = c;
-    });
+    const int best = direct_optimum(g, start, goal, kHorizon, [&](const Path& p) { return satisfies_all(p, cs, g.width()); });
     const Path p = astar(g, start, goal, cs);
     if (best >= 0 && best <= kHorizon - 1) {
       ++feasible;
@@ -164,33 +153,12 @@ TEST(mdd_is_the_set_of_cost_minimal_paths_with_barriers) {
     const int start = cells[rng.below(cells.size())], goal = cells[rng.below(cells.size())];
     std::vector<Constraint> cs;
     for (int i = 0, n = 1 + static_cast<int>(rng.below(3)); i < n; ++i) cs.push_back(random_constraint(rng, g));
-    int cost = -1;
-    for_each_walk(g, start, kHorizon, [&](const Path& p) {
-      if (p.back() == goal && satisfies_all(p, cs, g.width()) && (cost < 0 || path_cost(p) < cost)) cost = path_cost(p);
-    });
+    const Obeys obeys = [&](const Path& p) { return satisfies_all(p, cs, g.width()); };
+    const int cost = direct_optimum(g, start, goal, kHorizon, obeys);
     if (cost < 0 || cost > kHorizon - 1) continue;
-    std::vector<std::set<int>> levels(cost + 1);
-    std::set<std::tuple<int, int, int>> edges;
-    for_each_walk(g, start, kHorizon, [&](const Path& p) {
-      if (static_cast<int>(p.size()) != cost + 1 || p.back() != goal || !satisfies_all(p, cs, g.width())) return;
-      for (int t = 0; t <= cost; ++t) levels[t].insert(p[t]);
-      for (int t = 1; t <= cost; ++t) edges.insert({t, p[t - 1], p[t]});
-    });
     const Mdd m = mdd(g, start, goal, cost, cs);
-    CHECK(!m.empty() && m.cost() == cost);
+    check_mdd_is_the_walks(m, cost, walks_of_cost(g, start, goal, cost, obeys));
     if (m.empty()) continue;
-    std::size_t mdd_edges = 0;
-    for (int t = 0; t <= cost; ++t) {
-      std::set<int> at;
-      for (int i = m.level_begin(t); i < m.level_end(t); ++i) {
-        at.insert(m.loc(i));
-        if (t < cost)
-          for (const int* c = m.children_begin(i); c != m.children_end(i); ++c, ++mdd_edges)
-            CHECK(edges.count({t + 1, m.loc(i), m.loc(*c)}) == 1);
-      }
-      CHECK(at == levels[t]);
-    }
-    CHECK_EQ(mdd_edges, edges.size());
     CHECK(mdd(g, start, goal, cost - 1, cs).empty());
     // mdd_cut_by against the walks: a barrier cuts the MDD iff no cost-minimal walk obeys it.
     for (int i = 0; i < 6; ++i) {
@@ -219,29 +187,7 @@ TEST(constraint_set_keys_tell_barriers_apart) {
       universe.push_back({0, kBarrier, v, v + 2 * g.width(), t});   // a column of three
       universe.push_back({0, ConstraintKind::VertexFrom, v, -1, t});
     }
-  std::set<std::uint64_t> hashes;
-  for (const Constraint& c : universe) hashes.insert(ConstraintSet::empty()->with(c)->hash());
-  CHECK_EQ(hashes.size(), universe.size());
-  Rng rng(12);
-  int equal = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    std::vector<Constraint> a, b;
-    for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) a.push_back(universe[rng.below(18)]);
-    for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) b.push_back(universe[rng.below(18)]);
-    std::vector<Constraint> shuffled = a;
-    rng.shuffle(shuffled);
-    CHECK(set_of(a)->same_as(*set_of(shuffled)) && set_of(a)->hash() == set_of(shuffled)->hash());
-    auto sorted = [](std::vector<Constraint> v) {
-      std::vector<std::tuple<int, int, int, int>> k;
-      for (const Constraint& c : v) k.emplace_back(c.t, static_cast<int>(c.kind), c.loc, c.loc2);
-      std::sort(k.begin(), k.end());
-      return k;
-    };
-    const bool same = sorted(a) == sorted(b);
-    equal += same;
-    CHECK_EQ(set_of(a)->same_as(*set_of(b)), same);
-  }
-  CHECK(equal > 10);
+  check_set_keys(universe, 18, 12);
 }
 
 TEST(mdd_cache_keys_on_barriers) {
