@@ -66,12 +66,17 @@ def test_hand_computed_table(results):
 
 def test_hand_computed_ratios(results):
     r = report.ratios(report.load([results]), "CBSH2-WDG")
+    assert list(zip(r["map"], r["k"])) == [("m", "all"), ("m", "10"), ("m", "20"), ("all", "all")]
     for scope in ("m", "all"):
-        x = r[r["map"] == scope].iloc[0]
+        x = r[(r["map"] == scope) & (r["k"] == "all")].iloc[0]
         assert x["instances"] == 2  # k=10 s1 and k=20 s1: both ratios 0.5
         assert (x["runtime_ratio"], x["ct_nodes_ratio"]) == (pytest.approx(0.5), pytest.approx(0.5))
         assert (x["runtime_ci_low"], x["runtime_ci_high"]) == (pytest.approx(0.5), pytest.approx(0.5))
         assert x["runtime_wilcoxon_p"] == pytest.approx(0.5)  # two pairs, both the same sign: p = 2 / 2^2
+    for k in ("10", "20"):  # one instance each (s1): 0.5 / 1 and 1 / 2 s, 50 / 100 and 100 / 200 nodes
+        x = r[(r["map"] == "m") & (r["k"] == k)].iloc[0]
+        assert (x["instances"], x["runtime_ratio"], x["ct_nodes_ratio"]) == (1, pytest.approx(0.5), pytest.approx(0.5))
+        assert math.isnan(x["runtime_wilcoxon_p"])
 
 
 def test_the_command_writes_markdown_csv_and_plots(results, tmp_path):
@@ -86,7 +91,7 @@ def test_the_command_writes_markdown_csv_and_plots(results, tmp_path):
     assert md in done.stdout
     csv = pd.read_csv(out / "table.csv")
     assert set(csv["row"]) == {"k", "improvement", "overall"}
-    assert "| m | ML-S | CBSH2-WDG | 2 | 0.500 [0.500, 0.500] | 0.5 |" in (out / "ratios.md").read_text()
+    assert "| m | all | ML-S | CBSH2-WDG | 2 | 0.500 [0.500, 0.500] | 0.5 |" in (out / "ratios.md").read_text()
     for png in ("success_vs_k.png", "success_vs_time.png", "runtime_scatter.png"):
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", png
 

@@ -245,13 +245,17 @@ def _wilcoxon(log_ratios: np.ndarray) -> float:
 
 
 def ratios(df: pd.DataFrame, baseline: str) -> pd.DataFrame:
-    """Per map and overall, each solver against the baseline on the instances both solve."""
+    """Per map (its k pooled, then each k) and overall, each solver against the baseline on the instances both
+    solve. Column k: "all" where the k are pooled."""
     out = []
     labels = [s for s in ordered_labels(df, baseline) if s != baseline]
     if baseline not in set(df["label"]):
         return pd.DataFrame(out)
-    scopes = [(fam, g) for fam, g in df.groupby("family", sort=True)] + [("all", df)]
-    for scope, group in scopes:
+    scopes = []
+    for fam, g in df.groupby("family", sort=True):
+        scopes += [(fam, "all", g)] + [(fam, str(k), gk) for k, gk in g.groupby("k", sort=True)]
+    scopes.append(("all", "all", df))
+    for scope, k, group in scopes:
         base = group[(group["label"] == baseline) & group["solved"]].set_index("instance")
         for s in labels:
             mine = group[(group["label"] == s) & group["solved"]].set_index("instance")
@@ -259,7 +263,7 @@ def ratios(df: pd.DataFrame, baseline: str) -> pd.DataFrame:
             if not len(both):
                 continue
             rng = np.random.default_rng(0)
-            row = {"map": scope, "solver": s, "baseline": baseline, "instances": len(both)}
+            row = {"map": scope, "k": k, "solver": s, "baseline": baseline, "instances": len(both)}
             for name, column in (("runtime", "runtime_s"), ("ct_nodes", "hl_expanded")):
                 a = np.maximum(mine.loc[both, column].to_numpy(float), 1.0 if column == "hl_expanded" else 1e-9)
                 b = np.maximum(base.loc[both, column].to_numpy(float), 1.0 if column == "hl_expanded" else 1e-9)
@@ -309,10 +313,10 @@ def ratios_markdown(r: pd.DataFrame) -> str:
     lines = ["Geometric means of solver / baseline on the instances both solve, 95% bootstrap intervals, and the "
              "p-value of a paired Wilcoxon signed-rank test of the log ratios (below 1: the solver is faster / "
              "smaller).", "",
-             "| map | solver | baseline | instances | runtime ratio [95% CI] | p | CT-size ratio [95% CI] | p |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| map | k | solver | baseline | instances | runtime ratio [95% CI] | p | CT-size ratio [95% CI] | p |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for _, x in r.iterrows():
-        lines.append(f"| {x['map']} | {x['solver']} | {x['baseline']} | {x['instances']} | "
+        lines.append(f"| {x['map']} | {x['k']} | {x['solver']} | {x['baseline']} | {x['instances']} | "
                      f"{x['runtime_ratio']:.3f} [{x['runtime_ci_low']:.3f}, {x['runtime_ci_high']:.3f}] | "
                      f"{_fmt(x['runtime_wilcoxon_p'], '.2g')} | {x['ct_nodes_ratio']:.3f} [{x['ct_nodes_ci_low']:.3f}, "
                      f"{x['ct_nodes_ci_high']:.3f}] | {_fmt(x['ct_nodes_wilcoxon_p'], '.2g')} |")
