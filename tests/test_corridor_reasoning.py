@@ -236,13 +236,6 @@ def test_recording_with_corridor_reasoning_writes_the_same_schema(tmp_path):
     assert svm2.read_text() == svm.read_text()
 
 
-def test_the_corridor_option_is_checked_strictly():
-    inst = instance(["..."], [(0, 0)], [(2, 0)])
-    for bad in (1, 0, "yes", None):
-        with pytest.raises(mlcbs.InputError, match="argument corridor must be True or False"):
-            mlcbs.solve(inst, corridor=bad)
-
-
 def test_the_executable_takes_corridor(tmp_path):
     exe = shutil.which("mlcbs")  # as the other executable tests: the one `pip install .` put on PATH
     assert exe is not None, "the mlcbs executable is not on PATH (pip install .)"

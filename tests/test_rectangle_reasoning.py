@@ -18,7 +18,7 @@ import pytest
 import mlcbs
 import mlcbs.configs
 from brute_force import optimal_sum_of_costs
-from conftest import REPO, solve_optimal, solve_stopped
+from conftest import solve_optimal, solve_stopped
 from test_oracles import CASES as PAPER_CASES, NODE_LIMIT as PAPER_NODE_LIMIT, paper_instance
 from test_solver_small import CASES, PAPER_TOP_WEIGHTS, UNSOLVABLE_NODE_LIMIT, brute_force_case
 
@@ -211,13 +211,6 @@ def test_recording_with_rectangle_reasoning_writes_the_same_schema(tmp_path):
     assert all([p.split(":")[0] for p in line.split()[2:]] == [str(i) for i in range(1, n + 1)] for line in lines)
     # (Here 70-72 come out 0 after the per-node normalisation, which zeroes a column constant over a node;
     # tests/test_feature_schema.py checks them on an instance where rectangle conflicts sit beside others.)
-
-
-def test_the_rectangle_option_is_checked_strictly():
-    inst = grid_instance(["..."], [(0, 0)], [(2, 0)])
-    for bad in (1, 0, "yes", None):
-        with pytest.raises(mlcbs.InputError, match="argument rectangle must be True or False"):
-            mlcbs.solve(inst, rectangle=bad)
 
 
 def test_the_executable_takes_rectangle(tmp_path):

@@ -131,6 +131,14 @@ def test_bad_option_values_are_input_errors_not_reinterpreted(options):
         mlcbs.solve(inst, **options)
 
 
+@pytest.mark.parametrize("option", ["bypass", "o0_when_cardinals", "reuse_lookahead", "target", "corridor", "rectangle"])
+@pytest.mark.parametrize("bad", [1, 0, "yes", None], ids=repr)
+def test_switches_take_only_true_or_false(option, bad):
+    inst = mlcbs.Instance.random(mlcbs.Grid.load(MAPS / "empty-16-16.map"), 3, 1)
+    with pytest.raises(mlcbs.InputError, match=f"argument {option} must be True or False"):
+        mlcbs.solve(inst, **{option: bad})
+
+
 def test_a_cpu_clock_limit_stops_the_solve_after_that_much_cpu_time():
     # Too hard for half a second; the C++ test (test_deadline.cpp) shows that sleeping does not spend the budget.
     inst = mlcbs.Instance.from_scen(mlcbs.Grid.load(MAPS / "random-32-32-20.map"),

@@ -157,13 +157,6 @@ def test_recording_with_target_reasoning_writes_the_same_schema(tmp_path):
     assert "target" in sidecar  # target conflicts keep their kind (the paper's features treat them as vertex ones)
 
 
-def test_the_target_option_is_checked_strictly():
-    inst = instance(["..."], [(0, 0)], [(2, 0)])
-    for bad in (1, 0, "yes", None):
-        with pytest.raises(mlcbs.InputError, match="argument target must be True or False"):
-            mlcbs.solve(inst, target=bad)
-
-
 def test_the_executable_takes_target(tmp_path, maps):
     exe = shutil.which("mlcbs")  # as the other executable tests: the one `pip install .` put on PATH
     assert exe is not None, "the mlcbs executable is not on PATH (pip install .)"
