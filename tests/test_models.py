@@ -54,6 +54,20 @@ def provenance() -> Provenance:
 
 # ---- model files in Python --------------------------------------------------------------------------------
 
+def test_the_version_is_the_declared_one_installed_or_not(tmp_path):
+    # A run from a source tree (no installed distribution) records its pyproject's version, not "unknown",
+    # so that its job keys match those of the same code installed.
+    from mlcbs.model_files import declared_version
+    declared = declared_version(REPO / "pyproject.toml")
+    assert re.fullmatch(r"\d+\.\d+\.\d+.*", declared) and mlcbs.__version__ == declared
+    other = tmp_path / "pyproject.toml"
+    other.write_text('[tool.x]\nversion = "9.9"\n[project]\nname = "mlcbs"\nversion = "1.2.3"\n[tool.y]\nversion = "7"\n')
+    assert declared_version(other) == "1.2.3"
+    other.write_text('[tool.x]\nversion = "9.9"\n[project]\nname = "mlcbs"\n')
+    assert declared_version(other) == "unknown"
+    assert declared_version(tmp_path / "missing.toml") == "unknown"
+
+
 def test_provenance_survives_a_round_trip(tmp_path):
     p = provenance()
     assert p.package_version == mlcbs.__version__ != ""

@@ -32,6 +32,7 @@ import dataclasses
 import json
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from importlib import metadata, resources
 from pathlib import Path
@@ -51,11 +52,24 @@ ModelRef = Union[str, "os.PathLike[str]"]
 SCHEMA_FEATURES = {1: 67, 2: 72}
 
 
+def declared_version(pyproject: Path) -> str:
+    """The version a pyproject.toml declares in its [project] table; "unknown" if it cannot be read or has none."""
+    try:
+        text = pyproject.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return "unknown"
+    project = re.search(r"^\[project\][ \t]*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
+    version = project and re.search(r'^version\s*=\s*"([^"]+)"', project.group(1), re.M)
+    return version.group(1) if version else "unknown"
+
+
 def package_version() -> str:
+    """The installed distribution's version; running from a source tree without one, the version its
+    pyproject.toml declares (run records and model files carry it, so a checkout's runs match an install's)."""
     try:
         return metadata.version("mlcbs")
-    except metadata.PackageNotFoundError:  # running from a source tree without an installed distribution
-        return "unknown"
+    except metadata.PackageNotFoundError:
+        return declared_version(Path(__file__).resolve().parents[2] / "pyproject.toml")
 
 
 @dataclass
