@@ -103,9 +103,7 @@ TEST(low_level_honours_length_and_vertex_from_constraints_by_hand) {
 TEST(low_level_optimum_equals_the_direct_optimum_for_random_constraints) {
   const Grid& g = small_grid();
   Rng rng(2024);
-  std::vector<int> cells;
-  for (int v = 0; v < g.num_cells(); ++v)
-    if (g.passable(v)) cells.push_back(v);
+  const std::vector<int> cells = passable_cells(g);
   int feasible = 0, infeasible = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const int start = cells[rng.below(cells.size())], goal = cells[rng.below(cells.size())];
@@ -134,9 +132,7 @@ TEST(low_level_optimum_equals_the_direct_optimum_for_random_constraints) {
 TEST(mdd_is_the_set_of_cost_minimal_paths_of_the_direct_check) {
   const Grid& g = small_grid();
   Rng rng(7);
-  std::vector<int> cells;
-  for (int v = 0; v < g.num_cells(); ++v)
-    if (g.passable(v)) cells.push_back(v);
+  const std::vector<int> cells = passable_cells(g);
   int checked = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const int start = cells[rng.below(cells.size())], goal = cells[rng.below(cells.size())];
@@ -146,19 +142,17 @@ TEST(mdd_is_the_set_of_cost_minimal_paths_of_the_direct_check) {
     const Obeys obeys = [&](const Path& p) { return satisfies_all(p, cs); };
     const int cost = direct_optimum(g, start, goal, kHorizon, obeys);
     if (cost < 0 || cost > kHorizon - 1) continue;
+    const std::vector<Path> walks = walks_of_cost(g, start, goal, cost, obeys);
     const Mdd m = mdd(g, start, goal, cost, cs);
-    check_mdd_is_the_walks(m, cost, walks_of_cost(g, start, goal, cost, obeys));
+    check_mdd_is_the_walks(m, cost, walks);
     if (m.empty()) continue;
     // A cost-minimal MDD cannot be built one step cheaper.
     CHECK(mdd(g, start, goal, cost - 1, cs).empty());
     // mdd_visits_from against the walks, for every cell and time.
     for (int v : cells)
       for (int t = 0; t <= cost + 1; ++t) {
-        bool all = true;
-        for_each_walk(g, start, kHorizon, [&](const Path& p) {
-          if (static_cast<int>(p.size()) == cost + 1 && p.back() == goal && satisfies_all(p, cs) &&
-              satisfies(p, {0, ConstraintKind::VertexFrom, v, -1, t}))
-            all = false;
+        const bool all = std::none_of(walks.begin(), walks.end(), [&](const Path& p) {
+          return satisfies(p, {0, ConstraintKind::VertexFrom, v, -1, t});
         });
         CHECK_EQ(mdd_visits_from(m, v, t), all);
       }

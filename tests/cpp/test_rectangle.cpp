@@ -156,18 +156,16 @@ TEST(mdd_is_the_set_of_cost_minimal_paths_with_barriers) {
     const Obeys obeys = [&](const Path& p) { return satisfies_all(p, cs, g.width()); };
     const int cost = direct_optimum(g, start, goal, kHorizon, obeys);
     if (cost < 0 || cost > kHorizon - 1) continue;
+    const std::vector<Path> walks = walks_of_cost(g, start, goal, cost, obeys);
     const Mdd m = mdd(g, start, goal, cost, cs);
-    check_mdd_is_the_walks(m, cost, walks_of_cost(g, start, goal, cost, obeys));
+    check_mdd_is_the_walks(m, cost, walks);
     if (m.empty()) continue;
     CHECK(mdd(g, start, goal, cost - 1, cs).empty());
     // mdd_cut_by against the walks: a barrier cuts the MDD iff no cost-minimal walk obeys it.
     for (int i = 0; i < 6; ++i) {
       const Constraint b = random_barrier(rng, g);
-      bool avoided = false;
-      for_each_walk(g, start, kHorizon, [&](const Path& p) {
-        avoided = avoided || (static_cast<int>(p.size()) == cost + 1 && p.back() == goal && satisfies_all(p, cs, g.width()) &&
-                              satisfies(p, b, g.width()));
-      });
+      const bool avoided =
+          std::any_of(walks.begin(), walks.end(), [&](const Path& p) { return satisfies(p, b, g.width()); });
       CHECK_EQ(mdd_cut_by(m, {b}, g.width()), !avoided);
     }
     ++checked;
