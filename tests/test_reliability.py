@@ -8,6 +8,7 @@ import csv
 import math
 import multiprocessing
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -62,11 +63,14 @@ def test_reading_the_input_counts_against_the_time_limit(tmp_path):
         f.write(("." * 4096 + "\n") * 4096)
     scen = tmp_path / "big.scen"
     scen.write_text("version 1\n" + "".join(f"0\tbig.map\t4096\t4096\t{i}\t0\t{i}\t4095\t4095\n" for i in range(50)))
-    start = time.monotonic()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     done = cli("-m", big, "-a", scen, "-k", 50, "-t", 0.3)
-    wall = time.monotonic() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     assert done.returncode == 0 and done.stdout.startswith("timeout "), (done.stdout, done.stderr)
-    assert wall < 1.0, wall
+    # The child's CPU time, not the wall time, which a loaded machine stretches (1.07 s seen with three jobs on
+    # two cores): reading all of it and the distance tables take several CPU seconds.
+    cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
+    assert cpu < 1.0, cpu
 
 
 # ---------------------------------------------------------------- no argument crashes Python

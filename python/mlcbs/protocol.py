@@ -12,7 +12,7 @@ instance is ever a test, validation or evaluation instance (checked below at imp
     set          seeds        use
     train        1-30         collection for ML-S / ML-O (the paper's 30 training instances per map)
     test         1001-1020    collection of the test data set (the paper's 20; Table 2 metrics)
-    validation   2001-2010    choosing settings (C, caps) without touching the evaluation instances
+    validation   2001-2030    choosing settings (C, caps) without touching the evaluation instances
     evaluation   3001-3025    solving runs that compare solvers, at any k (the same seeds for every k)
 
 Collection caps per training or test instance: a time limit of COLLECT_TIME_LIMIT s and at most
@@ -47,7 +47,7 @@ from .files import InputError
 SEEDS: dict[str, range] = {
     "train": range(1, 31),
     "test": range(1001, 1021),
-    "validation": range(2001, 2011),
+    "validation": range(2001, 2031),
     "evaluation": range(3001, 3026),
 }
 COLLECTED_SETS = ("train", "test")  # the sets that are recorded as training data
@@ -134,7 +134,7 @@ class ProtocolMap:
 MAPS: tuple[ProtocolMap, ...] = (
     ProtocolMap("warehouse", "maps/paper/31x79-w5.map", 30, 40, 54),
     ProtocolMap("room", "maps/movingai/room-32-32-4.map", 22, 26, 34),
-    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 20, 25, 30, paper_k=30),
+    ProtocolMap("maze", "maps/movingai/maze-128-128-2.map", 20, 22, 30, paper_k=30),
     ProtocolMap("random", "maps/paper/random-20-20-25-v1.map", 18, 22, 29),
     ProtocolMap("city", "maps/movingai/Paris_1_256.map", 180, 220, 290),
     ProtocolMap("game", "maps/paper/lak503d.map", 55, 65, 65, paper_k=100),

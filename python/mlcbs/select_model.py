@@ -4,7 +4,8 @@ both criteria. Other label fractions relabel the collected data from the O1 scor
 (mlcbs.ranker.relabel), with the collection's own labelling function; the test set is relabelled alike.
 
     python -m mlcbs.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--label-fractions 0.1 0.2 0.5]
-                                 [--time-limit 20] [--k K] [--o0-when-cardinals] [--followed] [--out DIR]
+                                 [--time-limit 20] [--k K] [--instances N] [--o0-when-cardinals] [--followed]
+                                 [--out DIR]
 
 The training set is `<data>/<map>-ml-s`, or with --followed DAgger's `<data>/<map>-ml-s-dagger`
 (mlcbs.protocol_models), merged from the collected folders when not there yet, and the imitation metrics come
@@ -13,8 +14,11 @@ training, test and evaluation) at the map's collection k (or --k), each solve li
 --time-limit CPU seconds. With --o0-when-cardinals, every model is also tried with that option (O0 picks at the
 nodes with two or more cardinal conflicts), a second policy to choose from. For each C it prints the test set's
 swapped pairs and top-pick accuracy (imitation), and the solved count and mean CT nodes expanded on the
-validation instances solved by every model and by CBSH2-WDG (search); the chosen C is the one with the fewest
-mean CT nodes among the models that solve the most. Models are written to --out as `<map>-ml-s-C<C>-f<fraction>.json`.
+validation instances solved by every model and by CBSH2-WDG, with the geometric mean of each model's ratio to
+CBSH2-WDG's CT nodes there (search). The chosen model is the one with the lowest geometric-mean ratio among the
+models that solve the most: the measure the evaluation reports (`mlcbs.report`'s ratios), under which every
+instance counts once, where the mean CT nodes (the choice before) follow the few hardest instances. `--instances N`
+uses the first N validation seeds. Models are written to --out as `<map>-ml-s-C<C>-f<fraction>.json`.
 """
 
 from __future__ import annotations
@@ -29,19 +33,27 @@ from . import protocol
 from .collect import training_set
 from .runs import Job, run_job
 from .errors import reports_input_errors
+from .files import InputError
 from .model_files import Provenance, save_model
 from .ranker import instance_of_qid, load_svmrank, metrics, relabel, train
 
 
-def search_figures(map_path: Path, k: int, weights: list | None, time_limit: float,
+def search_figures(map_path: Path, k: int, weights: list | None, time_limit: float, seeds,
                    o0_when_cardinals: bool = False) -> list[dict]:
-    """One validated solve per validation instance (the runner's run_job), CBSH2-WDG or the linear model, on the
+    """One validated solve per validation seed (the runner's run_job), CBSH2-WDG or the linear model, on the
     CPU clock (the choice does not depend on what else the machine runs)."""
     options = {"time_limit": time_limit, "clock": "cpu"}
     if weights is not None:
         options.update(selector="linear", linear_weights=weights, o0_when_cardinals=o0_when_cardinals)
-    rows = [run_job(Job(str(map_path), f"random:{s}", k, "validation", options)) for s in protocol.seeds("validation")]
+    rows = [run_job(Job(str(map_path), f"random:{s}", k, "validation", options)) for s in seeds]
     return [{"solved": r["status"] == "optimal", "nodes": r["hl_expanded"], "runtime_s": r["runtime_s"]} for r in rows]
+
+
+def ratio_to_baseline(runs: list[dict], baseline: list[dict], common: list[int]) -> float:
+    """The geometric mean of a model's CT nodes over the baseline's on the common instances (nan without any)."""
+    if not common:
+        return float("nan")
+    return float(np.exp(np.mean([np.log(max(runs[i]["nodes"], 1) / max(baseline[i]["nodes"], 1)) for i in common])))
 
 
 def label_change(data, relabelled) -> float:
@@ -59,6 +71,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--data", type=Path, default=Path("data"))
     p.add_argument("--time-limit", type=float, default=20.0, help="CPU seconds per validation solve")
     p.add_argument("--k", type=int, help="agents in the validation instances (default: the map's collection k)")
+    p.add_argument("--instances", type=int, help="solve the first N validation seeds (default: all of them)")
     p.add_argument("--o0-when-cardinals", action="store_true",
                    help="also try every model with o0_when_cardinals (O0's pick at nodes with >= 2 cardinal conflicts)")
     p.add_argument("--followed", action="store_true",
@@ -66,12 +79,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=Path("data/models"))
     a = p.parse_args(argv)
     m = protocol.get(a.protocol)
+    seeds = list(protocol.seeds("validation"))
+    if a.instances is not None:
+        if not 1 <= a.instances <= len(seeds):
+            raise InputError(f"--instances must be between 1 and {len(seeds)}, the validation seeds, not {a.instances}")
+        seeds = seeds[:a.instances]
     train_path = training_set(a.protocol, "ml-s", a.data, followed=a.followed)
     test_path = training_set(a.protocol, "test", a.data)
     collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
     k = a.k or m.k
     policies = [False, True] if a.o0_when_cardinals else [False]
-    results = {"CBSH2-WDG": search_figures(m.map_file(), k, None, a.time_limit)}
+    results = {"CBSH2-WDG": search_figures(m.map_file(), k, None, a.time_limit, seeds)}
     imitation = {}
     for fraction in a.label_fractions:
         train_data = relabel(collected_train, train_path, fraction)
@@ -84,29 +102,31 @@ def main(argv: list[str] | None = None) -> int:
             imitation[(fraction, c)] = metrics(test_data, weights, instance_of_qid(test_path))
             for hybrid in policies:
                 results[(fraction, c, hybrid)] = search_figures(m.map_file(), k, [float(w) for w in weights],
-                                                                a.time_limit, hybrid)
+                                                                a.time_limit, seeds, hybrid)
             out = a.out / f"{train_path.stem}-C{c:g}-f{fraction:g}.json"
             if not out.exists():
                 save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[(fraction, c)]},
                            provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c,
                                                  label_fraction=fraction))
-    n = len(protocol.seeds("validation"))
+    n = len(seeds)
     common = [i for i in range(n) if all(runs[i]["solved"] for runs in results.values())]
     print(f"{m.short} k={k}: {n} validation instances, {len(common)} solved by every model")
     print(f"{'model':<26} {'test swapped %':>14} {'test top pick %':>15} {'solved':>7} {'mean CT nodes':>14} "
-          f"{'mean runtime s':>14}")
+          f"{'CT nodes / CBSH2':>16} {'mean runtime s':>14}")
     best = None
     for name, runs in results.items():
         solved = sum(r["solved"] for r in runs)
         nodes = float(np.mean([runs[i]["nodes"] for i in common])) if common else float("nan")
+        ratio = ratio_to_baseline(runs, results["CBSH2-WDG"], common)
         secs = float(np.mean([runs[i]["runtime_s"] for i in common])) if common else float("nan")
         im = imitation.get(name[:2]) if not isinstance(name, str) else None
         sw = f"{100 * im['swapped_pairs']:.2f}" if im else "-"
         tp = f"{100 * im['top_pick_accuracy']:.2f}" if im else "-"
         label = name if isinstance(name, str) else f"f={name[0]:g} C={name[1]:g}" + (" o0cardinals" if name[2] else "")
-        print(f"{label:<26} {sw:>14} {tp:>15} {solved:>3}/{len(runs):<3} {nodes:>14.1f} {secs:>14.3f}")
-        if not isinstance(name, str) and (best is None or (solved, -nodes) > best[0]):
-            best = ((solved, -nodes), name)
+        print(f"{label:<26} {sw:>14} {tp:>15} {solved:>3}/{len(runs):<3} {nodes:>14.1f} {ratio:>15.3f}x {secs:>14.3f}")
+        key = (solved, -ratio if common else 0.0)
+        if not isinstance(name, str) and (best is None or key > best[0]):
+            best = (key, name)
     if best is not None:
         by_imitation = min(imitation, key=lambda key: imitation[key]["swapped_pairs"])
         print(f"chosen by search: label fraction {best[1][0]:g}, C={best[1][1]:g}"
