@@ -28,7 +28,7 @@ def test_select_model_tries_each_c_with_and_without_o0_when_cardinals(tmp_path, 
     rows = {}
     for line in out.splitlines():
         if line.startswith("f=0.2"):
-            solved, ratio = line[26:].split()[2], line[26:].split()[4]
+            _, _, solved, _, ratio, _ = line[26:].split()
             rows[line[:26].strip()] = (int(solved.split("/")[0]), -float(ratio.rstrip("x")))
     chosen = max(rows, key=lambda label: rows[label])
     c = chosen.split("C=")[1].split()[0]
@@ -38,6 +38,6 @@ def test_select_model_tries_each_c_with_and_without_o0_when_cardinals(tmp_path, 
 
 
 @pytest.mark.parametrize("n", ["0", "31"])
-def test_select_model_refuses_more_instances_than_the_validation_seeds(tmp_path, capsys, n):
+def test_select_model_refuses_an_instance_count_outside_the_validation_seeds(tmp_path, capsys, n):
     assert select_model.main(["--protocol", "random", "--data", str(tmp_path), "--instances", n]) == 2
     assert f"--instances must be between 1 and 30, the validation seeds, not {n}" in capsys.readouterr().err

@@ -229,6 +229,11 @@ def _gain(mine: pd.Series, base: pd.Series) -> float:
     return 100 * (1 - mine.mean() / base.mean())
 
 
+def log_ratios(mine, base, floor: float) -> np.ndarray:
+    """log(mine / base) per instance, each figure raised to at least `floor` (a solve of 0 CT nodes counts as 1)."""
+    return np.log(np.maximum(np.asarray(mine, float), floor) / np.maximum(np.asarray(base, float), floor))
+
+
 def _geomean_ci(log_ratios: np.ndarray, rng: np.random.Generator) -> tuple[float, float, float]:
     if len(log_ratios) == 0:
         return (float("nan"),) * 3
@@ -265,9 +270,8 @@ def ratios(df: pd.DataFrame, baseline: str) -> pd.DataFrame:
             rng = np.random.default_rng(0)
             row = {"map": scope, "k": k, "solver": s, "baseline": baseline, "instances": len(both)}
             for name, column in (("runtime", "runtime_s"), ("ct_nodes", "hl_expanded")):
-                a = np.maximum(mine.loc[both, column].to_numpy(float), 1.0 if column == "hl_expanded" else 1e-9)
-                b = np.maximum(base.loc[both, column].to_numpy(float), 1.0 if column == "hl_expanded" else 1e-9)
-                logs = np.log(a / b)
+                logs = log_ratios(mine.loc[both, column], base.loc[both, column],
+                                  1.0 if column == "hl_expanded" else 1e-9)
                 g, lo, hi = _geomean_ci(logs, rng)
                 row.update({f"{name}_ratio": g, f"{name}_ci_low": lo, f"{name}_ci_high": hi,
                             f"{name}_wilcoxon_p": _wilcoxon(logs)})

@@ -36,6 +36,7 @@ from .errors import reports_input_errors
 from .files import InputError
 from .model_files import Provenance, save_model
 from .ranker import instance_of_qid, load_svmrank, metrics, relabel, train
+from .report import log_ratios
 
 
 def search_figures(map_path: Path, k: int, weights: list | None, time_limit: float, seeds,
@@ -53,7 +54,7 @@ def ratio_to_baseline(runs: list[dict], baseline: list[dict], common: list[int])
     """The geometric mean of a model's CT nodes over the baseline's on the common instances (nan without any)."""
     if not common:
         return float("nan")
-    return float(np.exp(np.mean([np.log(max(runs[i]["nodes"], 1) / max(baseline[i]["nodes"], 1)) for i in common])))
+    return float(np.exp(log_ratios([runs[i]["nodes"] for i in common], [baseline[i]["nodes"] for i in common], 1.0).mean()))
 
 
 def label_change(data, relabelled) -> float:
