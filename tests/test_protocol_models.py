@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 import mlcbs
@@ -36,6 +37,14 @@ def test_ml_s_from_collected_folders(tmp_path, capsys):
     # Never overwritten.
     assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out)]) == 2
     assert "already exists" in capsys.readouterr().err
+    # O1's own pick as the label (--label-ties o0): recorded, and a different model from the same data.
+    o1_pick = tmp_path / "o1-pick"
+    o1_pick.mkdir()
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(o1_pick),
+                 "--label-ties", "o0", "--label-fraction", "0.01"]) == 0
+    picked = mlcbs.read_model(o1_pick / "random-20-20-25-v1-ml-s.json")
+    assert (picked.provenance.label_ties, picked.provenance.label_fraction) == ("o0", 0.01)
+    assert p.label_ties == "equal" and not np.array_equal(picked.weights, model.weights)
 
 
 def test_folders_collected_with_other_settings_are_refused(tmp_path, capsys):

@@ -164,6 +164,52 @@ def test_relabelling_refuses_a_sidecar_of_other_data(tmp_path):
         relabel(data, path, 0.2)
 
 
+def _sidecar(path, rows):
+    path.with_suffix(".csv").write_text("qid,conflict,cardinality,t,reasoning,o1_score\n" +
+                                         "".join(",".join(map(str, r)) + "\n" for r in rows))
+
+
+def test_label_ties_rank_equal_o1_scores_by_o0s_order(tmp_path):
+    """ties="o0": of two conflicts with O1's best score, the cardinal one ranks first (O0's class), then the
+    earlier; conflicts equal in score, class and time keep equal labels."""
+    path = tmp_path / "d.svmrank"
+    path.write_text("")
+    _sidecar(path, [(1, 0, "semi", 1, "none", 5), (1, 1, "cardinal", 9, "none", 5), (1, 2, "cardinal", 0, "none", 4),
+                    (2, 0, "cardinal", 3, "none", 7), (2, 1, "cardinal", 3, "none", 7), (2, 2, "cardinal", 2, "none", 6),
+                    (3, 0, "cardinal", 8, "none", "inf"), (3, 1, "cardinal", 4, "none", 6)])
+    data = RankData(np.zeros((8, NF)), np.zeros(8, dtype=int), np.array([1, 1, 1, 2, 2, 2, 3, 3]))
+    assert relabel(data, path, 0.01).y.tolist() == [1, 1, 0, 1, 1, 0, 1, 0]
+    assert relabel(data, path, 0.01, ties="o0").y.tolist() == [0, 1, 0, 1, 1, 0, 1, 0]
+    # Half of node 1: O1's pick and the next in its order (the semi-cardinal one, tied in O1 score).
+    assert relabel(data, path, 0.67, ties="o0").y.tolist()[:3] == [1, 1, 0]
+    with pytest.raises(mlcbs.InputError, match="label ties must be one of"):
+        relabel(data, path, 0.2, ties="random")
+    path.with_suffix(".csv").write_text("qid,o1_score\n1,5\n1,5\n1,4\n2,7\n2,7\n2,6\n3,inf\n3,6\n")
+    with pytest.raises(mlcbs.InputError, match=r"d\.csv: has no column .*cardinality"):
+        relabel(data, path, 0.2, ties="o0")
+
+
+def test_label_ties_o0_label_the_conflict_the_o1_oracle_chose(tmp_path):
+    """Following O1, collection marks the conflict the oracle split on (the sidecar's `chosen`); with ties="o0" and
+    the smallest fraction, it is labelled 1 at every node, with only conflicts O1 and O0 cannot tell from it."""
+    import pandas as pd
+
+    m = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
+    rows = list(collect([CollectJob(m, 18, 5)], tmp_path / "a", time_limit=SAFETY_TIME_LIMIT))
+    assert rows[0]["status"] == "optimal"
+    path = next((tmp_path / "a").glob("*.svmrank"))
+    data = load_svmrank(path)
+    y = relabel(data, path, 0.01, ties="o0").y
+    side = pd.read_csv(path.with_suffix(".csv"))
+    side["y"] = y
+    assert (side["chosen"] == 1).sum() == side["qid"].nunique() >= 5
+    assert side.loc[side["chosen"] == 1, "y"].eq(1).all()
+    key = ["qid", "o1_score", "cardinality", "t"]
+    labelled = side[side["y"] == 1][key].drop_duplicates()
+    assert len(labelled) == side["qid"].nunique()  # one (score, class, time) per node
+    assert (relabel(data, path, 0.01).y.sum() >= y.sum())  # the paper's ties label the whole best group
+
+
 def test_o1_labels_checks_its_arguments():
     assert mlcbs.o1_labels([3, 1, 2, float("inf")], 0.25) == [0, 0, 0, 1]
     assert mlcbs.o1_labels([5, 5, 1, 1], 0.25) == [1, 1, 0, 0]   # the best group is always in, whole

@@ -21,44 +21,16 @@ import argparse
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from . import protocol
-from .collect import UNKNOWN_REASONING
 from .errors import reports_input_errors
 from .files import InputError
 from .model_files import load_model, model_path
+from .o0_order import SIDECAR_COLUMNS, o0_keys
 from .ranker import instance_of_qid, load_svmrank, metrics
 
 # Table 2 of the paper (percent), per map short name.
 PAPER_SWAPPED = {"game": 4.40, "random": 10.89, "maze": 4.50, "room": 12.58, "warehouse": 5.78, "city": 2.89}
 PAPER_TOP_PICK = {"game": 60.16, "random": 69.03, "maze": 87.69, "room": 67.56, "warehouse": 84.93, "city": 83.05}
-
-
-_CARDINALITY_ORDER = {"cardinal": 0, "semi": 1, "non": 2}
-# O0's order within a class (o0_key in conflict_selector.hpp): target conflicts, then corridor ones, then the rest.
-_REASONING_ORDER = {"target": 0, "corridor": 1, "rectangle": 2, "none": 2}
-_TARGET_FEATURE, _CORRIDOR_FEATURE = 68, 69  # is_target_reasoning, is_corridor (feature schema 2, 1-based)
-
-
-def _reasoning_rank(df, test: Path, data=None):
-    """Each conflict's place in O0's order within its class: from the sidecar's `reasoning` column, or, for a
-    sidecar written before it, from the test set's reasoning features. Those are normalised per node, so a
-    feature equal on all of a node's conflicts reads 0 there; the rank is then equal within the node too, and
-    O0's order over the node is the same. Rows whose column says 'unknown' (merged from such a sidecar,
-    mlcbs.collect) are ranked from the features too."""
-    column = df["reasoning"] if "reasoning" in df else None
-    if column is not None and not (column == UNKNOWN_REASONING).any():
-        return column.map(_REASONING_ORDER)
-    data = data if data is not None else load_svmrank(test)
-    if len(data.qid) != len(df):
-        raise InputError(f"{test.with_suffix('.csv')}: {len(df)} rows, but {test} has {len(data.qid)} conflicts")
-    target, corridor = data.x[:, _TARGET_FEATURE - 1] > 0, data.x[:, _CORRIDOR_FEATURE - 1] > 0
-    from_features = np.where(target, 0, np.where(corridor, 1, 2))
-    if column is None:
-        return from_features
-    known = (column != UNKNOWN_REASONING).to_numpy()
-    return np.where(known, column.map(_REASONING_ORDER).fillna(2).to_numpy(), from_features)
 
 
 def references(test: Path, data=None) -> dict:
@@ -71,9 +43,7 @@ def references(test: Path, data=None) -> dict:
     sidecar = test.with_suffix(".csv")
     if not sidecar.is_file():
         return {}
-    df = pd.read_csv(sidecar, usecols=lambda c: c in {"qid", "conflict", "cardinality", "t", "label", "reasoning"})
-    df["order"] = df["cardinality"].map(_CARDINALITY_ORDER)
-    df["reasoning_order"] = _reasoning_rank(df, test, data)
+    df = o0_keys(pd.read_csv(sidecar, usecols=lambda c: c in SIDECAR_COLUMNS | {"label"}), test, data)
     o0_pick = df.sort_values(["qid", "order", "reasoning_order", "t", "conflict"]).groupby("qid").head(1)
     return {"labelled_share": float(df.groupby("qid")["label"].mean().mean()),
             "o0_top_pick": float(o0_pick["label"].mean())}

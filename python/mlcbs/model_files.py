@@ -93,6 +93,8 @@ class Provenance:
     clock: Optional[str] = None            # the time limit's clock, wall or cpu (None: not recorded; wall)
     node_limit: Optional[int] = None       # collection CT-node cap per instance (None: none)
     label_fraction: Optional[float] = None
+    label_ties: Optional[str] = None       # equal O1 scores for the labels: "equal" (the paper's) or ranked by "o0"
+                                           # (mlcbs.ranker.relabel); None: not recorded, the paper's
     C: Optional[float] = None              # SVMrank's C
     sampling: Optional[dict] = None        # how training nodes were drawn: max_nodes, per_map, seed, pairs_per_query
     reasoning: Optional[dict] = None       # the symmetry reasoning the collection's search used ({"target": True,

@@ -2,12 +2,14 @@
 
     python -m mlcbs.protocol_models --protocol random [--kinds ml-s ml-o] [--data data]
                                     [--out python/mlcbs/shipped_models] [--C 0.01] [--label-fraction 0.2]
+                                    [--label-ties equal|o0]
                                     [--reasoning] [--followed]
 
 For each kind it merges the training set (`<data>/<map>-ml-s` from the map's own `<data>/<map>-train`, or
 `-ml-o` from the five other maps' training folders, with the protocol's quotas and caps) and the map's test
 set (`<data>/<map>-test`), unless they are there already; trains the ranker (mlcbs.ranker.train) at C, on
-labels recomputed for `--label-fraction` when it is not the collected one (mlcbs.ranker.relabel); and writes
+labels recomputed for `--label-fraction` when it is not the collected one, or with `--label-ties o0` (conflicts
+of equal O1 score ranked by O0's order, as the O1 oracle picks; mlcbs.ranker.relabel); and writes
 `<out>/<model name>.json`. The provenance is read, not typed: maps, k and seeds from the protocol, and the
 collection's oracle, time limit, node cap and label fraction from the manifests of the folders the set was
 merged from (which must agree). An existing model file is never overwritten. With --reasoning, from the
@@ -34,7 +36,7 @@ from .collect import DEFAULTS, LATER_SETTINGS, SETTINGS, training_set
 from .errors import reports_input_errors
 from .files import InputError, read_rows
 from .model_files import Provenance, save_model
-from .ranker import data_set, instance_of_qid, load_svmrank, metrics, relabel, train
+from .ranker import LABEL_TIES, data_set, instance_of_qid, load_svmrank, metrics, relabel, train
 
 SHIPPED = Path(__file__).resolve().parent / "shipped_models"
 
@@ -78,7 +80,7 @@ def _one_setting_each(folders: list[Path]) -> dict:
 
 
 def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fraction: float | None,
-                reasoning: bool = False, followed: bool = False) -> Path:
+                reasoning: bool = False, followed: bool = False, label_ties: str = "equal") -> Path:
     m = protocol.get(name)
     model_name = m.model(kind, reasoning)
     target = out / f"{model_name}.json"
@@ -94,9 +96,9 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
              for which in (kind, "test")}
     fraction = collected_fraction if label_fraction is None else label_fraction
     train_data, test_data = load_svmrank(paths[kind]), load_svmrank(paths["test"])
-    if fraction != collected_fraction:
-        train_data = relabel(train_data, paths[kind], fraction)
-        test_data = relabel(test_data, paths["test"], fraction)
+    if fraction != collected_fraction or label_ties != "equal":
+        train_data = relabel(train_data, paths[kind], fraction, ties=label_ties)
+        test_data = relabel(test_data, paths["test"], fraction, ties=label_ties)
     weights, training = train(train_data, c=c)
     training["train"] = str(paths[kind])
     found = {"train": metrics(train_data, weights), "test": metrics(test_data, weights, instance_of_qid(paths["test"]))}
@@ -106,7 +108,7 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
         seeds=protocol.seeds("train") if kind == "ml-s" else {s.stem: protocol.seeds("train") for s in sources},
         oracle=settings["selector"], followed=settings.get("followed"), time_limit_s=float(settings["time_limit"]),
         clock=settings["clock"],
-        node_limit=int(settings["max_nodes_per_instance"]) or None, label_fraction=fraction, C=c,
+        node_limit=int(settings["max_nodes_per_instance"]) or None, label_fraction=fraction, label_ties=label_ties, C=c,
         sampling={"max_nodes": (2 if followed else 1) * protocol.ML_S_NODES if kind == "ml-s" else None,
                   "per_map": protocol.ML_O_NODES_PER_MAP if kind == "ml-o" else None,
                   "max_per_instance": protocol.ML_S_MAX_PER_INSTANCE if kind == "ml-s" else protocol.ML_O_MAX_PER_INSTANCE,
@@ -129,6 +131,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=SHIPPED)
     p.add_argument("--C", type=float, default=0.01)
     p.add_argument("--label-fraction", type=float, help="default: the collected one")
+    p.add_argument("--label-ties", choices=LABEL_TIES, default="equal",
+                   help="equal O1 scores: equal labels (the paper's) or ranked by O0's order (o0), as O1 picks")
     p.add_argument("--reasoning", action="store_true", help="from the collections with symmetry reasoning (-tcr)")
     p.add_argument("--followed", action="store_true",
                    help="ML-S: also from the training instances collected following the current model "
@@ -137,7 +141,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.followed and a.kinds != ["ml-s"]:
         p.error("--followed trains ML-S only: give --kinds ml-s")
     for kind in a.kinds:
-        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction, a.reasoning, a.followed)
+        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction, a.reasoning, a.followed, a.label_ties)
     return 0
 
 

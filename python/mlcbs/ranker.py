@@ -40,6 +40,7 @@ from mlcbs import _core
 from mlcbs.errors import reports_input_errors
 from mlcbs.collect import parse_seeds
 from mlcbs.files import InputError, read_text
+from mlcbs.o0_order import SIDECAR_COLUMNS, o0_keys
 from mlcbs.model_files import DataSet, Provenance, load_model, read_model, save_model  # noqa: F401 (re-exported)
 
 
@@ -65,24 +66,51 @@ def load_svmrank(path: Path) -> RankData:
     return RankData(x, y.astype(int), qid)
 
 
-def relabel(data: RankData, svmrank: Path, label_fraction: float, label_rule: str = "paper") -> RankData:
+LABEL_TIES = ("equal", "o0")  # how equal O1 scores are ranked for the labels (relabel)
+
+
+def relabel(data: RankData, svmrank: Path, label_fraction: float, label_rule: str = "paper",
+            ties: str = "equal") -> RankData:
     """The data set with the labels that collection would have given with another label fraction or rule,
-    recomputed from the raw O1 scores of its sidecar CSV by the collection's own labelling (mlcbs.o1_labels)."""
+    recomputed from the raw O1 scores of its sidecar CSV by the collection's own labelling (mlcbs.o1_labels).
+    ties="equal" (the paper's): conflicts of equal O1 score get equal labels. ties="o0": they are ranked by O0's
+    order (mlcbs.o0_order), the order in which the O1 oracle picks among them when it searches (oracle.cpp), so the
+    labels rank what the followed oracle did; only conflicts equal in both get equal labels."""
     import pandas as pd
 
+    if ties not in LABEL_TIES:
+        raise InputError(f"label ties must be one of {', '.join(LABEL_TIES)}, not {ties!r}")
     sidecar = svmrank.with_suffix(".csv")
+    columns = {"qid", "o1_score"} | (SIDECAR_COLUMNS if ties == "o0" else set())
     try:
-        table = pd.read_csv(sidecar, usecols=["qid", "o1_score"], dtype={"qid": np.int64, "o1_score": np.float64})
+        table = pd.read_csv(sidecar, usecols=lambda c: c in columns, dtype={"qid": np.int64, "o1_score": np.float64})
     except (OSError, ValueError) as e:
-        raise InputError(f"{sidecar}: cannot read the qid and o1_score columns to relabel {svmrank} ({e})") from None
+        raise InputError(f"{sidecar}: cannot read the columns {', '.join(sorted(columns))} to relabel {svmrank} "
+                         f"({e})") from None
+    if not columns <= set(table.columns):
+        raise InputError(f"{sidecar}: has no column {', '.join(sorted(columns - set(table.columns)))} to relabel "
+                         f"{svmrank} with ties={ties}")
     if len(table) != len(data.qid) or not np.array_equal(table["qid"].to_numpy(), data.qid):
         raise InputError(f"{sidecar}: its rows are not those of {svmrank} ({len(table)} rows against "
                          f"{len(data.qid)}); relabelling needs the sidecar written with the data set")
-    scores = table["o1_score"].to_numpy()
+    scores = table["o1_score"].to_numpy() if ties == "equal" else _o0_tiebroken(o0_keys(table, svmrank, data))
     y = np.empty_like(data.y)
     for lo, hi in data.queries():
         y[lo:hi] = mlcbs.o1_labels(scores[lo:hi].tolist(), label_fraction, label_rule=label_rule)
     return RankData(data.x, y, data.qid)
+
+
+def _o0_tiebroken(table) -> np.ndarray:
+    """Scores (higher is better) that order each node's conflicts by O1 score, then O0's order: minus the place of
+    the conflict's (O1 score, O0 key) among its node's, equal keys sharing a place."""
+    import pandas as pd
+
+    qid = table["qid"].to_numpy()
+    o1_place = table.groupby("qid")["o1_score"].rank(method="dense", ascending=False).to_numpy(np.int64) - 1
+    t = table["t"].to_numpy(np.int64)
+    key = ((o1_place * 3 + table["order"].to_numpy(np.int64)) * 3 + table["reasoning_order"].to_numpy(np.int64)) \
+        * (int(t.max(initial=0)) + 1) + t
+    return -pd.Series(key).groupby(qid).rank(method="dense").to_numpy(np.float64)
 
 
 def pairwise(data: RankData, pairs_per_query: int, seed: int) -> tuple[np.ndarray, np.ndarray, int]:

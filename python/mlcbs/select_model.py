@@ -4,7 +4,7 @@ both criteria. Other label fractions relabel the collected data from the O1 scor
 (mlcbs.ranker.relabel), with the collection's own labelling function; the test set is relabelled alike.
 
     python -m mlcbs.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--label-fractions 0.1 0.2 0.5]
-                                 [--time-limit 20] [--k K] [--instances N] [--o0-when-cardinals] [--followed]
+                                 [--label-ties equal|o0] [--time-limit 20] [--k K] [--instances N] [--o0-when-cardinals] [--followed]
                                  [--out DIR]
 
 The training set is `<data>/<map>-ml-s`, or with --followed DAgger's `<data>/<map>-ml-s-dagger`
@@ -18,7 +18,9 @@ validation instances solved by every model and by CBSH2-WDG, with the geometric 
 CBSH2-WDG's CT nodes there (search). The chosen model is the one with the lowest geometric-mean ratio among the
 models that solve the most: the measure the evaluation reports (`mlcbs.report`'s ratios), under which every
 instance counts once, where the mean CT nodes (the choice before) follow the few hardest instances. `--instances N`
-uses the first N validation seeds. Models are written to --out as `<map>-ml-s-C<C>-f<fraction>.json`.
+uses the first N validation seeds. `--label-ties o0` ranks conflicts of equal O1 score by O0's order for the labels,
+as the O1 oracle picks among them (mlcbs.ranker.relabel); with a small fraction (0.01) only O1's own pick is
+labelled 1. Models are written to --out as `<map>-ml-s-C<C>-f<fraction>[-ties-o0].json`.
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ from .runs import Job, run_job
 from .errors import reports_input_errors
 from .files import InputError
 from .model_files import Provenance, save_model
-from .ranker import instance_of_qid, load_svmrank, metrics, relabel, train
+from .ranker import LABEL_TIES, instance_of_qid, load_svmrank, metrics, relabel, train
 from .report import log_ratios
 
 
@@ -69,6 +71,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--C", type=float, nargs="+", default=[0.001, 0.01, 0.1, 1.0, 10.0])
     p.add_argument("--label-fractions", type=float, nargs="+", default=[0.2],
                    help="label fractions to try (the data are relabelled from their O1 scores; collected with 0.2)")
+    p.add_argument("--label-ties", choices=LABEL_TIES, default="equal",
+                   help="equal O1 scores: equal labels (the paper's) or ranked by O0's order (o0), as O1 picks")
     p.add_argument("--data", type=Path, default=Path("data"))
     p.add_argument("--time-limit", type=float, default=20.0, help="CPU seconds per validation solve")
     p.add_argument("--k", type=int, help="agents in the validation instances (default: the map's collection k)")
@@ -93,8 +97,8 @@ def main(argv: list[str] | None = None) -> int:
     results = {"CBSH2-WDG": search_figures(m.map_file(), k, None, a.time_limit, seeds)}
     imitation = {}
     for fraction in a.label_fractions:
-        train_data = relabel(collected_train, train_path, fraction)
-        test_data = relabel(collected_test, test_path, fraction)
+        train_data = relabel(collected_train, train_path, fraction, ties=a.label_ties)
+        test_data = relabel(collected_test, test_path, fraction, ties=a.label_ties)
         print(f"label fraction {fraction:g}: {100 * label_change(collected_train, train_data):.2f}% of the training "
               f"labels and {100 * label_change(collected_test, test_data):.2f}% of the test labels differ from the collected ones; "
               f"{100 * float(np.mean(train_data.y)):.1f}% of the training conflicts are labelled 1", flush=True)
@@ -104,11 +108,12 @@ def main(argv: list[str] | None = None) -> int:
             for hybrid in policies:
                 results[(fraction, c, hybrid)] = search_figures(m.map_file(), k, [float(w) for w in weights],
                                                                 a.time_limit, seeds, hybrid)
-            out = a.out / f"{train_path.stem}-C{c:g}-f{fraction:g}.json"
+            ties = "" if a.label_ties == "equal" else f"-ties-{a.label_ties}"
+            out = a.out / f"{train_path.stem}-C{c:g}-f{fraction:g}{ties}.json"
             if not out.exists():
                 save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[(fraction, c)]},
                            provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c,
-                                                 label_fraction=fraction))
+                                                 label_fraction=fraction, label_ties=a.label_ties))
     n = len(seeds)
     common = [i for i in range(n) if all(runs[i]["solved"] for runs in results.values())]
     print(f"{m.short} k={k}: {n} validation instances, {len(common)} solved by every model")
