@@ -36,19 +36,26 @@ std::vector<char> parse_rows(const std::vector<std::string>& rows, std::size_t f
 
 }  // namespace
 
-Grid::Grid(int width, int height, std::vector<char> passable, std::string path)
+Grid::Grid(int width, int height, std::vector<char> passable, std::string path, const Deadline* deadline)
     : width_(width), height_(height), passable_(std::move(passable)), path_(std::move(path)) {
   const int n = num_cells();
-  neighbours_.assign(4 * static_cast<std::size_t>(n), -1);
-  degree_.assign(n, 0);
+  // Appended cell by cell, not filled up front, so that the pages are touched between deadline polls.
+  neighbours_.reserve(4 * static_cast<std::size_t>(n));
+  degree_.reserve(n);
   static const int dx[4] = {0, 1, 0, -1}, dy[4] = {-1, 0, 1, 0};
   for (int v = 0; v < n; ++v) {
-    if (!passable_[v]) continue;
-    ++num_passable_;
-    for (int d = 0; d < 4; ++d) {
-      const int nx = x(v) + dx[d], ny = y(v) + dy[d];
-      if (in_bounds(nx, ny) && passable_[id(nx, ny)]) neighbours_[4 * v + degree_[v]++] = id(nx, ny);
+    if (deadline != nullptr && (v & 0xFFFF) == 0) deadline->check();
+    int slots[4] = {-1, -1, -1, -1};
+    unsigned char degree = 0;
+    if (passable_[v]) {
+      ++num_passable_;
+      for (int d = 0; d < 4; ++d) {
+        const int nx = x(v) + dx[d], ny = y(v) + dy[d];
+        if (in_bounds(nx, ny) && passable_[id(nx, ny)]) slots[degree++] = id(nx, ny);
+      }
     }
+    neighbours_.insert(neighbours_.end(), slots, slots + 4);
+    degree_.push_back(degree);
   }
 }
 
@@ -95,13 +102,14 @@ Grid Grid::load(const std::string& path, const Deadline* deadline) {
   if (rows != static_cast<std::size_t>(height))
     throw InputError(path, rows > static_cast<std::size_t>(height) ? static_cast<int>(i) + height + 1 : height_line,
                      "map has " + std::to_string(rows) + " rows, header says height " + std::to_string(height));
-  return Grid(width, height, parse_rows(lines, i, width, height, path, deadline), path);
+  return Grid(width, height, parse_rows(lines, i, width, height, path, deadline), path, deadline);
 }
 
 Grid Grid::from_rows(const std::vector<std::string>& rows, const std::string& name) {
   if (rows.empty() || rows[0].empty()) throw InputError(name, 0, "map has no cells");
   return Grid(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()),
-              parse_rows(rows, 0, static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), name, nullptr), name);
+              parse_rows(rows, 0, static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), name, nullptr), name,
+              nullptr);
 }
 
 bool Grid::adjacent(int u, int v) const {

@@ -43,7 +43,8 @@ class Grid {
   std::vector<int> largest_component() const;
 
  private:
-  Grid(int width, int height, std::vector<char> passable, std::string path);
+  // With a deadline, polls it while building the neighbour lists (a large map's take most of its loading time).
+  Grid(int width, int height, std::vector<char> passable, std::string path, const Deadline* deadline);
 
   int width_ = 0, height_ = 0, num_passable_ = 0;
   std::vector<char> passable_;
