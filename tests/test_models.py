@@ -183,21 +183,21 @@ def read_paths_file(path: Path) -> list:
     return [[step[a] for step in steps] for a in range(len(steps[0]))]
 
 
-@pytest.mark.parametrize("o0_when_cardinals", [False, True])
+@pytest.mark.parametrize("o0_when_cardinals,shortlist", [(False, 0), (True, 0), (False, 3)])
 @pytest.mark.parametrize("scen,k", [(1, 16), (3, 16), (7, 16), (2, 18)])
-def test_model_in_the_executable_matches_the_python_linear_selector(tmp_path, scen, k, o0_when_cardinals):
+def test_model_in_the_executable_matches_the_python_linear_selector(tmp_path, scen, k, o0_when_cardinals, shortlist):
     weights = mlcbs.load_model(SHIPPED)
     inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
     res = mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000,
-                      o0_when_cardinals=o0_when_cardinals)
+                      o0_when_cardinals=o0_when_cardinals, shortlist=shortlist)
     paths = tmp_path / "paths.txt"
     # The paper's baseline with the model, as Python's solve() (whose default has no reasoning).
-    hybrid = ["--o0WhenCardinals", "1"] if o0_when_cardinals else []
+    hybrid = (["--o0WhenCardinals", "1"] if o0_when_cardinals else []) + (["--shortlist", shortlist] if shortlist else [])
     done = run("-m", RMAP, "-a", rscen(scen), "-k", k, "--model", SHIPPED, "--nodeLimit", 20000, "--outputPaths", paths,
                "--config", "CBSH2-WDG", *hybrid)
     assert done.returncode == 0, done.stderr
     s = summary(done.stdout)
-    name = "CBSH2-WDG+ML+o0cardinals" if o0_when_cardinals else "CBSH2-WDG+ML"
+    name = "CBSH2-WDG+ML" + ("+o0cardinals" if o0_when_cardinals else "") + (f"+shortlist{shortlist}" if shortlist else "")
     assert done.stdout.startswith(res.status) and s["solver"] == f"{name}:{SHIPPED}"
     assert (int(s["hl_expanded"]), int(s["hl_generated"]), int(s["ll_expanded"])) == \
            (res.stats["hl_expanded"], res.stats["hl_generated"], res.stats["ll_expanded"])
@@ -209,13 +209,27 @@ def test_model_in_the_executable_matches_the_python_linear_selector(tmp_path, sc
     assert summary(done.stdout)["solver"] == f"{name}:{SHIPPED}"
 
 
-def test_o0_when_cardinals_changes_the_search():
+@pytest.mark.parametrize("option,values,scen,k", [("o0_when_cardinals", (False, True), 2, 18), ("shortlist", (0, 3), 1, 16)])
+def test_the_learned_selectors_options_change_the_search(option, values, scen, k):
     # so that the executable's match above with the option is a check that it passes it on
     weights = mlcbs.load_model(SHIPPED)
-    inst = mlcbs.Instance.load(RMAP, rscen(2), 18)
-    runs = [mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000, o0_when_cardinals=h)
-            for h in (False, True)]
+    inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
+    runs = [mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000, **{option: v})
+            for v in values]
     assert runs[0].stats["hl_expanded"] != runs[1].stats["hl_expanded"]
+
+
+@pytest.mark.parametrize("scen,k", [(1, 16), (2, 18)])
+def test_a_shortlist_of_every_conflict_decides_as_o1_and_stays_optimal(scen, k):
+    # O1 among all conflicts, its ties in the model's order: optimal, validated, and as tight a lookahead as O1's
+    weights = mlcbs.load_model(SHIPPED)
+    inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
+    short = mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000, shortlist=1_000_000)
+    o1 = mlcbs.solve(inst, selector="o1", node_limit=20000)
+    o0 = mlcbs.solve(inst, node_limit=20000)
+    assert short.status == o1.status == o0.status == "optimal"
+    assert short.cost == o0.cost == mlcbs.validate(inst, short.paths)
+    assert short.solver == "CBSH2-WDG+linear+shortlist1000000"
 
 
 def test_model_options_are_checked(tmp_path):
@@ -224,6 +238,9 @@ def test_model_options_are_checked(tmp_path):
                            (["--selector", "linear"], "needs weights"),
                            (["--o0WhenCardinals", "1"], "it needs --model"),
                            (["--model", SHIPPED, "--o0WhenCardinals", "2"], "--o0WhenCardinals"),
+                           (["--shortlist", "3"], "--shortlist is an option of the learned selector: it needs --model"),
+                           (["--model", SHIPPED, "--shortlist", "-1"], "--shortlist"),
+                           (["--model", SHIPPED, "--shortlist", "x"], "--shortlist"),
                            (["--model", "nowhere-ml-s"], "nowhere-ml-s: no shipped model"),
                            (["--model", str(tmp_path / "absent.json")], "absent.json: cannot open"),
                            (["--model", str(tmp_path)], "not a model file|is a directory"),

@@ -100,7 +100,7 @@ calls = {
     "DatasetWriter(fraction)": lambda v: mlcbs.DatasetWriter("/nonexistent/a", "/nonexistent/b", "x", 1, v),
 }
 for option in ["time_limit", "node_limit", "seed", "selector", "heuristic", "bypass", "pair_node_budget",
-               "memory_limit_mb", "linear_weights", "o0_when_cardinals", "recorder"]:
+               "memory_limit_mb", "linear_weights", "o0_when_cardinals", "shortlist", "recorder"]:
     calls["solve(" + option + ")"] = lambda v, o=option: mlcbs.solve(inst, **{o: v})
 calls["solve(instance)"] = lambda v: mlcbs.solve(v)
 calls["solve(weights)"] = lambda v: mlcbs.solve(inst, selector="linear", linear_weights=[v] * 72)
@@ -128,6 +128,7 @@ def test_no_argument_of_any_type_crashes_python(tmp_path):
     {"memory_limit_mb": math.nan}, {"memory_limit_mb": math.inf}, {"time_limit": math.nan}, {"time_limit": 0},
     {"selector": "linear", "linear_weights": [math.nan] * 72}, {"selector": "linear", "linear_weights": [math.inf] * 72},
     {"node_limit": -1}, {"pair_node_budget": 0}, {"o0_when_cardinals": 1}, {"clock": "CPU"}, {"clock": 1},
+    {"shortlist": 3}, {"shortlist": -1}, {"shortlist": True}, {"shortlist": 2.5},
 ], ids=str)
 def test_bad_option_values_are_input_errors_not_reinterpreted(options):
     inst = mlcbs.Instance.random(mlcbs.Grid.load(MAPS / "empty-16-16.map"), 3, 1)

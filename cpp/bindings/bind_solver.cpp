@@ -90,7 +90,7 @@ void bind_solver(py::module_& m) {
            const py::object& pair_node_budget, const py::object& memory_limit_mb, const py::object& linear_weights,
            const py::object& o0_when_cardinals, DatasetWriter* recorder, const py::object& reuse_lookahead, const py::object& threads,
            const py::object& target, const py::object& clock, const py::object& corridor,
-           const py::object& rectangle) {
+           const py::object& rectangle, const py::object& shortlist) {
           if (instance == nullptr) throw InputError("", 0, "argument instance must be an Instance, got None");
           SolverOptions options;
           options.time_limit_s = number_arg(time_limit, "time_limit");
@@ -110,6 +110,7 @@ void bind_solver(py::module_& m) {
             throw InputError("", 0, "argument clock must be 'wall' or 'cpu', got '" + str_arg(clock, "clock") + "'");
           options.corridor = bool_arg(corridor, "corridor");
           options.rectangle = bool_arg(rectangle, "rectangle");
+          options.shortlist = static_cast<std::size_t>(int_arg(shortlist, "shortlist", 0, INT32_MAX));
           set_named_options(options, heuristic_name, selector_name);
           PyResult r{SolveResult{}, instance->grid_ptr(), solver_name(options)};
           {
@@ -129,12 +130,13 @@ void bind_solver(py::module_& m) {
         py::arg("linear_weights") = py::tuple(), py::arg("o0_when_cardinals") = false,
         py::arg("recorder") = nullptr, py::arg("reuse_lookahead") = true, py::arg("threads") = 0,
         py::arg("target") = false, py::arg("clock") = "wall", py::arg("corridor") = false,
-        py::arg("rectangle") = false,
+        py::arg("rectangle") = false, py::arg("shortlist") = 0,
         "Solve optimally (sum of costs) within the limits; node_limit 0 means none, memory_limit_mb 0 means\n"
         "80% of the smaller of physical memory and the cgroup limit. Defaults are CBSH2-WDG with O0 selection\n"
         "and bypass; plain CBS is heuristic='none', selector='earliest', bypass=False. selector='linear' ranks\n"
         "conflicts by features . linear_weights (one finite weight per name in feature_names(), features\n"
-        "normalised per node); o0_when_cardinals=True decides nodes with two or more cardinal conflicts by O0.\n"
+        "normalised per node); o0_when_cardinals=True decides nodes with two or more cardinal conflicts by O0;\n"
+        "shortlist=N > 0 lets O1's lookahead decide among the model's top N conflicts.\n"
         "With a recorder (DatasetWriter), every conflict selection is written as training data; a recorder with\n"
         "max_nodes stops the solve once full (status 'node_limit').\n"
         "threads: threads scoring a node's children while recording (0: all cores); the data are the same.\n"

@@ -30,7 +30,8 @@ const char* kUsage =
     "             [--config NAME] [--clock wall|cpu] [--heuristic none|cg|dg|wdg]\n"
     "             [--selector o0|earliest|random|o1|o2|o1o2]\n"
     "             [--bypass 0|1] [--target 0|1] [--corridor 0|1] [--rectangle 0|1] [--nodeLimit N]\n"
-    "             [--model NAME|FILE.json [--o0WhenCardinals 0|1]] [--collect PREFIX [--labelFraction F]]\n"
+    "             [--model NAME|FILE.json [--o0WhenCardinals 0|1] [--shortlist N]]\n"
+    "             [--collect PREFIX [--labelFraction F]]\n"
     "  -m, --map          MovingAI .map file\n"
     "  -a, --agents       MovingAI .scen file; the first N rows are the agents\n"
     "  -k, --agentNum     number of agents N (>= 1)\n"
@@ -54,6 +55,8 @@ const char* kUsage =
     "                     <executable's folder>/../share/mlcbs/models (where pip install puts them)\n"
     "  --o0WhenCardinals  with --model: O0's pick at nodes with two or more cardinal conflicts, the model's\n"
     "                     elsewhere (default 0; +o0cardinals in the solver name)\n"
+    "  --shortlist        with --model: O1's lookahead (tightest child bound) decides among the model's top N\n"
+    "                     conflicts (default 0: the model's top pick; +shortlistN in the solver name)\n"
     "  --collect          record every CT node of the run as training data: PREFIX.svmrank (SVMrank, the\n"
     "                     O1 labels) and PREFIX.csv (sidecar); the search follows --selector or --model.\n"
     "                     Existing files are refused\n"
@@ -177,6 +180,7 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--selector") selector = value(), have_selector = true;
     else if (flag == "--model") model_ref = value();
     else if (flag == "--o0WhenCardinals") args.options.o0_when_cardinals = parse_flag(flag, value());
+    else if (flag == "--shortlist") args.options.shortlist = parse_number<std::size_t>(flag, value());
     else if (flag == "--config") value();  // applied above
     else if (flag == "--collect") args.collect_prefix = value();
     else if (flag == "--labelFraction")
@@ -207,6 +211,8 @@ Arguments parse(int argc, char** argv) {
     args.model_name = model.name;
   } else if (args.options.o0_when_cardinals) {
     throw mlcbs::InputError("", 0, "--o0WhenCardinals 1 is an option of the learned selector: it needs --model");
+  } else if (args.options.shortlist > 0) {
+    throw mlcbs::InputError("", 0, "--shortlist is an option of the learned selector: it needs --model");
   } else if (selector == "linear") {
     throw mlcbs::InputError("", 0, "--selector linear needs weights: use --model NAME|FILE.json");
   }

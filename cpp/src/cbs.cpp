@@ -37,6 +37,7 @@ std::string solver_name(const SolverOptions& o) {
   if (plain && o.bypass) name += "+bypass";
   if (!plain && !o.bypass) name += "-nobypass";
   if (o.selector->takes_weights && o.o0_when_cardinals) name += "+o0cardinals";
+  if (o.selector->takes_weights && o.shortlist > 0) name += "+shortlist" + std::to_string(o.shortlist);
   return name;
 }
 
@@ -90,7 +91,9 @@ void validate_options(const SolverOptions& o) {
   if (o.heuristic == nullptr) throw InputError("", 0, "no heuristic given");
   check_weights(o);
   if (o.selector == nullptr) throw InputError("", 0, "no conflict selector given");
-  make_selector(*o.selector, o.linear_weights, o.o0_when_cardinals);  // the weight count
+  make_selector(*o.selector, o.linear_weights, o.o0_when_cardinals, o.shortlist);  // the weight count
+  if (o.shortlist > 0 && !o.selector->takes_weights)
+    throw InputError("", 0, "a shortlist is an option of the learned selector, not of '" + std::string(o.selector->name) + "'");
 }
 
 void set_named_options(SolverOptions& o, const std::string& heuristic, const std::string& selector) {

@@ -37,38 +37,50 @@ class O0Selector : public ConflictSelector {
 
 class LinearSelector : public ConflictSelector {
  public:
-  LinearSelector(const std::vector<double>& weights, bool o0_when_cardinals)
+  LinearSelector(const std::vector<double>& weights, bool o0_when_cardinals, std::size_t shortlist)
       : weights_(Eigen::Map<const Eigen::VectorXd>(weights.data(), static_cast<Eigen::Index>(weights.size()))),
-        o0_when_cardinals_(o0_when_cardinals) {}
+        o0_when_cardinals_(o0_when_cardinals),
+        shortlist_(shortlist) {}
   std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) override {
     if (o0_when_cardinals_ && std::count_if(conflicts.begin(), conflicts.end(), [](const Conflict& c) {
           return c.cardinality == Cardinality::Cardinal;
         }) >= 2)
       return O0Selector().select(conflicts, context);
     const Eigen::VectorXd scores = context.features->normalized() * weights_;
-    return random_among_smallest(conflicts.size(), context.rng,
-                                 [&](std::size_t i) { return std::make_pair(-scores[static_cast<Eigen::Index>(i)], o0_key(conflicts[i])); });
+    const auto key = [&](std::size_t i) { return std::make_pair(-scores[static_cast<Eigen::Index>(i)], o0_key(conflicts[i])); };
+    if (shortlist_ == 0) return random_among_smallest(conflicts.size(), context.rng, key);
+    // The model's top `shortlist_` in its order (ties by the O0 key, then by index: no randomness needed, since
+    // O1 decides among them and the order only breaks O1's ties).
+    std::vector<std::size_t> order(conflicts.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const std::size_t n = std::min(shortlist_, order.size());
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(),
+                      [&](std::size_t a, std::size_t b) { return std::make_pair(key(a), a) < std::make_pair(key(b), b); });
+    order.resize(n);
+    return o1_best_of(order, *context.lookahead);
   }
   bool needs_cardinality() const override { return true; }
   bool needs_features() const override { return true; }
+  bool needs_lookahead() const override { return shortlist_ > 0; }
 
  private:
   Eigen::VectorXd weights_;
   bool o0_when_cardinals_;
+  std::size_t shortlist_;
 };
 
 }  // namespace
 
 const std::vector<SelectorType>& selector_types() {
   static const std::vector<SelectorType> types{
-      {"o0", false, [](const std::vector<double>&, bool) -> std::unique_ptr<ConflictSelector> { return std::make_unique<O0Selector>(); }},
-      {"earliest", false, [](const std::vector<double>&, bool) -> std::unique_ptr<ConflictSelector> { return std::make_unique<EarliestSelector>(); }},
-      {"random", false, [](const std::vector<double>&, bool) -> std::unique_ptr<ConflictSelector> { return std::make_unique<RandomSelector>(); }},
-      {"o1", false, [](const std::vector<double>&, bool) { return make_oracle_selector(OracleKind::O1); }},
-      {"o2", false, [](const std::vector<double>&, bool) { return make_oracle_selector(OracleKind::O2); }},
-      {"o1o2", false, [](const std::vector<double>&, bool) { return make_oracle_selector(OracleKind::O1O2); }},
-      {"linear", true, [](const std::vector<double>& weights, bool o0_when_cardinals) -> std::unique_ptr<ConflictSelector> {
-         return std::make_unique<LinearSelector>(weights, o0_when_cardinals);
+      {"o0", false, [](const std::vector<double>&, bool, std::size_t) -> std::unique_ptr<ConflictSelector> { return std::make_unique<O0Selector>(); }},
+      {"earliest", false, [](const std::vector<double>&, bool, std::size_t) -> std::unique_ptr<ConflictSelector> { return std::make_unique<EarliestSelector>(); }},
+      {"random", false, [](const std::vector<double>&, bool, std::size_t) -> std::unique_ptr<ConflictSelector> { return std::make_unique<RandomSelector>(); }},
+      {"o1", false, [](const std::vector<double>&, bool, std::size_t) { return make_oracle_selector(OracleKind::O1); }},
+      {"o2", false, [](const std::vector<double>&, bool, std::size_t) { return make_oracle_selector(OracleKind::O2); }},
+      {"o1o2", false, [](const std::vector<double>&, bool, std::size_t) { return make_oracle_selector(OracleKind::O1O2); }},
+      {"linear", true, [](const std::vector<double>& weights, bool o0_when_cardinals, std::size_t shortlist) -> std::unique_ptr<ConflictSelector> {
+         return std::make_unique<LinearSelector>(weights, o0_when_cardinals, shortlist);
        }},
   };
   return types;
@@ -85,16 +97,16 @@ const SelectorType& default_selector() {
 }
 
 std::unique_ptr<ConflictSelector> make_selector(const SelectorType& type, const std::vector<double>& weights,
-                                                bool o0_when_cardinals) {
+                                                bool o0_when_cardinals, std::size_t shortlist) {
   if (type.takes_weights && weights.size() != static_cast<std::size_t>(kNumFeatures))
     throw InputError("", 0, "the " + std::string(type.name) + " selector needs " + std::to_string(kNumFeatures) +
                                 " weights, got " + std::to_string(weights.size()));
-  return type.make(weights, o0_when_cardinals);
+  return type.make(weights, o0_when_cardinals, shortlist);
 }
 
 std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights,
-                                                bool o0_when_cardinals) {
-  return make_selector(selector_type(name), weights, o0_when_cardinals);
+                                                bool o0_when_cardinals, std::size_t shortlist) {
+  return make_selector(selector_type(name), weights, o0_when_cardinals, shortlist);
 }
 
 }  // namespace mlcbs

@@ -42,7 +42,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       options_(options),
       deadline_(deadline),
       rng_(options.seed),
-      selector_(make_selector(*options.selector, options.linear_weights, options.o0_when_cardinals)),
+      selector_(make_selector(*options.selector, options.linear_weights, options.o0_when_cardinals, options.shortlist)),
       own_scratch_(scratch == nullptr ? std::make_unique<SearchScratch>(*problem.grid, static_cast<int>(problem.starts.size()))
                                       : nullptr),
       scratch_(scratch == nullptr ? *own_scratch_ : *scratch),

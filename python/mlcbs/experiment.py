@@ -77,6 +77,7 @@ class SolverConfig:
     rectangle: bool = False                # rectangle reasoning (barrier constraints for crossing agents)
     model: Optional[str] = None            # a shipped model name or a model file, for selector=linear
     o0_when_cardinals: bool = False
+    shortlist: int = 0                     # selector=linear: O1's lookahead decides among the model's top N; 0: off
     pair_node_budget: int = 16
     node_limit: int = 0                    # CT expansions; 0: none
     memory_limit_mb: float = 0.0           # 0: 80% of the machine's (or the cgroup's) memory
@@ -265,7 +266,7 @@ def solve_options(settings: ExperimentConfig) -> dict:
             "time_limit": time_limit_of(settings), "node_limit": s.node_limit, "pair_node_budget": s.pair_node_budget,
             "memory_limit_mb": s.memory_limit_mb, "o0_when_cardinals": s.o0_when_cardinals,
             "reuse_lookahead": s.reuse_lookahead, "threads": s.threads, "target": s.target,
-            "clock": settings.clock, "corridor": s.corridor, "rectangle": s.rectangle}
+            "clock": settings.clock, "corridor": s.corridor, "rectangle": s.rectangle, "shortlist": s.shortlist}
 
 
 def job_from(settings: ExperimentConfig) -> Job:

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "check.hpp"
+#include "mlcbs/features.hpp"
 #include "mlcbs/oracle.hpp"
 
 using namespace mlcbs;
@@ -161,4 +162,26 @@ TEST(o1_scores_do_not_depend_on_the_first_side_and_a_first_side_at_the_floor_sav
   CHECK_EQ(look.heuristic_requests, 3);  // conflict 0's side 1 settles it
   CHECK_EQ(left_first[0], 10.0);
   CHECK_EQ(left_first[1], 11.0);
+}
+
+TEST(o1_best_of_picks_the_tightest_listed_conflict_first_on_ties_and_builds_no_other) {
+  FakeLookahead look;  // conflict 3 would be the best, but it is not listed: its children must not be built
+  look.children[{0, 0}] = feasible(10, 2, 0);  // min 12
+  look.children[{0, 1}] = feasible(12, 0, 0);
+  look.children[{1, 0}] = feasible(11, 0, 0);  // min 11
+  look.children[{1, 1}] = feasible(13, 0, 0);
+  look.children[{2, 0}] = feasible(12, 1, 0);  // min 12, ties with 0
+  look.children[{2, 1}] = feasible(12, 0, 0);
+  CHECK_EQ(o1_best_of({1, 2, 0}, look), std::size_t{2});  // 2 before 0 in the list
+  CHECK_EQ(o1_best_of({0, 1, 2}, look), std::size_t{0});
+  CHECK_EQ(o1_best_of({1}, look), std::size_t{1});
+  look.heuristic_requests = 0;
+  o1_best_of({0, 2}, look);
+  CHECK_EQ(look.heuristic_requests, 4);  // both children of each: no child of 1 or 3
+}
+
+TEST(a_shortlist_is_an_option_of_the_learned_selector_only) {
+  std::vector<double> weights(kNumFeatures, 0.0);
+  CHECK(make_selector("linear", weights, false, 3)->needs_lookahead());
+  CHECK(!make_selector("linear", weights, false, 0)->needs_lookahead());
 }

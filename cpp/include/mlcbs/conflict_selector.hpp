@@ -73,11 +73,13 @@ class ConflictSelector {
 // "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
 // "linear": the highest score features . weights (a learned ranker; `weights` must have one entry per feature),
 // ties by the O0 key, then at random; with o0_when_cardinals, nodes with two or more cardinal conflicts are
-// decided by O0 instead.
+// decided by O0 instead; with a shortlist of N > 0, O1's lookahead (oracle.hpp) decides among the model's top N
+// conflicts (the highest min g + h of the two children; the model's order on ties).
 struct SelectorType {
   const char* name;
-  bool takes_weights;  // a learned ranker: the options' linear_weights and o0_when_cardinals apply to it
-  std::unique_ptr<ConflictSelector> (*make)(const std::vector<double>& weights, bool o0_when_cardinals);
+  bool takes_weights;  // a learned ranker: the options' linear_weights, o0_when_cardinals and shortlist apply to it
+  std::unique_ptr<ConflictSelector> (*make)(const std::vector<double>& weights, bool o0_when_cardinals,
+                                            std::size_t shortlist);
 };
 // Every selector, in the order an unknown name's error lists them.
 const std::vector<SelectorType>& selector_types();
@@ -87,10 +89,10 @@ const SelectorType& default_selector();  // "o0"
 
 // Throws InputError for weights of the wrong size (a selector that takes weights needs one per feature).
 std::unique_ptr<ConflictSelector> make_selector(const SelectorType& type, const std::vector<double>& weights = {},
-                                                bool o0_when_cardinals = false);
+                                                bool o0_when_cardinals = false, std::size_t shortlist = 0);
 // The same by name (tests and tools); throws InputError for an unknown name too.
 std::unique_ptr<ConflictSelector> make_selector(const std::string& name, const std::vector<double>& weights = {},
-                                                bool o0_when_cardinals = false);
+                                                bool o0_when_cardinals = false, std::size_t shortlist = 0);
 
 // Index of a uniformly random conflict among those with the smallest key(conflict index).
 template <class Key>

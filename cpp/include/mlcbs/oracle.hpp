@@ -16,6 +16,9 @@ namespace mlcbs {
 
 std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead);
 std::vector<double> o2_scores(std::size_t num_conflicts, Lookahead& lookahead);
+// The candidate (a conflict index; the list is not empty) of the highest O1 score, the first listed on ties,
+// building the children in the listed order and as few as O1's argmax needs (the learned shortlist's decision).
+std::size_t o1_best_of(const std::vector<std::size_t>& candidates, Lookahead& lookahead);
 
 enum class OracleKind {
   O1,    // highest O1 score; ties by the O0 key, then at random
