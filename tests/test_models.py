@@ -220,8 +220,8 @@ def test_the_learned_selectors_options_change_the_search(option, values, scen, k
 
 
 @pytest.mark.parametrize("scen,k", [(1, 16), (2, 18)])
-def test_a_shortlist_of_every_conflict_decides_as_o1_and_stays_optimal(scen, k):
-    # O1 among all conflicts, its ties in the model's order: optimal, validated, and as tight a lookahead as O1's
+def test_a_shortlist_of_every_conflict_stays_optimal(scen, k):
+    # O1 among all conflicts, its ties in the model's order: finishes where O1 and O0 do, with O0's optimal cost
     weights = mlcbs.load_model(SHIPPED)
     inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
     short = mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000, shortlist=1_000_000)

@@ -55,8 +55,6 @@ def executable_args(name: str, model: str | None = None) -> list[str]:
         args += ["--model", model]  # --model is the linear selector, and excludes --selector
         if o.get("o0_when_cardinals"):
             args += ["--o0WhenCardinals", "1"]
-        if o.get("shortlist"):
-            args += ["--shortlist", str(o["shortlist"])]
     else:
         args += ["--selector", o["selector"]]
     for option in _MODULES.values():
