@@ -35,28 +35,31 @@ double o2_score(Lookahead& lookahead, std::size_t conflict) {
   return fewest == kInfinity ? -1.0 : fewest;
 }
 
-// O1 scores of the conflicts `order` lists, visited in that order, exact for every one attaining the maximum
-// and below the maximum for the others, which is all an argmax needs: once one child's bound falls below the
-// best score so far the other child is not built. Unlisted conflicts keep -infinity.
-std::vector<double> o1_scores_for_argmax(const std::vector<std::size_t>& order, std::size_t num_conflicts,
-                                         Lookahead& lookahead) {
-  std::vector<double> scores(num_conflicts, -kInfinity);
+// O1 scores of the conflicts `order` lists, by position in the list and computed in its order, exact for every one
+// attaining the maximum and below the maximum for the others, which is all an argmax needs: once one child's bound
+// falls below the best score so far the other child is not built.
+std::vector<double> o1_scores_for_argmax(const std::vector<std::size_t>& order, Lookahead& lookahead) {
+  std::vector<double> scores(order.size());
   double best = -kInfinity;
-  for (std::size_t i : order) {
-    const double first = first_bound(lookahead, i);
-    scores[i] = first < best ? first : smaller_bound(lookahead, i, first);
-    best = std::max(best, scores[i]);
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    const double first = first_bound(lookahead, order[j]);
+    scores[j] = first < best ? first : smaller_bound(lookahead, order[j], first);
+    best = std::max(best, scores[j]);
   }
   return scores;
 }
 
-// Every conflict, in O0 order (cardinal ones tend to score high early, so fewer children are built).
+// Every conflict's, by conflict index, computed in O0 order (cardinal ones tend to score high early, so fewer
+// children are built).
 std::vector<double> o1_scores_for_argmax(const std::vector<Conflict>& conflicts, Lookahead& lookahead) {
   std::vector<std::size_t> order(conflicts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return o0_key(conflicts[a]) < o0_key(conflicts[b]); });
-  return o1_scores_for_argmax(order, conflicts.size(), lookahead);
+  const std::vector<double> in_order = o1_scores_for_argmax(order, lookahead);
+  std::vector<double> scores(conflicts.size());
+  for (std::size_t j = 0; j < order.size(); ++j) scores[order[j]] = in_order[j];
+  return scores;
 }
 
 class OracleSelector : public ConflictSelector {
@@ -99,13 +102,9 @@ std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead) {
 }
 
 std::size_t o1_best_of(const std::vector<std::size_t>& candidates, Lookahead& lookahead) {
-  std::size_t num_conflicts = 0;
-  for (std::size_t i : candidates) num_conflicts = std::max(num_conflicts, i + 1);
-  const std::vector<double> scores = o1_scores_for_argmax(candidates, num_conflicts, lookahead);
-  std::size_t best = candidates.front();
-  for (std::size_t i : candidates)
-    if (scores[i] > scores[best]) best = i;
-  return best;
+  const std::vector<double> scores = o1_scores_for_argmax(candidates, lookahead);
+  // max_element returns the first of equal maxima: the earliest listed wins ties.
+  return candidates[static_cast<std::size_t>(std::max_element(scores.begin(), scores.end()) - scores.begin())];
 }
 
 std::vector<double> o2_scores(std::size_t num_conflicts, Lookahead& lookahead) {
