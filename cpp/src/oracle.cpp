@@ -35,30 +35,21 @@ double o2_score(Lookahead& lookahead, std::size_t conflict) {
   return fewest == kInfinity ? -1.0 : fewest;
 }
 
-// O1 scores of the conflicts `order` lists, by position in the list and computed in its order, exact for every one
-// attaining the maximum and below the maximum for the others, which is all an argmax needs: once one child's bound
-// falls below the best score so far the other child is not built.
-std::vector<double> o1_scores_for_argmax(const std::vector<std::size_t>& order, Lookahead& lookahead) {
-  std::vector<double> scores(order.size());
-  double best = -kInfinity;
-  for (std::size_t j = 0; j < order.size(); ++j) {
-    const double first = first_bound(lookahead, order[j]);
-    scores[j] = first < best ? first : smaller_bound(lookahead, order[j], first);
-    best = std::max(best, scores[j]);
-  }
-  return scores;
-}
-
-// Every conflict's, by conflict index, computed in O0 order (cardinal ones tend to score high early, so fewer
-// children are built).
+// O1 scores in O0 order (cardinal ones tend to score high early, so fewer children are built), exact for every
+// conflict attaining the maximum and below the maximum for the others, which is all an argmax needs: once one
+// child's bound falls below the best score so far the other child is not built.
 std::vector<double> o1_scores_for_argmax(const std::vector<Conflict>& conflicts, Lookahead& lookahead) {
   std::vector<std::size_t> order(conflicts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return o0_key(conflicts[a]) < o0_key(conflicts[b]); });
-  const std::vector<double> in_order = o1_scores_for_argmax(order, lookahead);
   std::vector<double> scores(conflicts.size());
-  for (std::size_t j = 0; j < order.size(); ++j) scores[order[j]] = in_order[j];
+  double best = -kInfinity;
+  for (std::size_t i : order) {
+    const double first = first_bound(lookahead, i);
+    scores[i] = first < best ? first : smaller_bound(lookahead, i, first);
+    best = std::max(best, scores[i]);
+  }
   return scores;
 }
 
@@ -101,10 +92,11 @@ std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead) {
   return scores;
 }
 
-std::size_t o1_best_of(const std::vector<std::size_t>& candidates, Lookahead& lookahead) {
-  const std::vector<double> scores = o1_scores_for_argmax(candidates, lookahead);
-  // max_element returns the first of equal maxima: the earliest listed wins ties.
-  return candidates[static_cast<std::size_t>(std::max_element(scores.begin(), scores.end()) - scores.begin())];
+std::size_t first_rising(const std::vector<std::size_t>& candidates, Lookahead& lookahead) {
+  // Every child's g + h is at least the floor (pathmax), so a score is the floor or above it.
+  for (std::size_t c : candidates)
+    if (smaller_bound(lookahead, c, first_bound(lookahead, c)) > lookahead.bound_floor()) return c;
+  return candidates.front();
 }
 
 std::vector<double> o2_scores(std::size_t num_conflicts, Lookahead& lookahead) {

@@ -77,7 +77,7 @@ class SolverConfig:
     rectangle: bool = False                # rectangle reasoning (barrier constraints for crossing agents)
     model: Optional[str] = None            # a shipped model name or a model file, for selector=linear
     o0_when_cardinals: bool = False
-    shortlist: int = 0                     # selector=linear: O1's lookahead decides among the model's top N; 0: off
+    shortlist: int = 0                     # selector=linear: the first of the model's top N whose children both raise g + h; 0: off
     pair_node_budget: int = 16
     node_limit: int = 0                    # CT expansions; 0: none
     memory_limit_mb: float = 0.0           # 0: 80% of the machine's (or the cgroup's) memory

@@ -164,20 +164,23 @@ TEST(o1_scores_do_not_depend_on_the_first_side_and_a_first_side_at_the_floor_sav
   CHECK_EQ(left_first[1], 11.0);
 }
 
-TEST(o1_best_of_picks_the_tightest_listed_conflict_first_on_ties_and_builds_no_other) {
-  FakeLookahead look;  // conflict 3 would be the best, but it is not listed: its children must not be built
-  look.children[{0, 0}] = feasible(10, 2, 0);  // min 12
-  look.children[{0, 1}] = feasible(12, 0, 0);
-  look.children[{1, 0}] = feasible(11, 0, 0);  // min 11
-  look.children[{1, 1}] = feasible(13, 0, 0);
-  look.children[{2, 0}] = feasible(12, 1, 0);  // min 12, ties with 0
+TEST(first_rising_takes_the_first_listed_conflict_that_raises_the_bound_and_builds_none_after_it) {
+  FakeLookahead look;  // the node's f is 10; conflict 3's children (the highest rise) must never be built
+  look.floor = 10;
+  look.children[{0, 0}] = feasible(10, 0, 0);  // at the floor: no rise (its other child is not needed)
+  look.children[{1, 0}] = feasible(11, 0, 0);  // min 11: rises
+  look.children[{1, 1}] = feasible(10, 1, 0);
+  look.children[{2, 0}] = feasible(12, 1, 0);  // min 12: rises more, but after 1 in the lists below
   look.children[{2, 1}] = feasible(12, 0, 0);
-  CHECK_EQ(o1_best_of({1, 2, 0}, look), std::size_t{2});  // 2 before 0 in the list
-  CHECK_EQ(o1_best_of({0, 1, 2}, look), std::size_t{0});
-  CHECK_EQ(o1_best_of({1}, look), std::size_t{1});
+  look.children[{4, 0}] = ChildOutcome{};      // both infeasible: a closed branch, above every floor
+  look.children[{4, 1}] = ChildOutcome{};
+  CHECK_EQ(first_rising({0, 1, 2}, look), std::size_t{1});
+  CHECK_EQ(first_rising({2, 1}, look), std::size_t{2});
+  CHECK_EQ(first_rising({0, 4, 1}, look), std::size_t{4});
+  CHECK_EQ(first_rising({0}, look), std::size_t{0});  // none rises: the first listed
   look.heuristic_requests = 0;
-  o1_best_of({0, 2}, look);
-  CHECK_EQ(look.heuristic_requests, 4);  // both children of each: no child of 1 or 3
+  first_rising({0, 1, 2}, look);
+  CHECK_EQ(look.heuristic_requests, 3);  // 0's first child, both of 1's; none of 2's
 }
 
 TEST(a_shortlist_is_an_option_of_the_learned_selector_only) {

@@ -16,9 +16,12 @@ namespace mlcbs {
 
 std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead);
 std::vector<double> o2_scores(std::size_t num_conflicts, Lookahead& lookahead);
-// The candidate (a conflict index; the list is not empty) of the highest O1 score, the first listed on ties,
-// building the children in the listed order and as few as O1's argmax needs (the learned shortlist's decision).
-std::size_t o1_best_of(const std::vector<std::size_t>& candidates, Lookahead& lookahead);
+// The learned shortlist's decision: the first candidate (a conflict index; the list is not empty) whose O1 score is
+// above the lookahead's bound_floor(), i.e. both of its children raise the lower bound, else the first listed.
+// Children are built in the listed order, a candidate's second child only when its first is above the floor, and
+// none after the chosen candidate's. (O1's argmax among the candidates, tried first, expanded about the same CT
+// nodes on validation instances with 1.2-2.2x the low-level work: the size of the first rise rarely matters.)
+std::size_t first_rising(const std::vector<std::size_t>& candidates, Lookahead& lookahead);
 
 enum class OracleKind {
   O1,    // highest O1 score; ties by the O0 key, then at random
