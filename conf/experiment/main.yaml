@@ -22,6 +22,11 @@
 # solve), with the option 4 (O0's nodes). Run its ML-S apart, so that CBSH2's and ML-O's jobs keep their keys:
 #   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 solver=cbsh2,ml-o
 #   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 solver=ml-s solver.o0_when_cardinals=true
+# On maze-128-128-2, ML-S with solver.shortlist=5 (the first of the model's top 5 conflicts whose children both raise
+# the bound) solves as many as CBSH2 at every k with 0.43x its CT nodes (README, results/main-shortlist-first/maze);
+# the plain learned order is level with O0 there. Its rows are apart from main's, so run it into its own file:
+#   mlcbs-experiment -m experiment=main map=maze-128-128-2 k=15,17,20 instances=25 solver=ml-s solver.shortlist=5 results=results/main-shortlist-first/maze-runs.csv
+# (k = 22, outside the grid, the same way with k=22).
 defaults:
   - override /solver: cbsh2
 
