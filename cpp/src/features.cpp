@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "mlcbs/flat_map.hpp"
 #include "mlcbs/rectangle_reasoning.hpp"
 
 namespace mlcbs {
@@ -81,6 +82,8 @@ int cells_of(const Conflict& c, int out[2]) {
 
 int location_at(const Path& p, int t) { return p[std::min<std::size_t>(t, p.size() - 1)]; }
 
+std::uint64_t pair_key(int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); }
+
 }  // namespace
 
 int num_features_of_schema(int version) { return version == 1 ? 67 : version == 2 ? kNumFeatures : 0; }
@@ -107,6 +110,21 @@ Eigen::MatrixXd conflict_features(const FeatureInput& in) {
   for (int a = 0; a < k; ++a) makespan = std::max(makespan, cost[a] = path_cost(*in.paths[a]));
   for (const Conflict& c : conflicts) ++conflicts_of[c.a1], ++conflicts_of[c.a2];
   BoundedDistances near(*in.grid);
+  // The conflicts at each cell (an edge conflict at both of its cells), as linked lists: a conflict's distance
+  // counts see only conflicts within kRadius, whose cells its breadth-first search reaches anyway (a node can
+  // have hundreds of conflicts, and comparing every pair was a tenth of a learned search's time on game).
+  std::vector<int> first_at(static_cast<std::size_t>(in.grid->num_cells()), -1), next_at, owner;
+  for (int o = 0; o < n; ++o) {
+    int oc[2];
+    for (int q = 0, m = cells_of(conflicts[o], oc); q < m; ++q) {
+      next_at.push_back(first_at[oc[q]]);
+      first_at[oc[q]] = static_cast<int>(owner.size());
+      owner.push_back(o);
+    }
+  }
+  std::vector<int> counted_for(n, -1);  // the row that last counted the conflict
+  FlatMap weight_of;                    // pair -> its dependency-graph weight (the last entry, if repeated)
+  for (const PairWeight& w : *in.pair_weights) weight_of.set(pair_key(w.a, w.b), w.weight);
 
   for (int r = 0; r < n; ++r) {
     if (in.deadline != nullptr) in.deadline->check();
@@ -146,15 +164,16 @@ Eigen::MatrixXd conflict_features(const FeatureInput& in) {
 
     // Distances from this conflict's cells.
     near.compute(cells, num_cells);
-    for (const Conflict& other : conflicts) {
-      int oc[2];
-      const int m = cells_of(other, oc);
-      int d = BoundedDistances::kFar;
-      for (int q = 0; q < m; ++q) d = std::min(d, near[oc[q]]);
-      if (d <= kRadius) row(45 + d) += 1;
-      const int dt = time_expanded_distance(d, std::abs(other.t - t));
-      if (dt <= kRadius) row(33 + dt) += 1;
-    }
+    for (int v : near.reached())  // in breadth-first order: a conflict is first met at its nearer cell
+      for (int e = first_at[v]; e != -1; e = next_at[e]) {
+        const int o = owner[e];
+        if (counted_for[o] == r) continue;
+        counted_for[o] = r;
+        const int d = near[v];
+        row(45 + d) += 1;
+        const int dt = time_expanded_distance(d, std::abs(conflicts[o].t - t));
+        if (dt <= kRadius) row(33 + dt) += 1;
+      }
     // An agent whose grid distance at t from the cells is over 2 * kRadius is too far at every tau: a step changes
     // the distance by at most one, so within kRadius steps of t it stays over kRadius. The Manhattan distance to
     // cells[0] bounds it (an edge conflict's second cell is one step further at most, hence the + 1).
@@ -176,8 +195,7 @@ Eigen::MatrixXd conflict_features(const FeatureInput& in) {
     const Mdd& mj = in.mdd(j);
     for (int level = -2; level <= 2; ++level) min_max(55 + 2 * level, mi.width(t + level), mj.width(t + level));
 
-    for (const PairWeight& w : *in.pair_weights)
-      if (w.a == std::min(i, j) && w.b == std::max(i, j)) row(66) = w.weight;
+    row(66) = weight_of.get(pair_key(std::min(i, j), std::max(i, j)));
 
     row(67) = c.reasoning == Reasoning::Target;
     row(68) = c.reasoning == Reasoning::Corridor;
