@@ -49,15 +49,22 @@ class LinearSelector : public ConflictSelector {
     const Eigen::VectorXd scores = context.features->normalized() * weights_;
     const auto key = [&](std::size_t i) { return std::make_pair(-scores[static_cast<Eigen::Index>(i)], o0_key(conflicts[i])); };
     if (shortlist_ == 0) return random_among_smallest(conflicts.size(), context.rng, key);
-    // The model's top `shortlist_` in its order (ties by the O0 key, then by index: no randomness needed), of
-    // which the lookahead takes the first whose children both raise the bound.
+    // The model's top `shortlist_` in its order (ties by the O0 key, then by index: no randomness needed), less the
+    // non-cardinal ones, of which the lookahead takes the first whose children both raise the bound; else the
+    // model's top pick. A non-cardinal conflict's children keep the node's cost, so only a higher h on both sides
+    // could raise the bound: none of 314 did on 4 game validation instances, and building them was a quarter of
+    // the lookahead's children there.
     std::vector<std::size_t> order(conflicts.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     const std::size_t n = std::min(shortlist_, order.size());
     std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(),
                       [&](std::size_t a, std::size_t b) { return std::make_pair(key(a), a) < std::make_pair(key(b), b); });
     order.resize(n);
-    return first_rising(order, *context.lookahead);
+    const std::size_t top = order.front();
+    order.erase(std::remove_if(order.begin(), order.end(),
+                               [&](std::size_t i) { return conflicts[i].cardinality == Cardinality::NonCardinal; }),
+                order.end());
+    return first_rising(order, *context.lookahead).value_or(top);
   }
   bool needs_cardinality() const override { return true; }
   bool needs_features() const override { return true; }

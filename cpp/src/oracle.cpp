@@ -92,11 +92,11 @@ std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead) {
   return scores;
 }
 
-std::size_t first_rising(const std::vector<std::size_t>& candidates, Lookahead& lookahead) {
+std::optional<std::size_t> first_rising(const std::vector<std::size_t>& candidates, Lookahead& lookahead) {
   // Every child's g + h is at least the floor (pathmax), so a score is the floor or above it.
   for (std::size_t c : candidates)
     if (smaller_bound(lookahead, c, first_bound(lookahead, c)) > lookahead.bound_floor()) return c;
-  return candidates.front();
+  return std::nullopt;
 }
 
 std::vector<double> o2_scores(std::size_t num_conflicts, Lookahead& lookahead) {

@@ -1,6 +1,7 @@
 // The lookahead oracles' scores and choices, on children given by hand.
 #include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -174,13 +175,49 @@ TEST(first_rising_takes_the_first_listed_conflict_that_raises_the_bound_and_buil
   look.children[{2, 1}] = feasible(12, 0, 0);
   look.children[{4, 0}] = ChildOutcome{};      // both infeasible: a closed branch, above every floor
   look.children[{4, 1}] = ChildOutcome{};
-  CHECK_EQ(first_rising({0, 1, 2}, look), std::size_t{1});
-  CHECK_EQ(first_rising({2, 1}, look), std::size_t{2});
-  CHECK_EQ(first_rising({0, 4, 1}, look), std::size_t{4});
-  CHECK_EQ(first_rising({0}, look), std::size_t{0});  // none rises: the first listed
+  CHECK(first_rising({0, 1, 2}, look) == std::optional<std::size_t>{1});
+  CHECK(first_rising({2, 1}, look) == std::optional<std::size_t>{2});
+  CHECK(first_rising({0, 4, 1}, look) == std::optional<std::size_t>{4});
+  CHECK(!first_rising({0}, look).has_value());  // none rises
+  CHECK(!first_rising({}, look).has_value());
   look.heuristic_requests = 0;
   first_rising({0, 1, 2}, look);
   CHECK_EQ(look.heuristic_requests, 3);  // 0's first child, both of 1's; none of 2's
+}
+
+namespace {
+class GivenFeatures : public FeatureSource {
+ public:
+  explicit GivenFeatures(Eigen::MatrixXd m) : m_(std::move(m)) {}
+  const Eigen::MatrixXd& normalized() override { return m_; }
+
+ private:
+  Eigen::MatrixXd m_;
+};
+}  // namespace
+
+TEST(the_shortlist_never_builds_a_non_cardinal_candidate_and_falls_back_to_the_models_top_pick) {
+  // The model ranks 0 > 1 > 2 > 3 (feature 0 . weight 1); 0 and 2 are non-cardinal: FakeLookahead has no children
+  // for them, so building one would throw.
+  const std::vector<Conflict> conflicts = {vertex_conflict(1, Cardinality::NonCardinal), vertex_conflict(2, Cardinality::Cardinal),
+                                           vertex_conflict(3, Cardinality::NonCardinal), vertex_conflict(4, Cardinality::SemiCardinal)};
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(4, kNumFeatures);
+  f.col(0) << 4, 3, 2, 1;
+  GivenFeatures features(f);
+  std::vector<double> weights(kNumFeatures, 0.0);
+  weights[0] = 1.0;
+  Rng rng(1);
+  FakeLookahead look;
+  look.floor = 10;
+  SelectionContext context{rng, &look, &features};
+  look.children[{1, 0}] = feasible(10, 0, 0);  // 1 at the floor
+  look.children[{3, 0}] = feasible(11, 0, 0);  // 3 rises
+  look.children[{3, 1}] = feasible(11, 0, 0);
+  CHECK_EQ(make_selector("linear", weights, false, 4)->select(conflicts, context), std::size_t{3});
+  CHECK_EQ(make_selector("linear", weights, false, 3)->select(conflicts, context), std::size_t{0});  // 1 is all there is
+  CHECK_EQ(make_selector("linear", weights, false, 1)->select(conflicts, context), std::size_t{0});  // nothing to build
+  look.children[{3, 1}] = feasible(10, 0, 0);
+  CHECK_EQ(make_selector("linear", weights, false, 4)->select(conflicts, context), std::size_t{0});  // none rises
 }
 
 TEST(a_shortlist_is_an_option_of_the_learned_selector_only) {

@@ -29,9 +29,10 @@ struct SolverOptions {
   std::vector<double> linear_weights;  // the "linear" selector's weights, one per feature (features.hpp)
   bool o0_when_cardinals = false;      // "linear": choose by O0 at nodes with two or more cardinal conflicts
                                        // (what the authors' code did silently; off by default)
-  std::size_t shortlist = 0;           // "linear": the first of the model's top `shortlist` conflicts whose
-                                       // children both raise g + h (O1's lookahead), else its top pick; 0: the
-                                       // model's top pick decides, the paper's selector
+  std::size_t shortlist = 0;           // "linear": the first of the model's top `shortlist` conflicts (non-
+                                       // cardinal ones skipped) whose children both raise g + h (O1's
+                                       // lookahead), else its top pick; 0: the model's top pick decides, the
+                                       // paper's selector
   const HeuristicType* heuristic = &default_heuristic();  // none | cg | dg | wdg
   bool bypass = true;
   // The reasoning modules' switches, each named by its registry entry (reasoning_types() in reasoning.hpp).

@@ -73,8 +73,9 @@ class ConflictSelector {
 // "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
 // "linear": the highest score features . weights (a learned ranker; `weights` must have one entry per feature),
 // ties by the O0 key, then at random; with o0_when_cardinals, nodes with two or more cardinal conflicts are
-// decided by O0 instead; with a shortlist of N > 0, the first of the model's top N conflicts whose two children
-// both raise the lower bound g + h (O1's lookahead, oracle.hpp's first_rising), else the model's top pick.
+// decided by O0 instead; with a shortlist of N > 0, the first of the model's top N conflicts, non-cardinal ones
+// skipped, whose two children both raise the lower bound g + h (O1's lookahead, oracle.hpp's first_rising), else
+// the model's top pick.
 struct SelectorType {
   const char* name;
   bool takes_weights;  // a learned ranker: the options' linear_weights, o0_when_cardinals and shortlist apply to it

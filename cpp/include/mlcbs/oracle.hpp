@@ -8,6 +8,7 @@
 // O1 builds a right child only when the left one's bound is above the lookahead's bound_floor(): at the floor,
 // the minimum is known without it.
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "mlcbs/conflict_selector.hpp"
@@ -16,12 +17,12 @@ namespace mlcbs {
 
 std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead);
 std::vector<double> o2_scores(std::size_t num_conflicts, Lookahead& lookahead);
-// The learned shortlist's decision: the first candidate (a conflict index; the list is not empty) whose O1 score is
-// above the lookahead's bound_floor(), i.e. both of its children raise the lower bound, else the first listed.
-// Children are built in the listed order, a candidate's second child only when its first is above the floor, and
-// none after the chosen candidate's. (O1's argmax among the candidates, tried first, expanded about the same CT
-// nodes on validation instances with 1.2-2.2x the low-level work: the size of the first rise rarely matters.)
-std::size_t first_rising(const std::vector<std::size_t>& candidates, Lookahead& lookahead);
+// The learned shortlist's decision: the first candidate (a conflict index) whose O1 score is above the lookahead's
+// bound_floor(), i.e. both of its children raise the lower bound, if any. Children are built in the listed order,
+// a candidate's second child only when its first is above the floor, and none after the chosen candidate's.
+// (O1's argmax among the candidates, tried first, expanded about the same CT nodes on validation instances with
+// 1.2-2.2x the low-level work: the size of the first rise rarely matters.)
+std::optional<std::size_t> first_rising(const std::vector<std::size_t>& candidates, Lookahead& lookahead);
 
 enum class OracleKind {
   O1,    // highest O1 score; ties by the O0 key, then at random
