@@ -115,6 +115,66 @@ TEST(edge_conflicts_count_both_cells) {
   CHECK_EQ(f(0, 61), 5.0);  // cells at distance 1 from {(2,1), (2,2)}: (1,1) (3,1) (2,0) (1,2) (3,2)
 }
 
+TEST(distance_counts_match_a_count_over_every_pair_on_a_crowded_node) {
+  // 60 vertex and edge conflicts scattered over a 9x9 grid with walls, near and far from each other; columns 34-51
+  // counted again here pair by pair, from full breadth-first distances.
+  Node node;
+  node.grid = Grid::from_rows({".........", ".@@@.@@..", ".........", "..@......", "..@.@@@@.", "..@......",
+                               ".........", "@@@@@.@@.", "........."});
+  const Grid& g = node.grid;
+  std::vector<int> open;
+  for (int v = 0; v < g.num_cells(); ++v)
+    if (g.neighbours_begin(v) != g.neighbours_end(v)) open.push_back(v);
+  node.conflicts.clear();
+  unsigned seed = 7;
+  auto next = [&seed](int n) { return static_cast<int>((seed = seed * 1103515245u + 12345u) >> 8) % n; };
+  while (node.conflicts.size() < 60) {
+    const int v = open[static_cast<std::size_t>(next(static_cast<int>(open.size())))];
+    const int t = next(8);
+    if (next(3) == 0) {
+      const int* n = g.neighbours_begin(v);
+      node.conflicts.push_back({0, 1, ConflictKind::Edge, v, n[next(static_cast<int>(g.neighbours_end(v) - n))], t,
+                                Cardinality::NonCardinal});
+    } else {
+      node.conflicts.push_back({0, 1, ConflictKind::Vertex, v, -1, t, Cardinality::Cardinal});
+    }
+  }
+  node.paths = {{0}, {1}, {2}};
+  node.mdds.clear();
+  MddBuilder builder(g);
+  for (int a = 0; a < 3; ++a)
+    node.mdds.push_back(builder.build(a, a, 0, g.distances_from(a), ConstraintTable(g.width(), a), Deadline(10)));
+  node.counts = ResolutionCounts{3};
+  const Eigen::MatrixXd f = node.features();
+  auto cells = [](const Conflict& c) {
+    return c.kind == ConflictKind::Edge ? std::vector<int>{c.loc1, c.loc2} : std::vector<int>{c.loc1};
+  };
+  int near_pairs = 0;
+  for (std::size_t r = 0; r < node.conflicts.size(); ++r) {
+    std::vector<int> d(static_cast<std::size_t>(g.num_cells()), Grid::kUnreachable);
+    for (int source : cells(node.conflicts[r])) {
+      const std::vector<int> from = g.distances_from(source);
+      for (std::size_t v = 0; v < d.size(); ++v) d[v] = std::min(d[v], from[v]);
+    }
+    double at_distance[6] = {}, at_time_distance[6] = {};
+    for (const Conflict& other : node.conflicts) {
+      int nearest = Grid::kUnreachable;
+      for (int v : cells(other)) nearest = std::min(nearest, d[static_cast<std::size_t>(v)]);
+      if (nearest > 5) continue;
+      ++near_pairs;
+      at_distance[nearest] += 1;
+      const int dt = std::abs(other.t - node.conflicts[r].t);
+      const int spacetime = nearest <= dt ? dt : nearest + ((nearest - dt) & 1);
+      if (spacetime <= 5) at_time_distance[spacetime] += 1;
+    }
+    for (int w = 0; w <= 5; ++w) {
+      CHECK_EQ(f(static_cast<Eigen::Index>(r), 33 + w), at_time_distance[w]);
+      CHECK_EQ(f(static_cast<Eigen::Index>(r), 45 + w), at_distance[w]);
+    }
+  }
+  CHECK(near_pairs > 300 && near_pairs < 60 * 60);  // the node is crowded, yet not every pair is near
+}
+
 TEST(per_node_normalisation_maps_each_column_to_the_unit_interval) {
   Eigen::MatrixXd f(3, 2);
   f << 3, 5, 1, 5, 2, 5;
