@@ -31,6 +31,7 @@ CONFIGS = [
     ("s-earliest", ["--selector", "earliest"], CHEAP),
     ("s-random", ["--selector", "random", "--seed", "3"], CHEAP),
     ("model", ["--model", "random-20-20-25-v1-ml-s"], CHEAP),
+    ("model-shortlist", ["--model", "random-20-20-25-v1-ml-s", "--shortlist", "5"], LOOKAHEAD),
     ("target", ["--target", "1"], CHEAP),
     ("corridor", ["--corridor", "1"], CHEAP),
     ("rectangle", ["--rectangle", "1"], CHEAP),
@@ -45,11 +46,16 @@ VOLATILE = {"runtime_s", "peak_rss_mb"}
 THREAD_DEPENDENT = ("ll_", "mdd_", "pair_searches", "pair_memo_hits")
 
 
-def normalize(row):
-    if "threads2" in row["run"]:
-        row["stats"] = {k: v for k, v in row["stats"].items() if not k.startswith(THREAD_DEPENDENT)}
-        row["summary"] = " ".join(w for w in row["summary"].split() if not w.startswith("ll_expanded="))
+def drop_counters(row, prefixes):
+    row["stats"] = {k: v for k, v in row.get("stats", {}).items() if not k.startswith(prefixes)}
+    row["summary"] = " ".join(w for w in row["summary"].split() if not w.startswith(prefixes))
     return row
+
+
+def normalize(row, ignored=()):
+    if "threads2" in row["run"]:
+        drop_counters(row, THREAD_DEPENDENT)
+    return drop_counters(row, tuple(ignored)) if ignored else row
 
 
 def sha(path):
@@ -93,6 +99,8 @@ def main():
     ap.add_argument("mode", choices=["record", "check"])
     ap.add_argument("file")
     ap.add_argument("--exe", default="build/mlcbs")
+    ap.add_argument("--ignore", default="", help="comma-separated prefixes of counters left out of `check`, for a "
+                    "change meant to alter only the work done, not the search (e.g. ll_,mdd_,pair_)")
     a = ap.parse_args()
     t0, r0 = time.time(), resource.getrusage(resource.RUSAGE_CHILDREN)
     rows = run_all(a.exe)
@@ -110,7 +118,8 @@ def main():
         golden = [json.loads(line) for line in f]
     bad = 0
     for g, r in zip(golden, rows):
-        g, r = normalize(g), normalize(json.loads(json.dumps(r, sort_keys=True)))
+        ignored = [p for p in a.ignore.split(",") if p]
+        g, r = normalize(g, ignored), normalize(json.loads(json.dumps(r, sort_keys=True)), ignored)
         if g != r:
             bad += 1
             print("DIFF", g["run"], "\n  golden:", g, "\n  now:   ", r)

@@ -5,6 +5,7 @@
 #include <system_error>
 #include <thread>
 
+#include "mlcbs/vertex_cover.hpp"
 #include "search.hpp"
 
 namespace mlcbs {
@@ -22,11 +23,32 @@ ChildOutcome NodeLookahead::child(std::size_t conflict, int side, bool with_heur
 
 int NodeLookahead::first_side(std::size_t conflict) {
   const Conflict& c = node_.conflicts.at(conflict);
-  // Only a semi-cardinal conflict has one side known to rise; under reasoning other than target's, which
-  // side that is is the module's business, and the default order serves.
-  if (c.cardinality != Cardinality::SemiCardinal || (c.reasoning != Reasoning::None && c.kind != ConflictKind::Target))
-    return 0;
-  return cost_must_rise(c, 0, *search_.mdd_of(*view_[c.a1])) ? 1 : 0;
+  // A target conflict's side 0 keeps a1 off its goal until after t: it always rises, often by far, and its search
+  // runs to t (a fifth of a million expansions on lak503d, half the lookahead's there on validation seed 2005).
+  if (c.kind == ConflictKind::Target) return 1;
+  // Under other reasoning, which side replans whom is the module's business: the default order.
+  if (c.reasoning != Reasoning::None) return 0;
+  // A semi-cardinal conflict has one side known to rise: the other first.
+  if (c.cardinality == Cardinality::SemiCardinal) return cost_must_rise(c, 0, *search_.mdd_of(*view_[c.a1])) ? 1 : 0;
+  // Both sides of a cardinal vertex or edge conflict raise the replanned agent's cost; that side's g + h can
+  // only stay at the floor if the child's h falls, and it falls least where the parent's dependency graph
+  // keeps the most cover without that agent's edges. First the side that keeps less.
+  if (c.cardinality == Cardinality::Cardinal)
+    return cover_without(c.a2) < cover_without(c.a1) ? 1 : 0;
+  return 0;
+}
+
+int NodeLookahead::cover_without(int agent) {
+  if (covers_without_.empty()) covers_without_.assign(view_.size(), -1);
+  int& cover = covers_without_.at(static_cast<std::size_t>(agent));
+  if (cover < 0) {
+    std::vector<WeightedEdge> edges;
+    for (const PairWeight& p : node_.pair_weights)
+      if (p.weight > 0 && p.a != agent && p.b != agent) edges.push_back({p.a, p.b, p.weight});
+    // A small budget: past it the cover's lower bound serves as well for an order.
+    cover = min_weighted_vertex_cover(edges, 1 << 12);
+  }
+  return cover;
 }
 
 std::unique_ptr<CTNode> NodeLookahead::take(std::size_t conflict, int side) {

@@ -35,6 +35,8 @@ class NodeLookahead : public Lookahead {
 
  private:
   void build(const std::vector<std::pair<std::size_t, int>>& children, int threads);
+  // The minimum weighted vertex cover of the node's dependency graph without `agent`'s edges; made on demand.
+  int cover_without(int agent);
   const LowLevelMemo::Versions& versions() {
     if (versions_ == nullptr) versions_ = LowLevelMemo::versions_of(view_);
     return versions_;
@@ -49,6 +51,7 @@ class NodeLookahead : public Lookahead {
   const std::vector<const AgentState*>& view_;
   std::vector<std::array<Slot, 2>> slots_;
   LowLevelMemo::Versions versions_;  // of view_, made when first needed
+  std::vector<int> covers_without_;  // per agent, -1 until made
 };
 
 }  // namespace mlcbs
