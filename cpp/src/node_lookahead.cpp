@@ -5,7 +5,6 @@
 #include <system_error>
 #include <thread>
 
-#include "mlcbs/vertex_cover.hpp"
 #include "search.hpp"
 
 namespace mlcbs {
@@ -31,24 +30,22 @@ int NodeLookahead::first_side(std::size_t conflict) {
   // A semi-cardinal conflict has one side known to rise: the other first.
   if (c.cardinality == Cardinality::SemiCardinal) return cost_must_rise(c, 0, *search_.mdd_of(*view_[c.a1])) ? 1 : 0;
   // Both sides of a cardinal vertex or edge conflict raise the replanned agent's cost; that side's g + h can
-  // only stay at the floor if the child's h falls, and it falls least where the parent's dependency graph
-  // keeps the most cover without that agent's edges. First the side that keeps less.
-  if (c.cardinality == Cardinality::Cardinal)
-    return cover_without(c.a2) < cover_without(c.a1) ? 1 : 0;
+  // only stay at the floor if the child's h falls, which takes the agent's pairs carrying part of the dependency
+  // graph's cover. First the side whose agent's pairs weigh more (their sum; the exact covers without each agent
+  // cost more time than they saved on game at k = 65).
+  if (c.cardinality == Cardinality::Cardinal) return pair_weight_sum(c.a2) > pair_weight_sum(c.a1) ? 1 : 0;
   return 0;
 }
 
-int NodeLookahead::cover_without(int agent) {
-  if (covers_without_.empty()) covers_without_.assign(view_.size(), -1);
-  int& cover = covers_without_.at(static_cast<std::size_t>(agent));
-  if (cover < 0) {
-    std::vector<WeightedEdge> edges;
-    for (const PairWeight& p : node_.pair_weights)
-      if (p.weight > 0 && p.a != agent && p.b != agent) edges.push_back({p.a, p.b, p.weight});
-    // A small budget: past it the cover's lower bound serves as well for an order.
-    cover = min_weighted_vertex_cover(edges, 1 << 12);
+int NodeLookahead::pair_weight_sum(int agent) {
+  if (pair_weight_sums_.empty()) {
+    pair_weight_sums_.assign(view_.size(), 0);
+    for (const PairWeight& p : node_.pair_weights) {
+      pair_weight_sums_.at(static_cast<std::size_t>(p.a)) += p.weight;
+      pair_weight_sums_.at(static_cast<std::size_t>(p.b)) += p.weight;
+    }
   }
-  return cover;
+  return pair_weight_sums_.at(static_cast<std::size_t>(agent));
 }
 
 std::unique_ptr<CTNode> NodeLookahead::take(std::size_t conflict, int side) {

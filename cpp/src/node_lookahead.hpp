@@ -35,8 +35,8 @@ class NodeLookahead : public Lookahead {
 
  private:
   void build(const std::vector<std::pair<std::size_t, int>>& children, int threads);
-  // The minimum weighted vertex cover of the node's dependency graph without `agent`'s edges; made on demand.
-  int cover_without(int agent);
+  // The sum of the weights of `agent`'s pairs in the node's dependency graph.
+  int pair_weight_sum(int agent);
   const LowLevelMemo::Versions& versions() {
     if (versions_ == nullptr) versions_ = LowLevelMemo::versions_of(view_);
     return versions_;
@@ -51,7 +51,7 @@ class NodeLookahead : public Lookahead {
   const std::vector<const AgentState*>& view_;
   std::vector<std::array<Slot, 2>> slots_;
   LowLevelMemo::Versions versions_;  // of view_, made when first needed
-  std::vector<int> covers_without_;  // per agent, -1 until made
+  std::vector<int> pair_weight_sums_;  // per agent, made on first use
 };
 
 }  // namespace mlcbs
