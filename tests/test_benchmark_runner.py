@@ -7,7 +7,7 @@ import pandas as pd
 
 import mlcbs
 from conftest import REPO, SAFETY_TIME_LIMIT
-from mlcbs.benchmarks import learned
+from mlcbs.benchmarks import learned, shortlist_cost
 from mlcbs.benchmarks.report import commonly_solved_table, cost_disagreements, node_ratio
 from mlcbs.benchmarks.runner import Job, run_jobs
 from mlcbs.configs import CONFIGS
@@ -69,3 +69,14 @@ def test_learned_benchmark_on_random_instances(tmp_path, capsys):
     df = pd.read_csv(tmp_path / "runs.csv")
     assert set(df["scen"]) == {"random:1", "random:2", "random:3"} and len(df) == 6
     assert df["status"].eq("optimal").all()
+
+
+def test_shortlist_cost_benchmark_prints_a_ratio_per_seed(capsys):
+    # 20 CT nodes of game at k = 30 on two validation seeds: a node limit decides, not the machine's speed.
+    args = ["--map", str(REPO / "maps" / "paper" / "lak503d.map"), "--k", "30", "--seeds", "2001-2002",
+            "--nodes", "20"]
+    assert shortlist_cost.main(args) == 0
+    lines = capsys.readouterr().out.splitlines()
+    rows = [line.split() for line in lines if line.split() and line.split()[0] in ("2001", "2002")]
+    assert len(rows) == 2 and all(float(r[1]) > 0 and float(r[2]) > 0 and float(r[3]) > 0 for r in rows)
+    assert lines[-1].startswith("geometric mean time ratio per CT node: ")
