@@ -32,8 +32,8 @@ class Lookahead {
   // A bound no child's g + h falls below: the node's own f, since a child's h starts at the pathmax bound.
   // A child found at this floor settles min(left, right) without building the other side.
   virtual double bound_floor() const { return -std::numeric_limits<double>::infinity(); }
-  // The side O1 builds first: one whose child is the likelier to be at the floor (the side whose cost need not
-  // rise). Either order gives the same scores; this one builds fewer children.
+  // The side O1 builds first: the one whose child is the likelier to be at the floor (node_lookahead.cpp says
+  // which). Either order gives the same scores; the better guess builds fewer children.
   virtual int first_side(std::size_t /*conflict*/) { return 0; }
 };
 

@@ -54,7 +54,8 @@ def main(argv: list[str] | None = None) -> int:
         ratio = short / base
         logs.append(math.log(ratio))
         note = "" if base_nodes == short_nodes == a.nodes else f"  (nodes: {base_nodes} / {short_nodes}, solved first)"
-        print(f"{seed:>6} {1000 * base:>14.2f} {1000 * short:>14.2f} {ratio:>10.2f} {short_ll / max(base_ll, 1e-9):>12.2f}{note}")
+        ll_ratio = short_ll / max(base_ll, 1e-9)
+        print(f"{seed:>6} {1000 * base:>14.2f} {1000 * short:>14.2f} {ratio:>10.2f} {ll_ratio:>12.2f}{note}")
     print(f"geometric mean time ratio per CT node: {math.exp(sum(logs) / len(logs)):.2f}")
     return 0
 
