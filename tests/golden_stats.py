@@ -116,9 +116,9 @@ def main():
         return 0
     with open(a.file) as f:
         golden = [json.loads(line) for line in f]
+    ignored = [p for p in a.ignore.split(",") if p]
     bad = 0
     for g, r in zip(golden, rows):
-        ignored = [p for p in a.ignore.split(",") if p]
         g, r = normalize(g, ignored), normalize(json.loads(json.dumps(r, sort_keys=True)), ignored)
         if g != r:
             bad += 1
