@@ -1,6 +1,7 @@
 #include "mlcbs/mdd.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 
 #include "mlcbs/flat_map.hpp"
@@ -120,7 +121,78 @@ bool mdd_visits_during(const Mdd& m, int v, int from, int to) {
   return !reached[m.level_begin(cost)];
 }
 
-bool mdds_dependent(const Mdd& a, const Mdd& b) {
+namespace {
+
+// The states (node of a, node of b) pushed by mdds_dependent's search, each at its time step. A hash set while
+// there are few (an independent pair is settled after about one path, and a dense set would cost its clearing);
+// past `dense_after`, a bitset per level, indexed by the two nodes' ranks in their levels: a dependent pair's
+// search visits the whole product, and a hash set's probes there (a cache miss each) were most of the time of
+// a lookahead on game (k = 60, validation seed 2005: half of the run).
+class ProductStates {
+ public:
+  ProductStates(const Mdd& a, const Mdd& b, int last, std::size_t dense_after)
+      : a_(a), b_(b), last_(last), dense_after_(dense_after), sparse_(64) {}
+
+  // Marks (x, y) at time t; false if it was marked already.
+  bool insert(int x, int y, int t) {
+    if (!dense_.empty()) {
+      const std::size_t i = index(x, y, t);
+      std::uint64_t& word = dense_[i >> 6];
+      const std::uint64_t bit = std::uint64_t(1) << (i & 63);
+      if (word & bit) return false;
+      word |= bit;
+      return true;
+    }
+    if (!sparse_.insert((static_cast<std::uint64_t>(x) << 32) | static_cast<std::uint32_t>(y), 1)) return false;
+    if (dense_after_ != kNever) {
+      inserted_.push_back({x, y, t});
+      if (inserted_.size() > dense_after_) go_dense();
+    }
+    return true;
+  }
+
+ private:
+  static constexpr std::size_t kNever = ~std::size_t(0);
+  static constexpr std::size_t kMaxDenseBits = std::size_t(1) << 27;  // 16 MB; past it the hash set stays
+  struct State {
+    int x, y, t;
+  };
+  // A node's rank in its level at time t; past its cost an MDD stays at its goal node (rank 0).
+  static int rank(const Mdd& m, int node, int t) { return t < m.cost() ? node - m.level_begin(t) : 0; }
+  std::size_t index(int x, int y, int t) const {
+    return offset_[t] + static_cast<std::size_t>(rank(a_, x, t)) * static_cast<std::size_t>(b_.width(t)) +
+           static_cast<std::size_t>(rank(b_, y, t));
+  }
+  void go_dense() {
+    // States are pushed at times 0 .. last - 1 (the search stops on reaching the last level).
+    offset_.assign(static_cast<std::size_t>(last_) + 1, 0);
+    for (int t = 0; t < last_; ++t)
+      offset_[t + 1] = offset_[t] + static_cast<std::size_t>(a_.width(t)) * static_cast<std::size_t>(b_.width(t));
+    if (offset_.back() > kMaxDenseBits) {
+      dense_after_ = kNever;
+    } else {
+      dense_.assign(offset_.back() / 64 + 1, 0);
+      for (const State& s : inserted_) dense_[index(s.x, s.y, s.t) >> 6] |= std::uint64_t(1) << (index(s.x, s.y, s.t) & 63);
+      sparse_.clear();
+    }
+    std::vector<State>().swap(inserted_);
+  }
+
+  const Mdd& a_;
+  const Mdd& b_;
+  int last_;
+  std::size_t dense_after_;
+  FlatMap sparse_;
+  std::vector<State> inserted_;  // the sparse phase's states with their times, to carry over
+  std::vector<std::size_t> offset_;
+  std::vector<std::uint64_t> dense_;
+};
+
+}  // namespace
+
+bool mdds_dependent(const Mdd& a, const Mdd& b) { return mdds_dependent(a, b, 4096); }
+
+bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after) {
   const int last = std::max(a.cost(), b.cost());
   // Depth-first through the product of the two MDDs, stopping at the first conflict-free joint path: when the
   // agents are independent (the common answer) this visits about one path instead of the whole product.
@@ -132,9 +204,9 @@ bool mdds_dependent(const Mdd& a, const Mdd& b) {
   const int ra = a.level_begin(0), rb = b.level_begin(0);
   if (a.loc(ra) == b.loc(rb)) return true;
   if (last == 0) return false;
-  FlatMap seen(64);
+  ProductStates seen(a, b, last, dense_after);
   std::vector<State> stack{{ra, rb, 0}};
-  seen.insert((static_cast<std::uint64_t>(ra) << 32) | static_cast<std::uint32_t>(rb), 1);
+  seen.insert(ra, rb, 0);
   while (!stack.empty()) {
     const State s = stack.back();
     stack.pop_back();
@@ -148,8 +220,7 @@ bool mdds_dependent(const Mdd& a, const Mdd& b) {
         const int lx = a.loc(*x), ly = b.loc(*y);
         if (lx == ly || (lx == lb && ly == la)) continue;  // vertex or swap conflict
         if (s.t + 1 == last) return false;                  // both reached the last level without a conflict
-        if (seen.insert((static_cast<std::uint64_t>(*x) << 32) | static_cast<std::uint32_t>(*y), 1))
-          stack.push_back({*x, *y, s.t + 1});
+        if (seen.insert(*x, *y, s.t + 1)) stack.push_back({*x, *y, s.t + 1});
       }
   }
   return true;

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <functional>
+#include <string>
 
 #include "check.hpp"
 #include "mlcbs/conflict.hpp"
@@ -84,6 +86,71 @@ TEST(mdd_merge_detects_dependency) {
   // In a 1x3 corridor, one agent resting at the middle blocks the other for good.
   const Grid c = Grid::from_rows({"..."});
   CHECK(mdds_dependent(mdd_for(c, 1, 0, 1, 0, 0), mdd_for(c, 0, 0, 2, 0, 2)));
+}
+
+namespace {
+
+// Every path of the MDD, as cells by time step.
+void all_paths(const Mdd& m, int node, std::vector<int>& path, std::vector<std::vector<int>>& out) {
+  path.push_back(m.loc(node));
+  if (static_cast<int>(path.size()) == m.cost() + 1) out.push_back(path);
+  for (const int* c = m.children_begin(node); c != m.children_end(node); ++c) all_paths(m, *c, path, out);
+  path.pop_back();
+}
+
+// Dependent by definition: no pair of the MDDs' paths is free of vertex and swap conflicts, resting at the goals.
+bool dependent_by_enumeration(const Mdd& a, const Mdd& b) {
+  std::vector<std::vector<int>> pa, pb;
+  std::vector<int> scratch;
+  all_paths(a, a.level_begin(0), scratch, pa);
+  all_paths(b, b.level_begin(0), scratch, pb);
+  const int last = std::max(a.cost(), b.cost());
+  auto at = [](const std::vector<int>& p, int t) { return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))]; };
+  for (const auto& x : pa)
+    for (const auto& y : pb) {
+      bool free = true;
+      for (int t = 0; t <= last && free; ++t) {
+        if (at(x, t) == at(y, t)) free = false;
+        if (t < last && at(x, t) == at(y, t + 1) && at(x, t + 1) == at(y, t)) free = false;
+      }
+      if (free) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+// The product search against enumerating every pair of paths, on 2x4 to 4x4 grids with walls at costs above the
+// shortest (wide MDDs, many states), with the visited set sparse, dense from the start, and switching midway.
+TEST(mdd_dependency_matches_enumeration) {
+  Rng rng(11);
+  int dependent = 0, independent = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int height = 2 + static_cast<int>(rng.below(3));  // 2 to 4 rows: narrow grids make dependent pairs
+    std::vector<std::string> rows(static_cast<std::size_t>(height), "....");
+    for (int i = 0; i < 2; ++i) rows[rng.below(static_cast<std::uint64_t>(height))][rng.below(4)] = '@';
+    const Grid g = Grid::from_rows(rows);
+    std::vector<int> free;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < 4; ++x)
+        if (rows[y][x] == '.') free.push_back(y * 4 + x);
+    auto pick = [&] { return free[rng.below(free.size())]; };
+    const int s1 = pick(), g1 = pick(), s2 = pick(), g2 = pick();
+    if (s1 == s2 || g1 == g2) continue;
+    const int d1 = g.distances_from(g1)[s1], d2 = g.distances_from(g2)[s2];
+    if (d1 >= Grid::kUnreachable || d2 >= Grid::kUnreachable) continue;
+    const Mdd a = mdd_for(g, s1 % 4, s1 / 4, g1 % 4, g1 / 4, d1 + static_cast<int>(rng.below(4)));
+    const Mdd b = mdd_for(g, s2 % 4, s2 / 4, g2 % 4, g2 / 4, d2 + static_cast<int>(rng.below(4)));
+    if (a.empty() || b.empty()) continue;
+    const bool expected = dependent_by_enumeration(a, b);
+    (expected ? dependent : independent)++;
+    CHECK_EQ(mdds_dependent(a, b), expected);
+    CHECK_EQ(mdds_dependent(a, b, 0), expected);
+    CHECK_EQ(mdds_dependent(a, b, 3), expected);
+    CHECK_EQ(mdds_dependent(a, b, ~std::size_t(0)), expected);
+  }
+  CHECK(dependent > 20);
+  CHECK(independent > 20);
 }
 
 TEST(constraint_sets_are_equal_regardless_of_order) {
