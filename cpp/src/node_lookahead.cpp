@@ -48,10 +48,17 @@ int NodeLookahead::pair_weight_sum(int agent) {
   return pair_weight_sums_.at(static_cast<std::size_t>(agent));
 }
 
+double NodeLookahead::bound_without_child(std::size_t conflict, int side) {
+  const std::optional<int> g = search_.deferred_g(node_, view_, node_.conflicts.at(conflict), side);
+  return g ? static_cast<double>(*g) : Lookahead::bound_without_child(conflict, side);
+}
+
 std::unique_ptr<CTNode> NodeLookahead::take(std::size_t conflict, int side) {
   Slot& slot = slots_.at(conflict).at(side);
-  if (!slot.built) return search_.make_child(search_.main_worker_, node_, view_, node_.conflicts[conflict], side, &versions());
-  return std::move(slot.node);
+  if (slot.built) return std::move(slot.node);
+  const Conflict& c = node_.conflicts[conflict];
+  if (search_.deferred_g(node_, view_, c, side)) return search_.make_deferred(node_, view_, c, side);
+  return search_.make_child(search_.main_worker_, node_, view_, c, side, &versions());
 }
 
 void NodeLookahead::build_all(int threads) {

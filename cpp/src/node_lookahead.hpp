@@ -23,8 +23,10 @@ class NodeLookahead : public Lookahead {
   ChildOutcome child(std::size_t conflict, int side, bool with_heuristic) override;
   double bound_floor() const override { return node_.f(); }
   int first_side(std::size_t conflict) override;
+  double bound_without_child(std::size_t conflict, int side) override;
 
-  // The child of (conflict, side): the one the oracle built, else a new one; null when infeasible.
+  // The child of (conflict, side): the one the oracle built, else a new one (deferred when the search can defer
+  // it: Search::deferred_g); null when infeasible.
   std::unique_ptr<CTNode> take(std::size_t conflict, int side);
 
   // Builds and evaluates, on `threads` threads, every child that O1's scores need (oracle.hpp): each conflict's

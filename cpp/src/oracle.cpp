@@ -93,9 +93,16 @@ std::vector<double> o1_scores(std::size_t num_conflicts, Lookahead& lookahead) {
 }
 
 std::optional<std::size_t> first_rising(const std::vector<std::size_t>& candidates, Lookahead& lookahead) {
-  // Every child's g + h is at least the floor (pathmax), so a score is the floor or above it.
-  for (std::size_t c : candidates)
-    if (smaller_bound(lookahead, c, first_bound(lookahead, c)) > lookahead.bound_floor()) return c;
+  // Every child's g + h is at least the floor (pathmax), so a score is the floor or above it. A child known to
+  // rise from a bound is not built (the search defers it); otherwise the first side first, as O1 does.
+  const double floor = lookahead.bound_floor();
+  auto rises = [&](std::size_t c, int side) {
+    return lookahead.bound_without_child(c, side) > floor || child_bound(lookahead, c, side) > floor;
+  };
+  for (std::size_t c : candidates) {
+    const int first = lookahead.first_side(c);
+    if (rises(c, first) && rises(c, 1 - first)) return c;
+  }
   return std::nullopt;
 }
 

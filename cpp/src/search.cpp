@@ -103,7 +103,11 @@ Status Search::search(SolveResult& result) {
   while (!open_.empty()) {
     CTNode* node = open_.top();
     open_.pop();
-    result.lower_bound = std::max(result.lower_bound, node->f());
+    result.lower_bound = std::max(result.lower_bound, node->f());  // a deferred node's f is a lower bound too
+    if (node->deferred != nullptr) {
+      if (build_deferred(*node)) open_.push(node);
+      continue;
+    }
     if (node->conflicts.empty()) {  // goal test before any heuristic work
       result.cost = node->g;
       for (const AgentState* s : collect_view(*node, k)) result.paths.push_back(s->path);
@@ -256,13 +260,52 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
     for (const AgentState& s : node.changed) avoid_.set_path(s.agent, &s.path);
     if (classify_all_) classify(main_worker_, node, view);
   }
+  const bool defers = std::any_of(std::begin(children), std::end(children),
+                                  [](const auto& c) { return c != nullptr && c->deferred != nullptr; });
   for (auto& child : children) {
     if (child == nullptr) continue;
     child->id = stats_.hl_generated++;
     open_.push(child.get());
     nodes_.push_back(std::move(child));
   }
-  std::vector<Conflict>().swap(node.conflicts);  // no longer needed: free it
+  // No longer needed, unless a deferred child is still to be built from them: free them.
+  if (!defers) std::vector<Conflict>().swap(node.conflicts);
+}
+
+std::optional<int> Search::deferred_g(const CTNode& parent, const std::vector<const AgentState*>& view,
+                                      const Conflict& conflict, int side) const {
+  // A recorder scores every child, built (node_observer.hpp); a reasoning module's split is its own.
+  if (observer_ != nullptr || side != 0 || conflict.kind != ConflictKind::Target || conflict.reasoning != Reasoning::None)
+    return std::nullopt;
+  return parent.g + std::max(0, conflict.t + 1 - view[conflict.a1]->cost());
+}
+
+std::unique_ptr<CTNode> Search::make_deferred(const CTNode& parent, const std::vector<const AgentState*>& view,
+                                              const Conflict& conflict, int side) const {
+  auto child = std::make_unique<CTNode>();
+  child->parent = &parent;
+  child->depth = parent.depth + 1;
+  child->g = *deferred_g(parent, view, conflict, side);
+  child->h = std::max(0, parent.f() - child->g);
+  child->num_conflicts = parent.num_conflicts;  // for the open list's ties until it is built: a guess
+  child->deferred = std::make_unique<DeferredSplit>(DeferredSplit{conflict, side});
+  return child;
+}
+
+bool Search::build_deferred(CTNode& node) {
+  const CTNode& parent = *node.parent;
+  const std::vector<const AgentState*> view = collect_view(parent, static_cast<int>(problem_.starts.size()));
+  for (const AgentState* s : view) avoid_.set_path(s->agent, &s->path);  // the tie-break the parent's expansion had
+  std::unique_ptr<CTNode> built = make_child(main_worker_, parent, view, node.deferred->conflict, node.deferred->side);
+  node.deferred.reset();
+  if (built == nullptr) return false;
+  node.g = built->g;
+  node.h = built->h;
+  node.h_computed = false;
+  node.changed = std::move(built->changed);
+  node.conflicts = std::move(built->conflicts);
+  node.num_conflicts = built->num_conflicts;
+  return true;
 }
 
 std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,

@@ -2,6 +2,7 @@
 // The CT search engine behind solve(); also runs the 2-agent sub-problems of the WDG heuristic.
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <vector>
 
@@ -92,6 +93,17 @@ class Search {
   std::unique_ptr<CTNode> make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,
                                      const Conflict& conflict, int side,
                                      const LowLevelMemo::Versions* versions = nullptr);
+  // A lower bound on the g of child `side` of `conflict` known before its low-level search, when the child may be
+  // deferred: a plain target conflict's side 0, which keeps a1 off its goal at t and so raises its cost to t + 1
+  // or more (often far above the node's f: a child the search may never pop, whose search runs through a plateau
+  // of waiting states). Else none.
+  std::optional<int> deferred_g(const CTNode& parent, const std::vector<const AgentState*>& view,
+                                const Conflict& conflict, int side) const;
+  // That child, unbuilt: its g the bound, its h the pathmax bound, its paths planned when first popped.
+  std::unique_ptr<CTNode> make_deferred(const CTNode& parent, const std::vector<const AgentState*>& view,
+                                        const Conflict& conflict, int side) const;
+  // Builds a deferred node in place from its parent (false: infeasible).
+  bool build_deferred(CTNode& node);
   // The module that splits conflicts marked `reasoning`; null for None.
   ReasoningModule* owner(Reasoning reasoning) const;
   // The constraints child `side` of `conflict` adds, by the conflict's reasoning.

@@ -35,6 +35,9 @@ class Lookahead {
   // The side O1 builds first: the one whose child is the likelier to be at the floor (node_lookahead.cpp says
   // which). Either order gives the same scores; the better guess builds fewer children.
   virtual int first_side(std::size_t /*conflict*/) { return 0; }
+  // A lower bound on the child's g + h known without building it (-infinity when there is none): enough to tell
+  // that it rises above the floor.
+  virtual double bound_without_child(std::size_t /*conflict*/, int /*side*/) { return -std::numeric_limits<double>::infinity(); }
 };
 
 // The node's conflict features (features.hpp), normalised per node, one row per conflict; computed on demand.

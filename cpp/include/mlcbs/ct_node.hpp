@@ -2,6 +2,7 @@
 // A node of the constraint tree. It stores only what changed relative to its parent (the agents replanned,
 // with their new constraint sets); the full state is assembled by walking to the root.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "mlcbs/conflict.hpp"
@@ -25,6 +26,12 @@ struct PairWeight {
   int weight;
 };
 
+// A child generated without its low-level search: the split it stands for (CTNode::deferred).
+struct DeferredSplit {
+  Conflict conflict;
+  int side;
+};
+
 struct CTNode {
   const CTNode* parent = nullptr;
   std::uint64_t id = 0;  // generation order
@@ -38,6 +45,9 @@ struct CTNode {
   std::vector<Conflict> conflicts;        // all conflicts of this node's paths; freed once expanded
   int num_conflicts = 0;                  // kept after `conflicts` is freed, for tie-breaking
   std::vector<PairWeight> pair_weights;   // dependency weights of this node's conflicting pairs
+  // Set on a child whose g is a lower bound and whose paths are not planned yet: the search builds it when it is
+  // first popped (Search::build_deferred), from its parent, which keeps its conflicts for it till then.
+  std::unique_ptr<DeferredSplit> deferred;
 };
 
 // The state of every agent at `node` (pointers into the nodes on the way to the root): O(depth + k).
