@@ -42,7 +42,7 @@ struct CTNode {
   int f() const { return g + h; }
 
   std::vector<AgentState> changed;        // agents whose state differs from the parent (the root: all)
-  std::vector<Conflict> conflicts;        // all conflicts of this node's paths; freed once expanded, unless a child is deferred
+  std::vector<Conflict> conflicts;        // all conflicts of this node's paths; freed once expanded unless a child is deferred
   int num_conflicts = 0;                  // kept after `conflicts` is freed, for tie-breaking
   std::vector<PairWeight> pair_weights;   // dependency weights of this node's conflicting pairs
   // Set on a child whose g is a lower bound and whose paths are not planned yet: the search builds it when it is
