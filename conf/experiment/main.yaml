@@ -27,6 +27,9 @@
 # the plain learned order is level with O0 there. Its rows are apart from main's, so run it into its own file:
 #   mlcbs-experiment -m experiment=main map=maze-128-128-2 k=15,17,20 instances=25 solver=ml-s solver.shortlist=5 results=results/main-shortlist-first/maze-runs.csv
 # (k = 22, outside the grid, the same way with k=22).
+# On lak503d at 300 s (the issue's limit there), ML-S with solver.shortlist=5 solves at least as many as CBSH2 at k =
+# 55 and 65 with 0.47x and 0.29x its CT nodes (README; results/main-shortlist-deferred), one instance at a time:
+#   mlcbs-experiment -m map=lak503d k=65 instance=I solver=ml-s solver.shortlist=5 instance_set=evaluation clock=cpu time_limit=300 solver.memory_limit_mb=10000 results=results/main-shortlist-deferred/game-k65-300s.csv hydra/launcher=joblib hydra.launcher.n_jobs=1
 defaults:
   - override /solver: cbsh2
 
