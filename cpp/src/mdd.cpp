@@ -172,7 +172,10 @@ class ProductStates {
       dense_after_ = kNever;
     } else {
       dense_.assign(offset_.back() / 64 + 1, 0);
-      for (const State& s : inserted_) dense_[index(s.x, s.y, s.t) >> 6] |= std::uint64_t(1) << (index(s.x, s.y, s.t) & 63);
+      for (const State& s : inserted_) {
+        const std::size_t i = index(s.x, s.y, s.t);
+        dense_[i >> 6] |= std::uint64_t(1) << (i & 63);
+      }
       sparse_.clear();
     }
     std::vector<State>().swap(inserted_);

@@ -57,7 +57,7 @@ std::unique_ptr<CTNode> NodeLookahead::take(std::size_t conflict, int side) {
   Slot& slot = slots_.at(conflict).at(side);
   if (slot.built) return std::move(slot.node);
   const Conflict& c = node_.conflicts[conflict];
-  if (search_.deferred_g(node_, view_, c, side)) return search_.make_deferred(node_, view_, c, side);
+  if (const std::optional<int> g = search_.deferred_g(node_, view_, c, side)) return search_.make_deferred(node_, *g, c, side);
   return search_.make_child(search_.main_worker_, node_, view_, c, side, &versions());
 }
 

@@ -280,12 +280,11 @@ std::optional<int> Search::deferred_g(const CTNode& parent, const std::vector<co
   return parent.g + std::max(0, conflict.t + 1 - view[conflict.a1]->cost());
 }
 
-std::unique_ptr<CTNode> Search::make_deferred(const CTNode& parent, const std::vector<const AgentState*>& view,
-                                              const Conflict& conflict, int side) const {
+std::unique_ptr<CTNode> Search::make_deferred(const CTNode& parent, int g, const Conflict& conflict, int side) const {
   auto child = std::make_unique<CTNode>();
   child->parent = &parent;
   child->depth = parent.depth + 1;
-  child->g = *deferred_g(parent, view, conflict, side);
+  child->g = g;
   child->h = std::max(0, parent.f() - child->g);
   child->num_conflicts = parent.num_conflicts;  // for the open list's ties until it is built: a guess
   child->deferred = std::make_unique<DeferredSplit>(DeferredSplit{conflict, side});

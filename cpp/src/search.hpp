@@ -99,9 +99,8 @@ class Search {
   // of waiting states). Else none.
   std::optional<int> deferred_g(const CTNode& parent, const std::vector<const AgentState*>& view,
                                 const Conflict& conflict, int side) const;
-  // That child, unbuilt: its g the bound, its h the pathmax bound, its paths planned when first popped.
-  std::unique_ptr<CTNode> make_deferred(const CTNode& parent, const std::vector<const AgentState*>& view,
-                                        const Conflict& conflict, int side) const;
+  // That child, unbuilt: its g the bound `g`, its h the pathmax bound, its paths planned when first popped.
+  std::unique_ptr<CTNode> make_deferred(const CTNode& parent, int g, const Conflict& conflict, int side) const;
   // Builds a deferred node in place from its parent (false: infeasible).
   bool build_deferred(CTNode& node);
   // The module that splits conflicts marked `reasoning`; null for None.
