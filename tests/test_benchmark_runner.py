@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import shutil
+
 import numpy as np
 import pandas as pd
 
 import mlcbs
 from conftest import REPO, SAFETY_TIME_LIMIT
-from mlcbs.benchmarks import learned, shortlist_cost
+from mlcbs.benchmarks import builds, learned, shortlist_cost
 from mlcbs.benchmarks.report import commonly_solved_table, cost_disagreements, node_ratio
 from mlcbs.benchmarks.runner import Job, run_jobs
 from mlcbs.configs import CONFIGS
@@ -80,3 +82,20 @@ def test_shortlist_cost_benchmark_prints_a_ratio_per_seed(capsys):
     rows = [line.split() for line in lines if line.split() and line.split()[0] in ("2001", "2002")]
     assert len(rows) == 2 and all(float(r[1]) > 0 and float(r[2]) > 0 and float(r[3]) > 0 for r in rows)
     assert lines[-1].startswith("geometric mean time ratio per CT node: ")
+
+
+def test_builds_benchmark_times_two_builds_and_flags_a_different_search(tmp_path, capsys):
+    exe = shutil.which("mlcbs")
+    assert exe is not None, "`pip install .` puts the executable on PATH"
+    args = ["--map", str(REPO / "maps" / "paper" / "lak503d.map"), "--k", "30", "--seeds", "2001",
+            "--nodes", "30", "--shortlist-nodes", "10", "--old", exe]
+    assert builds.main(args + ["--new", exe]) == 0
+    out = capsys.readouterr().out
+    assert "CBSH2-WDG: new / old geometric mean" in out and "ML-S shortlist 5: new / old" in out
+    assert "DIFFERENT SEARCH" not in out
+    # A "build" that searches differently (no bypass: 19 CT nodes instead of 13) must be flagged and fail.
+    other = tmp_path / "mlcbs-nobypass"
+    other.write_text(f'#!/bin/sh\nexec "{exe}" "$@" --bypass 0\n')
+    other.chmod(0o755)
+    assert builds.main(args + ["--new", str(other)]) == 1
+    assert "DIFFERENT SEARCH" in capsys.readouterr().out

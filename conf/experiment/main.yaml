@@ -16,20 +16,20 @@
 # clock: maze CBSH2 solves 18/16/7 of 20 at k = 15/17/20 (0 of 4 at 25); lak503d 2 of 4 at k = 50, 0 of 4 at 65
 # and 80 (results/calibration/lak503d_runs.csv). City (the paper's 180..260) is harder than meant: 6/3/1 of 10.
 # Maze's and lak503d's models are collected at the top of these grids (mlcbs.protocol: k 20 and 55, scaled from
-# the paper's 30 and 100), so there the grid's last k is the collection k. On lak503d, ML-S runs with
-# solver.o0_when_cardinals=true (O0's pick when a node has two or more cardinal conflicts), chosen on the
-# protocol's validation instances (k = 55, 20 s): O0 3 of 10, the learned order 4 (3.1x O0's CT nodes on the 3 all
-# solve), with the option 4 (O0's nodes). Run its ML-S apart, so that CBSH2's and ML-O's jobs keep their keys:
+# the paper's 30 and 100), so there the grid's last k is the collection k.
+# On maze-128-128-2 and lak503d, ML-S runs with solver.shortlist=5 (the first of the model's top 5 cardinal conflicts
+# whose children both raise the bound, else its top pick): there the plain learned order is level with O0 (maze) or
+# worse (lak503d). With it, ML-S solves at least as many as CBSH2 at every k with fewer CT nodes: maze 0.43x at 60 s
+# (README, results/main-shortlist-first/maze), lak503d 0.47x and 0.29x at k = 55 and 65 at 300 s, the issue's limit
+# there (README, results/main-shortlist-deferred). Run it apart, into its own file, so that CBSH2's and ML-O's jobs
+# keep their keys:
 #   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 solver=cbsh2,ml-o
-#   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 solver=ml-s solver.o0_when_cardinals=true
-# On maze-128-128-2, ML-S with solver.shortlist=5 (the first of the model's top 5 conflicts whose children both raise
-# the bound) solves as many as CBSH2 at every k with 0.43x its CT nodes (README, results/main-shortlist-first/maze);
-# the plain learned order is level with O0 there. Its rows are apart from main's, so run it into its own file:
-#   mlcbs-experiment -m experiment=main map=maze-128-128-2 k=15,17,20 instances=25 solver=ml-s solver.shortlist=5 results=results/main-shortlist-first/maze-runs.csv
-# (k = 22, outside the grid, the same way with k=22).
-# On lak503d at 300 s (the issue's limit there), ML-S with solver.shortlist=5 solves at least as many as CBSH2 at k =
-# 55 and 65 with 0.47x and 0.29x its CT nodes (README; results/main-shortlist-deferred), one instance at a time:
+#   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 instances=25 solver=ml-s solver.shortlist=5 results=results/main-shortlist-deferred/game-60s.csv
+#   mlcbs-experiment -m experiment=main map=maze-128-128-2 k=15,17,20 instances=25 solver=ml-s solver.shortlist=5 results=results/main-shortlist-deferred/maze-60s.csv
+# (maze k = 22 and game k = 65, outside the grid: README). Game at 300 s, one instance at a time (10 GB a solve):
 #   mlcbs-experiment -m map=lak503d k=65 instance=I solver=ml-s solver.shortlist=5 instance_set=evaluation clock=cpu time_limit=300 solver.memory_limit_mb=10000 results=results/main-shortlist-deferred/game-k65-300s.csv hydra/launcher=joblib hydra.launcher.n_jobs=1
+# results/main's own maze and lak503d ML-S rows are the earlier settings' (maze: the plain order; lak503d:
+# solver.o0_when_cardinals=true, O0's pick at nodes with two or more cardinal conflicts, which decides as O0).
 defaults:
   - override /solver: cbsh2
 

@@ -8,32 +8,39 @@ namespace mlcbs {
 
 namespace {
 
-// One connected component with local vertex ids 0..n-1 and a dense weight matrix.
+// One connected component with local vertex ids 0..n-1. The search fixes the vertices in a static order (high degree
+// first) and keeps each unfixed vertex's need (what it must take given the fixed ones) up to date as it goes, so a
+// search node costs O(n + edges) rather than the O(n^2) of recomputing the needs from a dense matrix.
 class ComponentCover {
  public:
   ComponentCover(int n, const std::vector<WeightedEdge>& edges, const Deadline* deadline)
-      : n_(n), w_(n * n, 0), x_(n, -1), deadline_(deadline) {
-    for (const auto& e : edges) {
-      w_[e.a * n + e.b] = std::max(w_[e.a * n + e.b], e.weight);
-      w_[e.b * n + e.a] = w_[e.a * n + e.b];
-    }
+      : n_(n), hi_(n, 0), need_(n, 0), used_(n, 0), later_(n), deadline_(deadline) {
+    std::vector<int> w(n * n, 0);  // the heaviest weight per pair (an edge may be listed more than once)
+    for (const auto& e : edges) w[e.a * n + e.b] = w[e.b * n + e.a] = std::max(w[e.a * n + e.b], e.weight);
     // Branch on high-degree vertices first: they settle the most edges.
     order_.resize(n);
     std::iota(order_.begin(), order_.end(), 0);
     std::vector<int> degree(n, 0);
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) degree[i] += w_[i * n + j] > 0;
+      for (int j = 0; j < n; ++j) degree[i] += w[i * n + j] > 0;
     std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return degree[a] > degree[b]; });
+    // Each vertex's neighbours after it in the order, in that order: the ones whose needs its value changes, and
+    // the matching bound's candidates (scanned first to last, as the order's).
+    for (int d = 0; d < n; ++d) {
+      const int a = order_[d];
+      for (int e = 0; e < n; ++e) {
+        const int b = order_[e], weight = w[a * n + b];
+        if (weight == 0) continue;
+        hi_[a] = std::max(hi_[a], weight);
+        if (e > d) later_[a].push_back({b, weight});
+      }
+    }
   }
 
   int solve(std::uint64_t budget, bool& exhausted) {
     budget_ = budget;
     best_ = 0;
-    for (int i = 0; i < n_; ++i) {  // upper bound: every vertex takes its heaviest edge
-      int m = 0;
-      for (int j = 0; j < n_; ++j) m = std::max(m, w_[i * n_ + j]);
-      best_ += m;
-    }
+    for (int i = 0; i < n_; ++i) best_ += hi_[i];  // upper bound: every vertex takes its heaviest edge
     const int root_bound = lower_bound(0);
     search(0, 0);
     exhausted = budget_ == 0;
@@ -41,32 +48,26 @@ class ComponentCover {
   }
 
  private:
-  // What vertex v must at least take, given the values of the vertices already fixed.
-  int need(int v) const {
-    int m = 0;
-    for (int j = 0; j < n_; ++j)
-      if (x_[j] >= 0) m = std::max(m, w_[v * n_ + j] - x_[j]);
-    return m;
-  }
+  struct Neighbour {
+    int v, weight;
+  };
 
   // Admissible bound for the unfixed vertices order_[depth..]: each pays its need, and a greedy matching of
   // disjoint unfixed edges adds what an edge requires beyond its endpoints' needs.
-  int lower_bound(int depth) const {
-    std::vector<int> needs(n_, 0);
-    std::vector<char> used(n_, 0);
+  int lower_bound(int depth) {
+    ++stamp_;  // used_[v] == stamp_: v is matched in this call
     int bound = 0;
-    for (int d = depth; d < n_; ++d) bound += needs[order_[d]] = need(order_[d]);
+    for (int d = depth; d < n_; ++d) bound += need_[order_[d]];
     for (int d = depth; d < n_; ++d) {
       const int a = order_[d];
-      if (used[a]) continue;
+      if (used_[a] == stamp_) continue;
       int best_gain = 0, partner = -1;
-      for (int e = d + 1; e < n_; ++e) {
-        const int b = order_[e];
-        const int gain = w_[a * n_ + b] - needs[a] - needs[b];
-        if (!used[b] && gain > best_gain) best_gain = gain, partner = b;
+      for (const Neighbour& b : later_[a]) {
+        const int gain = b.weight - need_[a] - need_[b.v];
+        if (used_[b.v] != stamp_ && gain > best_gain) best_gain = gain, partner = b.v;
       }
       if (partner >= 0) {
-        used[a] = used[partner] = 1;
+        used_[a] = used_[partner] = stamp_;
         bound += best_gain;
       }
     }
@@ -83,17 +84,26 @@ class ComponentCover {
     }
     if (sum + lower_bound(depth) >= best_) return;
     const int v = order_[depth];
-    int hi = 0;
-    for (int j = 0; j < n_; ++j) hi = std::max(hi, w_[v * n_ + j]);
-    for (int value = need(v); value <= hi; ++value) {
-      x_[v] = value;
+    const std::size_t trail = trail_.size();
+    for (int value = need_[v]; value <= hi_[v]; ++value) {
+      for (const Neighbour& u : later_[v]) {  // the unfixed neighbours' needs with v at value
+        trail_.push_back({u.v, need_[u.v]});
+        need_[u.v] = std::max(need_[u.v], u.weight - value);
+      }
       search(depth + 1, sum + value);
+      while (trail_.size() > trail) {
+        need_[trail_.back().v] = trail_.back().weight;
+        trail_.pop_back();
+      }
     }
-    x_[v] = -1;
   }
 
   int n_;
-  std::vector<int> w_, x_, order_;
+  std::vector<int> order_, hi_, need_;
+  std::vector<std::uint64_t> used_;
+  std::uint64_t stamp_ = 0;
+  std::vector<std::vector<Neighbour>> later_;
+  std::vector<Neighbour> trail_;  // (vertex, its need before) for undoing the needs on backtracking
   int best_ = 0;
   std::uint64_t budget_ = 0;
   const Deadline* deadline_;

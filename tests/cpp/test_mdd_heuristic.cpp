@@ -163,14 +163,16 @@ TEST(constraint_sets_are_equal_regardless_of_order) {
 
 TEST(weighted_vertex_cover_matches_brute_force) {
   Rng rng(42);
-  for (int trial = 0; trial < 300; ++trial) {
-    const int n = 1 + static_cast<int>(rng.below(6));
+  // Up to 6 vertices with weights 0..3, then 7-9 with weights 0..2 (deeper searches, more backtracking).
+  for (int trial = 0; trial < 400; ++trial) {
+    const bool deep = trial >= 300;
+    const int n = deep ? 7 + static_cast<int>(rng.below(3)) : 1 + static_cast<int>(rng.below(6));
     std::vector<WeightedEdge> edges;
     std::vector<std::vector<int>> w(n, std::vector<int>(n, 0));
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b)
         if (rng.below(2)) {
-          w[a][b] = static_cast<int>(rng.below(4));
+          w[a][b] = static_cast<int>(rng.below(deep ? 3 : 4));
           edges.push_back({a + 10, b + 10, w[a][b]});  // ids need not be dense
         }
     int best = 1 << 30;
@@ -183,7 +185,7 @@ TEST(weighted_vertex_cover_matches_brute_force) {
         best = std::min(best, sum);
         return;
       }
-      for (int v = 0; v <= 3; ++v) x[i] = v, enumerate(i + 1, sum + v);
+      for (int v = 0; v <= (deep ? 2 : 3); ++v) x[i] = v, enumerate(i + 1, sum + v);
     };
     enumerate(0, 0);
     CHECK_EQ(min_weighted_vertex_cover(edges), best);
