@@ -51,6 +51,9 @@ class ComponentCover {
   struct Neighbour {
     int v, weight;
   };
+  struct SavedNeed {
+    int v, need;
+  };
 
   // Admissible bound for the unfixed vertices order_[depth..]: each pays its need, and a greedy matching of
   // disjoint unfixed edges adds what an edge requires beyond its endpoints' needs.
@@ -92,7 +95,7 @@ class ComponentCover {
       }
       search(depth + 1, sum + value);
       while (trail_.size() > trail) {
-        need_[trail_.back().v] = trail_.back().weight;
+        need_[trail_.back().v] = trail_.back().need;
         trail_.pop_back();
       }
     }
@@ -103,7 +106,7 @@ class ComponentCover {
   std::vector<std::uint64_t> used_;
   std::uint64_t stamp_ = 0;
   std::vector<std::vector<Neighbour>> later_;
-  std::vector<Neighbour> trail_;  // (vertex, its need before) for undoing the needs on backtracking
+  std::vector<SavedNeed> trail_;  // the needs a fixed value changed, undone on backtracking
   int best_ = 0;
   std::uint64_t budget_ = 0;
   const Deadline* deadline_;
