@@ -167,3 +167,15 @@ def test_the_cbsh2_suite_runs_reasoning_on_either_clock_and_keeps_a_csv_to_one(t
     cbsh2_suite.check_one_clock(csv, "cpu")
     with pytest.raises(mlcbs.InputError, match="suite.csv: its runs are on the cpu clock, not wall"):
         cbsh2_suite.check_one_clock(csv, "wall")
+
+
+def test_a_preset_reports_next_to_its_results_file(tmp_path):
+    with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
+        for preset, folder in (("main", "results/main"), ("oracles", "results/oracles"), ("suite", "results/suite")):
+            assert compose("config", overrides=[f"experiment={preset}"]).report.out == folder
+    # A sweep into another results file writes its tables there, not over the preset's own (results/main).
+    results = tmp_path / "elsewhere" / "runs.csv"
+    done = run("-m", "experiment=main", "map=random-20-20-25-v1", "k=18", "instances=1", "solver=cbsh2", "time_limit=1",
+               f"results={results}", tmp_path=tmp_path)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert (tmp_path / "elsewhere" / "table.md").is_file() and len(pd.read_csv(results)) == 1

@@ -19,10 +19,10 @@
 # the paper's 30 and 100), so there the grid's last k is the collection k.
 # On maze-128-128-2 and lak503d, ML-S runs with solver.shortlist=5 (the first of the model's top 5 cardinal conflicts
 # whose children both raise the bound, else its top pick): there the plain learned order is level with O0 (maze) or
-# worse (lak503d). With it, ML-S solves at least as many as CBSH2 at every k with fewer CT nodes: maze 0.43x at 60 s
-# (README, results/main-shortlist-first/maze), lak503d 0.47x and 0.29x at k = 55 and 65 at 300 s, the issue's limit
-# there (README, results/main-shortlist-deferred). Run it apart, into its own file, so that CBSH2's and ML-O's jobs
-# keep their keys:
+# worse (lak503d). With it, ML-S solves at least as many as CBSH2 at every k with fewer CT nodes: at 60 s maze 0.43x,
+# lak503d 0.48x (README, results/main-shortlist-deferred/main-60s); lak503d 0.47x and 0.29x at k = 55 and 65 at 300 s,
+# the issue's limit there (README, results/main-shortlist-deferred). Run it apart, into its own file, so that CBSH2's
+# and ML-O's jobs keep their keys:
 #   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 solver=cbsh2,ml-o
 #   mlcbs-experiment -m experiment=main map=lak503d k=35,45,55 instances=25 solver=ml-s solver.shortlist=5 results=results/main-shortlist-deferred/game-60s.csv
 #   mlcbs-experiment -m experiment=main map=maze-128-128-2 k=15,17,20 instances=25 solver=ml-s solver.shortlist=5 results=results/main-shortlist-deferred/maze-60s.csv
@@ -41,7 +41,7 @@ time_limit: 60
 clock: cpu          # CPU seconds: the figures do not depend on what else the machine runs
 results: results/main/runs.csv
 report:
-  out: results/main
+  out: ${folder_of:${results}}   # the results file's folder: results=X/runs.csv reports into X/
 hydra:
   sweeper:
     params:

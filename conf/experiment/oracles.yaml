@@ -15,7 +15,7 @@ time_limit: 60
 clock: cpu          # CPU seconds: the figures do not depend on what else the machine runs
 results: results/oracles/runs.csv
 report:
-  out: results/oracles
+  out: ${folder_of:${results}}   # the results file's folder: results=X/runs.csv reports into X/
 hydra:
   sweeper:
     params:

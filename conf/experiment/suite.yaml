@@ -8,7 +8,7 @@ defaults:
 time_limit: 60
 results: results/suite/runs.csv
 report:
-  out: results/suite
+  out: ${folder_of:${results}}   # the results file's folder: results=X/runs.csv reports into X/
 hydra:
   sweeper:
     params:

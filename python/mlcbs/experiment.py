@@ -302,7 +302,13 @@ def _job_minutes(time_limit, by_map=None) -> int:
     return int(math.ceil(max(limits) / 60)) + 10
 
 
-for _name, _resolver in (("protocol", _protocol), ("job_minutes", _job_minutes)):
+def _folder_of(path: str) -> str:
+    """${folder_of:${results}}: the folder of a results file, where a preset writes its report, so that a sweep run
+    into another results file never replaces the tables of the preset's own (results/main/ and the like)."""
+    return str(Path(path).parent)
+
+
+for _name, _resolver in (("protocol", _protocol), ("job_minutes", _job_minutes), ("folder_of", _folder_of)):
     if not OmegaConf.has_resolver(_name):
         OmegaConf.register_new_resolver(_name, _resolver)
 
