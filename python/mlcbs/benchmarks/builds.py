@@ -14,7 +14,6 @@ their ratio per run, then the geometric mean of the ratios per configuration.
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import subprocess
 import sys
@@ -25,6 +24,7 @@ import mlcbs
 
 from ..collect import parse_seeds
 from ..errors import InputError, reports_input_errors
+from ..files import read_rows
 from ..model_files import model_path
 
 # Counters that only depend on the search, not on how fast it ran.
@@ -37,8 +37,7 @@ def run(exe: Path, map_path: Path, scen: Path, k: int, flags: list[str], nodes: 
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0:
         raise InputError(f"{exe}: exit {done.returncode} on {scen.name}: {done.stderr.strip()[-300:]}")
-    with open(out, newline="") as f:
-        row = list(csv.DictReader(f))[-1]
+    row = list(read_rows(out))[-1]
     out.unlink()
     return row
 
