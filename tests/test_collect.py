@@ -22,10 +22,10 @@ def test_collect_resume_and_merge(tmp_path):
     jobs = [CollectJob(MAP, 18, s) for s in (1, 5, 4)]
     rows = list(collect(jobs[:2], out, workers=2, time_limit=SAFETY_TIME_LIMIT))
     assert {r["name"] for r in rows} == {"random-20-20-25-v1-k18-seed1", "random-20-20-25-v1-k18-seed5"}
-    (out / "random-20-20-25-v1-k18-seed4.svmrank.partial").write_text("left by a crash\n")
+    (out / "random-20-20-25-v1-k18-seed4.svmrank.partial-x1y2z3").write_text("left by a killed run\n")
     again = list(collect(jobs, out, workers=2, time_limit=SAFETY_TIME_LIMIT))  # resumes: only seed 4
     assert [r["name"] for r in again] == ["random-20-20-25-v1-k18-seed4"]
-    assert not list(out.glob("*.partial"))
+    assert not list(out.glob("*.partial*"))
     manifest = pd.read_csv(out / "manifest.csv")
     assert len(manifest) == 3 and manifest["status"].eq("optimal").all()
     total = int(manifest["nodes_written"].sum())

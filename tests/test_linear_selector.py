@@ -51,7 +51,7 @@ def test_a_different_ranking_changes_the_search_but_not_the_optimum(maps):
 @pytest.mark.parametrize("bad", [[], [1.0] * 67, [1.0] * 73])
 def test_weights_of_the_wrong_size_are_refused(bad, maps):
     inst = mlcbs.Instance.load(str(maps / "empty-16-16.map"), str(maps / "empty-16-16-random-1.scen"), 4)
-    with pytest.raises(ValueError, match="72 weights"):
+    with pytest.raises(ValueError, match="72 weights" if bad else "needs weights"):
         mlcbs.solve(inst, selector="linear", linear_weights=bad)
 
 

@@ -160,7 +160,7 @@ def test_relabelling_refuses_a_sidecar_of_other_data(tmp_path):
     with pytest.raises(mlcbs.InputError, match="rows are not those"):
         relabel(data, path, 0.2)
     path.with_suffix(".csv").unlink()
-    with pytest.raises(mlcbs.InputError, match="cannot read"):
+    with pytest.raises(mlcbs.InputError, match=r"d\.csv: cannot be read"):
         relabel(data, path, 0.2)
 
 
@@ -220,3 +220,72 @@ def test_o1_labels_checks_its_arguments():
         mlcbs.o1_labels([1, 2], 0.05, label_rule="authors")
     with pytest.raises(mlcbs.InputError, match="label rule"):
         mlcbs.o1_labels([1, 2], 0.2, label_rule="mine")
+
+
+def svmrank_objective(w: np.ndarray, data: RankData, c: float) -> float:
+    """SVMrank's objective, computed independently of mlcbs.ranker: 1/2 |w|^2 + C / (queries) * sum over queries of
+    the mean hinge loss max(0, 1 - w . (x_better - x_worse)) over the query's (labelled 1, labelled 0) pairs."""
+    total, queries = 0.0, 0
+    for q in np.unique(data.qid):
+        rows = data.qid == q
+        x, y = data.x[rows], data.y[rows]
+        losses = [max(0.0, 1.0 - w @ (a - b)) for a in x[y == 1] for b in x[y == 0]]
+        if losses:
+            total += np.mean(losses)
+            queries += 1
+    return 0.5 * float(w @ w) + c / queries * total
+
+
+def test_the_trained_weights_minimise_svmranks_objective():
+    """Against a generic optimiser of the same objective (scipy's SLSQP on its quadratic program): queries of
+    different pair counts and a C at which the hinge binds, so that dropping the C / queries scaling or the
+    per-query pair weighting moves the optimum."""
+    from scipy.optimize import minimize
+
+    rng = np.random.default_rng(3)
+    used = 3  # features with values; the others are 0 and get weight 0
+    sizes = [2, 3, 5, 8]  # conflicts per query: 1 x 1, 1 x 2, 2 x 3, 2 x 6 pairs
+    x = np.zeros((sum(sizes), NF))
+    x[:, :used] = rng.normal(size=(sum(sizes), used))
+    y, qid = [], []
+    for q, n in enumerate(sizes, 1):
+        good = 1 if n < 5 else 2
+        y += [1] * good + [0] * (n - good)
+        qid += [q] * n
+    data = RankData(x, np.array(y), np.array(qid))
+    c = 2.0
+    weights, settings = train(data, c=c, pairs_per_query=1000)
+    assert settings["queries"] == 4 and settings["pairs"] == 1 + 2 + 6 + 12
+
+    pairs, pair_weights = [], []
+    for q in np.unique(data.qid):
+        rows = np.flatnonzero(data.qid == q)
+        good, bad = rows[data.y[rows] == 1], rows[data.y[rows] == 0]
+        for a in good:
+            for b in bad:
+                pairs.append(x[a, :used] - x[b, :used])
+                pair_weights.append(c / 4 / (len(good) * len(bad)))
+    d = np.array(pairs)
+    m = len(d)
+
+    def qp_optimum(slack_costs: np.ndarray) -> np.ndarray:
+        """min 1/2 |w|^2 + sum cost * slack, slack >= 0, slack >= 1 - d . w: the weights at the optimum."""
+        done = minimize(lambda v: 0.5 * v[:used] @ v[:used] + slack_costs @ v[used:], np.r_[np.zeros(used), np.ones(m)],
+                        constraints=[{"type": "ineq", "fun": lambda v: v[used:] - (1 - d @ v[:used])},
+                                     {"type": "ineq", "fun": lambda v: v[used:]}],
+                        method="SLSQP", options={"ftol": 1e-12, "maxiter": 1000})
+        assert done.success, done.message
+        return done.x[:used]
+
+    best = qp_optimum(np.array(pair_weights))
+    expected = np.zeros(NF)
+    expected[:used] = best
+    assert np.allclose(weights[used:], 0)
+    assert svmrank_objective(weights, data, c) == pytest.approx(svmrank_objective(expected, data, c), rel=1e-4)
+    assert np.allclose(weights, expected, atol=2e-3), (weights[:used], best)
+    # Both the C / queries scaling and the per-query pair weighting move the optimum on this data set, so a ranker
+    # without either would fail the checks above.
+    without_scaling = qp_optimum(np.array(pair_weights) * 4)
+    without_pair_weights = qp_optimum(np.full(m, c / 4))
+    assert not np.allclose(without_scaling, best, atol=2e-2)
+    assert not np.allclose(without_pair_weights, best, atol=2e-2)

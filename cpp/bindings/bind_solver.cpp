@@ -158,7 +158,8 @@ void bind_solver(py::module_& m) {
 
   py::class_<DatasetWriter>(m, "DatasetWriter",
                             "Writes SVMrank training data (labels from the O1 ranking) and a CSV sidecar of the\n"
-                            "nodes a solve(..., recorder=...) observes. Never overwrites a file.\n"
+                            "nodes a solve(..., recorder=...) observes. Never overwrites a file. The files appear\n"
+                            "under their names only at close() (or the end of a with-block), complete.\n"
                             "label_rule='paper' (default): label 1 for the top label_fraction, ties together, the best\n"
                             "group always in; 'authors': the top 10% with ties, capped at label_fraction (labels.hpp).\n"
                             "max_nodes > 0: write at most that many nodes, then stop the solve (status 'node_limit').")
@@ -181,9 +182,14 @@ void bind_solver(py::module_& m) {
       .def_property_readonly("full", &DatasetWriter::full, "Whether max_nodes nodes have been written.")
       .def_property_readonly("label_rule", [](const DatasetWriter& w) { return std::string(label_rule_name(w.label_rule())); })
       .def_property_readonly("max_nodes", &DatasetWriter::max_nodes)
-      .def("close", &DatasetWriter::close)
+      .def("close", &DatasetWriter::close, "Publish both files under their final names (OutputError if a write failed).")
+      .def("discard", &DatasetWriter::discard, "Remove both files unpublished.")
       .def("__enter__", [](DatasetWriter& w) -> DatasetWriter& { return w; }, py::return_value_policy::reference)
-      .def("__exit__", [](DatasetWriter& w, py::args) { w.close(); });
+      // A with-block publishes the files when it ends normally and discards them when it ends by an exception.
+      .def("__exit__", [](DatasetWriter& w, const py::object& type, const py::object&, const py::object&) {
+        if (type.is_none()) w.close();
+        else w.discard();
+      });
 
   m.def("o1_labels",
         [](const std::vector<double>& scores, const py::object& fraction, const py::object& rule) {

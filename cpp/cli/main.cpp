@@ -210,12 +210,6 @@ Arguments parse(int argc, char** argv) {
     selector = "linear";
     args.options.linear_weights = std::move(model.weights);
     args.model_name = model.name;
-  } else if (args.options.o0_when_cardinals) {
-    throw mlcbs::InputError("", 0, "--o0WhenCardinals 1 is an option of the learned selector: it needs --model");
-  } else if (args.options.shortlist > 0) {
-    throw mlcbs::InputError("", 0, "--shortlist is an option of the learned selector: it needs --model");
-  } else if (selector == "linear") {
-    throw mlcbs::InputError("", 0, "--selector linear needs weights: use --model NAME|FILE.json");
   }
   if (have_label_fraction && args.collect_prefix.empty())
     throw mlcbs::InputError("", 0, "option --labelFraction needs --collect PREFIX");
@@ -237,9 +231,11 @@ std::string paths_text(const mlcbs::Grid& grid, const std::vector<mlcbs::Path>& 
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto started = mlcbs::Deadline::Clock::now();
   try {
     const Arguments args = parse(argc, argv);
-    const mlcbs::Deadline deadline(args.options.time_limit_s, args.options.clock);  // covers reading the input too
+    // The limit covers the whole process: parsing, reading, solving, writing and the exit (no CT is freed).
+    const mlcbs::Deadline deadline = mlcbs::Deadline::for_process(args.options.time_limit_s, args.options.clock, started);
     mlcbs::SolveResult result;
     std::optional<mlcbs::Instance> instance;
     try {
@@ -258,7 +254,8 @@ int main(int argc, char** argv) {
           if (c == ',' || c == '"' || c == '\n' || c == '\r') c = '_';
         recorder.emplace(args.svmrank_out(), args.sidecar_out(), name, 1, args.label_fraction);
       }
-      result = mlcbs::solve(*instance, args.options, recorder ? &*recorder : nullptr, deadline);
+      result = mlcbs::solve(*instance, args.options, recorder ? &*recorder : nullptr, deadline,
+                            mlcbs::Teardown::LeaveToExit);
       if (recorder) recorder->close();  // OutputError (exit 4) if anything written was lost
     }
     if (result.status == mlcbs::Status::Optimal) {

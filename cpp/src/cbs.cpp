@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/heuristic.hpp"
 #include "mlcbs/memory.hpp"
 #include "mlcbs/reasoning.hpp"
+#include "left_to_exit.hpp"
 #include "search.hpp"
 
 namespace mlcbs {
@@ -91,9 +93,16 @@ void validate_options(const SolverOptions& o) {
   if (o.heuristic == nullptr) throw InputError("", 0, "no heuristic given");
   check_weights(o);
   if (o.selector == nullptr) throw InputError("", 0, "no conflict selector given");
+  // The learned selector's options, checked here for every front door (the executable's flags and Python's
+  // keyword arguments are both named).
+  const std::string python_way = " (Python: selector='linear', linear_weights=mlcbs.load_model(...))";
+  if (o.selector->takes_weights && o.linear_weights.empty())
+    throw InputError("", 0, "the " + std::string(o.selector->name) + " selector needs weights: use --model NAME|FILE.json" + python_way);
+  if (!o.selector->takes_weights && o.o0_when_cardinals)
+    throw InputError("", 0, "--o0WhenCardinals 1 (o0_when_cardinals=True) is an option of the learned selector: it needs --model" + python_way);
+  if (!o.selector->takes_weights && o.shortlist > 0)
+    throw InputError("", 0, "--shortlist is an option of the learned selector: it needs --model" + python_way);
   make_selector(*o.selector, o.linear_weights, o.o0_when_cardinals, o.shortlist);  // the weight count
-  if (o.shortlist > 0 && !o.selector->takes_weights)
-    throw InputError("", 0, "a shortlist is an option of the learned selector, not of '" + std::string(o.selector->name) + "'");
 }
 
 void set_named_options(SolverOptions& o, const std::string& heuristic, const std::string& selector) {
@@ -121,7 +130,7 @@ SolveResult solve(const Instance& instance, const SolverOptions& options, NodeOb
 }
 
 SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObserver* observer,
-                  const Deadline& deadline) {
+                  const Deadline& deadline, Teardown teardown) {
   validate_options(given);
   SolverOptions options = given;
   if (options.memory_limit_mb == 0) options.memory_limit_mb = default_memory_limit_mb();  // resolved once
@@ -136,6 +145,7 @@ SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObse
   std::vector<std::vector<int>> to_goal, from_start;
   SearchProblem problem{&grid, {}, instance.starts(), instance.goals(), {}, {}, {}, {}};
   SolveResult result;
+  std::unique_ptr<Search> search;
   try {
     for (int a = 0; a < k; ++a) {
       deadline.check();
@@ -145,12 +155,15 @@ SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObse
     }
     for (const auto& d : to_goal) problem.distance_to_goal.push_back(&d);
     for (const auto& d : from_start) problem.distance_from_start.push_back(&d);
-    result = Search(problem, options, deadline, nullptr, observer).run();
+    search = std::make_unique<Search>(problem, options, deadline, nullptr, observer);
+    if (teardown == Teardown::LeaveToExit) search->leave_memory_to_exit();
+    result = search->run();
   } catch (const TimeLimitReached&) {
     result = stopped(Status::Timeout, deadline);
   } catch (const std::bad_alloc&) {
     result = stopped(Status::MemoryLimit, deadline);
   }
+  if (teardown == Teardown::LeaveToExit) detail::leave_to_exit(search);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   result.stats.peak_rss_mb = usage.ru_maxrss / 1024.0;  // Linux reports kilobytes

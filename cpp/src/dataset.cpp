@@ -1,11 +1,13 @@
 #include "mlcbs/dataset.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "mlcbs/error.hpp"
 #include "mlcbs/labels.hpp"
@@ -14,16 +16,23 @@ namespace mlcbs {
 
 namespace {
 
-std::FILE* create_new(const std::string& path) {
-  if (path.find('\0') != std::string::npos) throw InputError(path, 0, "the file name contains a NUL byte");
-  // O_EXCL: an existing file is never overwritten, even one created by a concurrent run a moment ago.
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0 && errno == EEXIST) throw InputError(path, 0, "already exists; refusing to overwrite it");
-  if (fd < 0) throw OutputError(path, std::string("cannot be created: ") + std::strerror(errno));
+// A new temporary file beside `final` (<final>.partial-XXXXXX), written while recording and published under the final
+// name only when complete (DatasetWriter::close), so that an interrupted or failed run leaves nothing under it.
+std::FILE* create_temporary(const std::string& final, std::string& temporary) {
+  if (final.find('\0') != std::string::npos) throw InputError(final, 0, "the file name contains a NUL byte");
+  struct stat info {};
+  if (::lstat(final.c_str(), &info) == 0) throw InputError(final, 0, "already exists; refusing to overwrite it");
+  std::vector<char> name(final.begin(), final.end());
+  for (const char c : std::string(".partial-XXXXXX")) name.push_back(c);
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) throw OutputError(final, std::string("cannot be created: ") + std::strerror(errno));
+  temporary = name.data();
   std::FILE* f = ::fdopen(fd, "w");
   if (f == nullptr) {
     ::close(fd);
-    throw OutputError(path, "cannot be opened for writing");
+    ::unlink(temporary.c_str());
+    throw OutputError(final, "cannot be opened for writing");
   }
   return f;
 }
@@ -89,21 +98,27 @@ DatasetWriter::DatasetWriter(const std::string& svmrank_path, const std::string&
   if (first_qid < 1) throw InputError("", 0, "the first qid must be at least 1");
   if (instance_.find_first_of(",\"\n") != std::string::npos)
     throw InputError("", 0, "instance name '" + instance_ + "' must not contain commas, quotes or newlines");
-  svmrank_ = create_new(svmrank_path);
+  svmrank_ = create_temporary(svmrank_path, svmrank_temporary_);
   try {
-    sidecar_ = create_new(sidecar_path);
+    sidecar_ = create_temporary(sidecar_path, sidecar_temporary_);
   } catch (...) {
     std::fclose(svmrank_);
+    ::unlink(svmrank_temporary_.c_str());
     throw;
   }
   std::fprintf(sidecar_, "qid,instance,node_id,depth,conflict,a1,a2,kind,loc1,loc2,t,cardinality,o1_score,label,chosen,reasoning\n");
 }
 
-DatasetWriter::~DatasetWriter() {
-  try {
-    close();
-  } catch (const InputError&) {  // a destructor must not throw; close() explicitly to see write errors
-  }
+DatasetWriter::~DatasetWriter() { discard(); }
+
+void DatasetWriter::discard() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (svmrank_ == nullptr) return;
+  std::fclose(svmrank_);
+  std::fclose(sidecar_);
+  svmrank_ = sidecar_ = nullptr;
+  ::unlink(svmrank_temporary_.c_str());
+  ::unlink(sidecar_temporary_.c_str());
 }
 
 void DatasetWriter::close() {
@@ -111,8 +126,29 @@ void DatasetWriter::close() {
   if (svmrank_ == nullptr) return;
   const bool svmrank_ok = finish(svmrank_), sidecar_ok = finish(sidecar_);
   svmrank_ = sidecar_ = nullptr;
-  if (!svmrank_ok) throw OutputError(svmrank_path_, "write error: the dataset is incomplete");
-  if (!sidecar_ok) throw OutputError(sidecar_path_, "write error: the sidecar is incomplete");
+  const auto drop = [&] {
+    ::unlink(svmrank_temporary_.c_str());
+    ::unlink(sidecar_temporary_.c_str());
+  };
+  if (!svmrank_ok || !sidecar_ok) {
+    drop();
+    throw OutputError(svmrank_ok ? sidecar_path_ : svmrank_path_, "write error: nothing was written");
+  }
+  // link() publishes atomically and fails if the name exists (a concurrent run): never over another file.
+  if (::link(svmrank_temporary_.c_str(), svmrank_path_.c_str()) != 0) {
+    const int error = errno;
+    drop();
+    if (error == EEXIST) throw InputError(svmrank_path_, 0, "already exists; refusing to overwrite it");
+    throw OutputError(svmrank_path_, std::string("cannot be written: ") + std::strerror(error));
+  }
+  if (::link(sidecar_temporary_.c_str(), sidecar_path_.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(svmrank_path_.c_str());  // both or neither
+    drop();
+    if (error == EEXIST) throw InputError(sidecar_path_, 0, "already exists; refusing to overwrite it");
+    throw OutputError(sidecar_path_, std::string("cannot be written: ") + std::strerror(error));
+  }
+  drop();
 }
 
 void DatasetWriter::observe(const NodeObservation& o) {

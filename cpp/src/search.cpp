@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <thread>
 #include <optional>
 
@@ -11,6 +12,7 @@
 #include "mlcbs/memory.hpp"
 #include "mlcbs/node_features.hpp"
 #include "mlcbs/node_view.hpp"
+#include "left_to_exit.hpp"
 #include "node_lookahead.hpp"
 
 namespace mlcbs {
@@ -198,6 +200,14 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
     const NodeView node_view{node, view, *problem_.grid, individual_costs_, resolved_, deadline_,
                              [this, &view](int a) { return mdd_of(*view[a]); }};
     std::unique_ptr<NodeLookahead> lookahead;
+    // A timeout that ends the process leaves the lookahead's children (up to two per conflict) to its exit.
+    struct LeftOnUnwind {
+      std::unique_ptr<NodeLookahead>& lookahead;
+      bool leave;
+      ~LeftOnUnwind() {
+        if (leave && std::uncaught_exceptions() > 0) detail::leave_to_exit(lookahead);
+      }
+    } left_on_unwind{lookahead, leave_to_exit_};
     if (selector_->needs_lookahead() || observer_ != nullptr) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
     // Recording scores every child: build them all at once, on several threads when there are enough.
     if (observer_ != nullptr && threads_ > 1 && node.conflicts.size() >= 4) {
@@ -309,6 +319,7 @@ bool Search::build_deferred(CTNode& node) {
 
 std::unique_ptr<CTNode> Search::make_child(Worker& w, const CTNode& parent, const std::vector<const AgentState*>& view,
                                            const Conflict& conflict, int side, const LowLevelMemo::Versions* versions) {
+  deadline_.check();  // a lookahead can build thousands of children without a low-level search (memo hits)
   if ((++children_built_ & 31) == 0 && resident_mb() > memory_limit_mb_) throw MemoryLimitReached{};
   const ConstraintList added = split(w, conflict, side, view);
   auto child = std::make_unique<CTNode>();

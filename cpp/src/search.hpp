@@ -77,6 +77,8 @@ class Search {
   // Runs to a status. With propagate_timeout, TimeLimitReached and MemoryLimitReached escape (sub-searches),
   // else they are a status.
   SolveResult run(bool propagate_timeout = false);
+  // The process exits after this search: what a timeout interrupts (a lookahead's children) is not freed either.
+  void leave_memory_to_exit() { leave_to_exit_ = true; }
 
  private:
   Status search(SolveResult& result);
@@ -164,6 +166,7 @@ class Search {
   std::vector<std::unique_ptr<ExtraWorker>> extra_workers_;
   int threads_;                        // for lookaheads that build every child (recording)
   double memory_limit_mb_;
+  bool leave_to_exit_ = false;
   std::atomic<std::uint64_t> children_built_{0};  // the memory limit is checked every few children
   std::atomic<std::uint64_t> next_version_{1};    // AgentState::version of the next state created or changed
   std::unique_ptr<LowLevelMemo> memo_;

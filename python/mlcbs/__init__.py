@@ -7,15 +7,16 @@
     >>> res.status, res.cost, res.stats["hl_expanded"]
     >>> mlcbs.validate(inst, res.paths)   # raises ValueError if the paths are not a solution
 
-Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line and problem.
+Bad input raises ``mlcbs.InputError`` (a ``ValueError``) naming the file, line and problem; an output that cannot
+be written raises ``mlcbs.OutputError`` (an ``InputError``) naming the file.
 """
 
 from ._core import (DEFAULT_CONFIGURATION, FEATURE_SCHEMA_VERSION, PAPER_BASELINE, DatasetWriter, Grid, InputError,
-                    Instance, SolveResult, cgroup_memory_limit_mb, check_solution, configurations,
+                    Instance, OutputError, SolveResult, cgroup_memory_limit_mb, check_solution, configurations,
                     default_memory_limit_mb, feature_names, o1_labels, solve, sum_of_costs)
 
 __all__ = ["DEFAULT_CONFIGURATION", "FEATURE_SCHEMA_VERSION", "PAPER_BASELINE", "configurations",
-           "DatasetWriter", "Grid", "InputError", "Instance", "SolveResult", "cgroup_memory_limit_mb",
+           "DatasetWriter", "Grid", "InputError", "Instance", "OutputError", "SolveResult", "cgroup_memory_limit_mb",
            "check_solution", "default_memory_limit_mb", "feature_names", "o1_labels", "solve", "sum_of_costs", "validate",
            "DataSet", "Model", "Provenance", "load_model", "models", "read_model", "save_model", "__version__"]
 

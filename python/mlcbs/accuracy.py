@@ -23,7 +23,7 @@ from pathlib import Path
 
 from . import protocol
 from .errors import reports_input_errors
-from .files import InputError
+from .files import InputError, read_csv_table, write_new
 from .model_files import load_model, model_path
 from .o0_order import SIDECAR_COLUMNS, o0_keys
 from .ranker import instance_of_qid, load_svmrank, metrics
@@ -43,7 +43,7 @@ def references(test: Path, data=None) -> dict:
     sidecar = test.with_suffix(".csv")
     if not sidecar.is_file():
         return {}
-    df = o0_keys(pd.read_csv(sidecar, usecols=lambda c: c in SIDECAR_COLUMNS | {"label"}), test, data)
+    df = o0_keys(read_csv_table(sidecar, usecols=lambda c: c in SIDECAR_COLUMNS | {"label"}), test, data)
     o0_pick = df.sort_values(["qid", "order", "reasoning_order", "t", "conflict"]).groupby("qid").head(1)
     return {"labelled_share": float(df.groupby("qid")["label"].mean().mean()),
             "o0_top_pick": float(o0_pick["label"].mean())}
@@ -106,9 +106,7 @@ def main(argv: list[str] | None = None) -> int:
     text = markdown(table(a.data, a.maps, a.models, a.reasoning))
     print(text)
     if a.out is not None:
-        a.out.parent.mkdir(parents=True, exist_ok=True)
-        with open(a.out, "x") as f:
-            f.write(text + "\n")
+        write_new(a.out, text + "\n")
     return 0
 
 

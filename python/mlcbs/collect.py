@@ -24,7 +24,7 @@ labelled by O1, so the data show what O1 would pick in the states the model reac
 
 Instances are the paper's: k start/goal pairs drawn at random in the map's largest connected component,
 one per seed. Each instance writes `<name>.svmrank` and `<name>.csv` in the output folder; they appear
-only when the instance is finished (written under a `.partial` name first), and `manifest.csv` gets one
+only when the instance is finished (mlcbs.DatasetWriter publishes them complete), and `manifest.csv` gets one
 row per finished instance, so an interrupted collection resumes with the instances not yet done. The row
 records the caps and the label rule used; resuming a folder with other settings is refused.
 
@@ -60,7 +60,7 @@ from .model_files import load_model, model_path
 from .runs import run_in_pool, sha256_bytes
 from .errors import reports_input_errors
 from . import protocol
-from .files import InputError, publish, read_rows, read_text
+from .files import InputError, publish, read_bytes, read_rows, read_text
 
 
 @dataclass(frozen=True)
@@ -86,7 +86,7 @@ LATER_SETTINGS = ("reasoning", "clock", "follow")  # rows written before these e
 def followed_name(model: str) -> str:
     """How a manifest names a followed model: its reference and its content's hash (a retrained model of the same
     name is another trajectory)."""
-    return f"{model}@{sha256_bytes(model_path(model).read_bytes())[:12]}"
+    return f"{model}@{sha256_bytes(read_bytes(model_path(model)))[:12]}"
 
 
 def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, selector: str = "o1",
@@ -105,19 +105,19 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
         raise InputError("selector 'linear' is followed with a model (follow=...), and only it")
     choice = {"selector": selector, "linear_weights": load_model(follow)} if follow else {"selector": selector}
     final = {ext: out_dir / f"{job.name}.{ext}" for ext in ("svmrank", "csv")}
-    unfinished = {ext: out_dir / f"{job.name}.{ext}.partial" for ext in final}
-    for p in unfinished.values():  # left by an interrupted run of this same job
+    for p in final.values():  # a job not in the manifest: its files are left by a run killed before its row
         p.unlink(missing_ok=True)
-    with mlcbs.DatasetWriter(str(unfinished["svmrank"]), str(unfinished["csv"]), job.name,
+        for left in out_dir.glob(f"{p.name}.partial-*"):  # the writer's temporaries, left by a killed run
+            left.unlink(missing_ok=True)
+    # The writer publishes both files at the end of the block, complete, or nothing if the solve fails.
+    with mlcbs.DatasetWriter(str(final["svmrank"]), str(final["csv"]), job.name,
                              label_fraction=label_fraction, label_rule=label_rule,
                              max_nodes=max_nodes_per_instance) as writer:
         result = mlcbs.solve(instance, time_limit=time_limit, **choice, recorder=writer, seed=job.seed,
                              threads=threads, clock=clock, **(protocol.REASONING if reasoning else {}))
         written, skipped = writer.nodes_written, writer.nodes_skipped
-    if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
-        raise AssertionError(f"{job.name}: validated cost differs from the reported one")
-    for ext in final:
-        os.replace(unfinished[ext], final[ext])
+        if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
+            raise AssertionError(f"{job.name}: validated cost differs from the reported one")
     return {"name": job.name, "map": Path(job.map_path).name, "k": job.k, "seed": job.seed, "status": result.status,
             "cost": "" if result.cost is None else result.cost, "nodes_written": written, "nodes_skipped": skipped,
             "hl_expanded": result.stats["hl_expanded"], "runtime_s": result.stats["runtime_s"],

@@ -36,7 +36,8 @@ from omegaconf import MISSING, DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from . import protocol
-from .files import InputError
+from .errors import report
+from .files import InputError, read_text
 from .model_files import is_model_name, models
 from .runs import Job, check_results_file, is_done, record, run_job
 
@@ -353,13 +354,12 @@ def run_one(cfg: DictConfig) -> str:
 def run(cfg: DictConfig) -> Any:
     try:
         return run_one(cfg)
-    except InputError as e:
+    except (InputError, OSError) as e:
         from hydra.core.hydra_config import HydraConfig
         from hydra.types import RunMode
         if HydraConfig.initialized() and HydraConfig.get().mode == RunMode.RUN:
-            print(f"error: {e}", file=sys.stderr)  # one line and status 2, as the project's other commands
-            sys.exit(2)
-        raise  # in a sweep the launcher reports it (the sweeper's checks catch most before anything runs)
+            sys.exit(report(e))  # one line and status 2 (bad input) or 4 (cannot write), as the other commands
+        raise  # in a sweep the sweeper reports it with the same status (hydra_plugins.mlcbs_hydra.sweeper)
 
 
 APP_CONFIG_DIR: Optional[str] = None  # set while the app runs: hydra_plugins.mlcbs_hydra.search_path reads it
@@ -371,15 +371,43 @@ def main() -> None:
     global APP_CONFIG_DIR
     APP_CONFIG_DIR = str(config_dir())
     args = sys.argv[1:]
+    given = None
     for i, arg in enumerate(args):
         if arg in ("--config-dir", "-cd") and i + 1 < len(args):
-            args[i:i + 2] = ["--config-path", str(Path(args[i + 1]).resolve())]
+            given = Path(args[i + 1]).resolve()
+            args[i:i + 2] = ["--config-path", str(given)]
             break
         if arg.startswith("--config-dir="):
-            args[i] = f"--config-path={Path(arg.split('=', 1)[1]).resolve()}"
+            given = Path(arg.split("=", 1)[1]).resolve()
+            args[i] = f"--config-path={given}"
             break
+    if given is not None:
+        try:
+            check_config_dir(given)
+        except InputError as e:
+            sys.exit(report(e))
     sys.argv[1:] = args
     run()
+
+
+def check_config_dir(folder: Path) -> None:
+    """The refusals of mlcbs.files for a user's config folder, before Hydra reads it (which would skip a FIFO,
+    hang on a device and end in a traceback on text that is not UTF-8): a folder, whose .yaml files are regular
+    UTF-8 YAML files of at most 1 MB."""
+    import yaml
+
+    if not folder.is_dir():
+        raise InputError(f"{folder}: not a config folder (no such directory)")
+    for path in sorted(folder.rglob("*.yaml")):
+        text = read_text(path, max_bytes=1 << 20)
+        try:
+            yaml.safe_load(text)
+        except yaml.YAMLError as e:
+            mark = getattr(e, "problem_mark", None)
+            where = f"{path}:{mark.line + 1}" if mark is not None else str(path)
+            raise InputError(f"{where}: not YAML ({getattr(e, 'problem', None) or e})") from None
+        except RecursionError:
+            raise InputError(f"{path}: not a config (nested too deeply)") from None
 
 
 if __name__ == "__main__":

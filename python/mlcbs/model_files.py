@@ -39,7 +39,7 @@ from pathlib import Path
 from typing import Any, Optional, Union
 
 from ._core import FEATURE_SCHEMA_VERSION, feature_names
-from .files import InputError, read_text
+from .files import InputError, read_json, write_new
 
 __all__ = ["DataSet", "Model", "Provenance", "is_model_name", "load_model", "model_path", "models", "package_version",
            "read_model", "save_model", "shipped_models_dir"]
@@ -146,7 +146,7 @@ def shipped_models_dir() -> Path:
     override = os.environ.get("MLCBS_MODELS_DIR")
     if override:
         return Path(override)
-    return Path(str(resources.files("mlcbs"))) / "shipped_models"
+    return Path(str(resources.files("mlcbs").joinpath("shipped_models")))  # also in an editable install
 
 
 def models() -> list:
@@ -181,10 +181,7 @@ def read_model(ref: ModelRef) -> Model:
     feature schema or feature names, a wrong number of weights, weights that are not finite numbers."""
     path = model_path(ref)
     shown = os.fsdecode(path)
-    try:
-        model = json.loads(read_text(path))
-    except json.JSONDecodeError as e:
-        raise InputError(f"{shown}: not a model file (bad JSON: {e})") from None
+    model = read_json(path, what="a model file")
     if not isinstance(model, dict):
         raise InputError(f"{shown}: not a model file (not a JSON object)")
     missing = [k for k in ("schema_version", "feature_names", "weights") if k not in model]
@@ -235,6 +232,4 @@ def save_model(path: os.PathLike, weights, settings: Optional[dict] = None, metr
             provenance = Provenance.from_dict(provenance, str(path))
         model["provenance"] = provenance.to_dict()
     text = json.dumps(model, indent=1)  # a NaN metric (no query with pairs) is written as NaN, as json does
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "x", encoding="utf-8") as f:
-        f.write(text + "\n")
+    write_new(path, text + "\n")

@@ -39,7 +39,7 @@ import mlcbs
 from mlcbs import _core
 from mlcbs.errors import reports_input_errors
 from mlcbs.collect import parse_seeds
-from mlcbs.files import InputError, read_text
+from mlcbs.files import InputError, read_csv_table, read_text
 from mlcbs.o0_order import SIDECAR_COLUMNS, o0_keys
 from mlcbs.model_files import DataSet, Provenance, load_model, read_model, save_model  # noqa: F401 (re-exported)
 
@@ -49,6 +49,7 @@ class RankData:
     x: np.ndarray      # (conflicts, features)
     y: np.ndarray      # labels, 1 = among the oracle's best
     qid: np.ndarray    # query (CT node) of each row; rows of a query are contiguous
+    source: str = "<data>"  # the file it was read from, for messages
 
     def queries(self):
         starts = np.flatnonzero(np.r_[True, self.qid[1:] != self.qid[:-1]])
@@ -63,7 +64,7 @@ def load_svmrank(path: Path) -> RankData:
         x, y, qid = _core.read_svmrank(path, len(mlcbs.feature_names()))
     except (ValueError, OSError) as e:
         raise InputError(f"{path}: not SVMrank data with {len(mlcbs.feature_names())} features ({e})") from None
-    return RankData(x, y.astype(int), qid)
+    return RankData(x, y.astype(int), qid, str(path))
 
 
 LABEL_TIES = ("equal", "o0")  # how equal O1 scores are ranked for the labels (relabel)
@@ -76,17 +77,11 @@ def relabel(data: RankData, svmrank: Path, label_fraction: float, label_rule: st
     ties="equal" (the paper's): conflicts of equal O1 score get equal labels. ties="o0": they are ranked by O0's
     order (mlcbs.o0_order), the order in which the O1 oracle picks among them when it searches (oracle.cpp), so the
     labels rank what the followed oracle did; only conflicts equal in both get equal labels."""
-    import pandas as pd
-
     if ties not in LABEL_TIES:
         raise InputError(f"label ties must be one of {', '.join(LABEL_TIES)}, not {ties!r}")
     sidecar = svmrank.with_suffix(".csv")
     columns = {"qid", "o1_score"} | (SIDECAR_COLUMNS if ties == "o0" else set())
-    try:
-        table = pd.read_csv(sidecar, usecols=lambda c: c in columns, dtype={"qid": np.int64, "o1_score": np.float64})
-    except (OSError, ValueError) as e:
-        raise InputError(f"{sidecar}: cannot read the columns {', '.join(sorted(columns))} to relabel {svmrank} "
-                         f"({e})") from None
+    table = read_csv_table(sidecar, usecols=lambda c: c in columns, dtype={"qid": np.int64, "o1_score": np.float64})
     if not columns <= set(table.columns):
         raise InputError(f"{sidecar}: has no column {', '.join(sorted(columns - set(table.columns)))} to relabel "
                          f"{svmrank} with ties={ties}")
@@ -97,7 +92,7 @@ def relabel(data: RankData, svmrank: Path, label_fraction: float, label_rule: st
     y = np.empty_like(data.y)
     for lo, hi in data.queries():
         y[lo:hi] = mlcbs.o1_labels(scores[lo:hi].tolist(), label_fraction, label_rule=label_rule)
-    return RankData(data.x, y, data.qid)
+    return RankData(data.x, y, data.qid, data.source)
 
 
 def _o0_tiebroken(table) -> np.ndarray:
@@ -113,8 +108,13 @@ def _o0_tiebroken(table) -> np.ndarray:
     return -pd.Series(key).groupby(qid).rank(method="dense").to_numpy(np.float64)
 
 
+class Unlearnable(InputError):
+    """A data set with no query holding both a conflict labelled 1 and one labelled 0: nothing to rank."""
+
+
 def pairwise(data: RankData, pairs_per_query: int, seed: int) -> tuple[np.ndarray, np.ndarray, int]:
-    """Difference vectors (better - worse), their sample weights, and the number of queries with pairs."""
+    """Difference vectors (better - worse), their sample weights, and the number of queries with pairs; Unlearnable
+    when no query has both labels."""
     rng = np.random.default_rng(seed)
     diffs, weights, queries = [], [], 0
     for lo, hi in data.queries():
@@ -129,7 +129,8 @@ def pairwise(data: RankData, pairs_per_query: int, seed: int) -> tuple[np.ndarra
         weights.append(np.full(len(pairs), 1.0 / len(pairs)))
         queries += 1
     if queries == 0:
-        raise ValueError("no query has both a conflict labelled 1 and one labelled 0")
+        raise Unlearnable(f"{data.source}: nothing to learn: of {len(np.unique(data.qid))} queries (CT nodes), none has both a "
+                          "conflict labelled 1 and one labelled 0")
     return np.vstack(diffs), np.concatenate(weights), queries
 
 

@@ -33,7 +33,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import re
 import sys
 from pathlib import Path
@@ -43,7 +42,7 @@ import numpy as np
 import pandas as pd
 
 from .errors import reports_input_errors
-from .files import InputError, read_rows
+from .files import InputError, parse_json, read_rows, write_replacing
 
 REQUIRED = ["map", "scen", "k", "solver", "status", "runtime_s", "hl_expanded"]
 BOOTSTRAP = 10_000
@@ -54,6 +53,15 @@ BOOTSTRAP = 10_000
 def family(map_name: str) -> str:
     """A map's name in the report: the file name without .map and without a -vN suffix."""
     return re.sub(r"-v\d+$", "", str(map_name).removesuffix(".map"))
+
+
+def _check_job(job: str, source: str) -> None:
+    """InputError naming the file unless a run's `job` cell is empty or a JSON object whose options are an object."""
+    if not job:
+        return
+    d = parse_json(job, f"{source}: the job column", "a job description")
+    if not isinstance(d, dict) or not isinstance(d.get("options", {}), dict):
+        raise InputError(f"{source}: the job column is not a job description (a JSON object with an options object)")
 
 
 def _signature(job: str) -> str:
@@ -133,6 +141,9 @@ def load(paths: list[Path], time_limit: Optional[float] = None) -> pd.DataFrame:
     df["seed"] = df["seed"].replace("", "0") if "seed" in df.columns else "0"
     if "time_oracle_s" not in df.columns:
         df["time_oracle_s"] = np.nan
+    if "job" in df.columns:
+        for source, job in zip(df["source"], df["job"].fillna("")):
+            _check_job(job, source)
     df["signature"] = df["job"].fillna("").map(_signature) if "job" in df.columns else ""
     df["clock"] = df["job"].fillna("").map(_clock) if "job" in df.columns else "wall"
     df["label"] = df["solver"]
@@ -430,31 +441,31 @@ def plot_runtime_scatter(df: pd.DataFrame, baseline: str, path: Path) -> bool:
 
 # ---- the command -----------------------------------------------------------------------------------------------
 
-def _replace(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
-
-
 def write_report(paths: list[Path], out: Path, baseline: str = "CBSH2-WDG", time_limit: Optional[float] = None,
                  plots: bool = True) -> list[Path]:
-    """Writes the tables and plots of the results files into `out`; returns the files written."""
+    """Writes the tables and plots of the results files into `out` and returns them. The files are derived, so they
+    replace the older ones, all at once when all are written (files.write_replacing): a failed write (a full disk)
+    leaves the older report whole and no temporary file."""
     df = load([Path(p) for p in paths], time_limit)
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     t, r = table(df, baseline), ratios(df, baseline)
-    written = []
-    for name, text in (("table.md", table_markdown(t, baseline, clock_note(df))), ("table.csv", t.to_csv(index=False)),
-                       ("ratios.md", ratios_markdown(r)), ("ratios.csv", r.to_csv(index=False))):
-        _replace(out / name, text)
-        written.append(out / name)
-    if plots:
-        plot_success_vs_k(df, baseline, out / "success_vs_k.png")
-        plot_success_vs_time(df, baseline, out / "success_vs_time.png")
-        written += [out / "success_vs_k.png", out / "success_vs_time.png"]
-        if plot_runtime_scatter(df, baseline, out / "runtime_scatter.png"):
-            written.append(out / "runtime_scatter.png")
-    return written
+
+    def make(staging: Path) -> list[str]:
+        names = []
+        for name, text in (("table.md", table_markdown(t, baseline, clock_note(df))),
+                           ("table.csv", t.to_csv(index=False)), ("ratios.md", ratios_markdown(r)),
+                           ("ratios.csv", r.to_csv(index=False))):
+            (staging / name).write_text(text, encoding="utf-8")
+            names.append(name)
+        if plots:
+            plot_success_vs_k(df, baseline, staging / "success_vs_k.png")
+            plot_success_vs_time(df, baseline, staging / "success_vs_time.png")
+            names += ["success_vs_k.png", "success_vs_time.png"]
+            if plot_runtime_scatter(df, baseline, staging / "runtime_scatter.png"):
+                names.append("runtime_scatter.png")
+        return names
+
+    return write_replacing(out, make)
 
 
 def read_markdown(written: list[Path]) -> str:
@@ -516,9 +527,6 @@ def main(argv: Optional[list[str]] = None) -> int:
     p.add_argument("--time-limit", type=float, help="seconds, for runs whose file has no time_limit column")
     p.add_argument("--no-plots", action="store_true")
     a = p.parse_args(argv)
-    for path in a.results:
-        if not path.is_file():
-            raise InputError(f"{path}: no such file")
     written = write_report(a.results, a.out, a.baseline, a.time_limit, plots=not a.no_plots)
     print(read_markdown(written))
     print("written: " + ", ".join(str(w) for w in written))

@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Callable, Iterable, Iterator, Optional
 
 import mlcbs
-from mlcbs.files import InputError, append_row, header_of, read_rows, read_text
+from mlcbs.files import InputError, append_row, header_of, read_bytes, read_rows, read_text
 
 __all__ = ["Job", "RUN_COLUMNS", "SOLVE_DEFAULTS", "EXTRA_COLUMNS", "columns", "run_job", "record", "is_done",
            "done_keys", "check_results_file", "run_in_pool", "run_jobs", "run_with_progress", "default_workers",
@@ -66,10 +66,7 @@ def sha256_bytes(data: bytes) -> str:
 
 @functools.lru_cache(maxsize=256)
 def _file_sha256(path: str, size: int, mtime_ns: int) -> str:
-    try:
-        return sha256_bytes(Path(path).read_bytes())
-    except OSError as e:
-        raise InputError(f"{path}: cannot be read ({e.strerror})") from None
+    return sha256_bytes(read_bytes(path))
 
 
 def file_sha256(path: os.PathLike | str) -> str:

@@ -45,5 +45,14 @@ TEST(named_options_are_checked_in_the_order_of_old_and_name_the_configuration) {
   o.pair_node_budget = 16;
   CHECK_THROWS_WITH(set_named_options(o, "bogus", "bogus"), InputError, "unknown heuristic 'bogus'");
   CHECK_THROWS_WITH(set_named_options(o, "wdg", "bogus"), InputError, "unknown conflict selector 'bogus'");
-  CHECK_THROWS_WITH(set_named_options(o, "wdg", "linear"), InputError, "needs 72 weights, got 0");
+  CHECK_THROWS_WITH(set_named_options(o, "wdg", "linear"), InputError, "the linear selector needs weights");
+  o.linear_weights = {1.0};
+  CHECK_THROWS_WITH(set_named_options(o, "wdg", "linear"), InputError, "needs 72 weights, got 1");
+  // The learned selector's options are refused without it, whichever front door set them.
+  o.linear_weights.clear();
+  o.o0_when_cardinals = true;
+  CHECK_THROWS_WITH(set_named_options(o, "wdg", "o0"), InputError, "is an option of the learned selector: it needs --model");
+  o.o0_when_cardinals = false;
+  o.shortlist = 3;
+  CHECK_THROWS_WITH(set_named_options(o, "wdg", "o1"), InputError, "--shortlist is an option of the learned selector");
 }

@@ -100,10 +100,14 @@ struct SolveResult {
 // takes is oracle time, and the memoised pair weights it leaves may steer the search slightly differently.
 class NodeObserver;
 SolveResult solve(const Instance& instance, const SolverOptions& options, NodeObserver* observer = nullptr);
+// What becomes of the search's memory (its CT) when it ends. Free: freed before solve returns. LeaveToExit: left
+// allocated, for a caller that exits right after (the executable): freeing a CT of gigabytes takes seconds
+// that the process's time limit would not cover.
+enum class Teardown : unsigned char { Free, LeaveToExit };
 // The same within a deadline that started earlier (the executable's also covers reading the input);
 // options.time_limit_s is then ignored.
 class Deadline;
 SolveResult solve(const Instance& instance, const SolverOptions& options, NodeObserver* observer,
-                  const Deadline& deadline);
+                  const Deadline& deadline, Teardown teardown = Teardown::Free);
 
 }  // namespace mlcbs

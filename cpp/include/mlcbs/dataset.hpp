@@ -28,7 +28,10 @@ struct RecordingFull : TimeLimitReached {};
 
 class DatasetWriter : public NodeObserver {
  public:
-  // Creates both files; an existing file is never overwritten (InputError). Queries are numbered from first_qid.
+  // Records into two temporary files beside the final names (<path>.partial-XXXXXX); close() publishes them under
+  // the final names, discard() (or destroying an unclosed writer) removes them, so that a failed or interrupted
+  // run leaves nothing under the final names. An existing file is never overwritten (InputError, here and at
+  // close). Queries are numbered from first_qid.
   // With max_nodes > 0, the writer writes at most max_nodes nodes: right after the last one it throws
   // RecordingFull, which ends the solve (and so does any later observation).
   DatasetWriter(const std::string& svmrank_path, const std::string& sidecar_path, std::string instance_name,
@@ -38,10 +41,12 @@ class DatasetWriter : public NodeObserver {
   DatasetWriter& operator=(const DatasetWriter&) = delete;
 
   void observe(const NodeObservation& observation) override;
-  // Flushes, syncs and closes both files (also done by the destructor, which cannot report errors); throws
-  // OutputError if anything written was lost. Observing afterwards is an error. Thread-safe: solves running
-  // in several threads may share one writer; each node is written whole.
+  // Flushes, syncs and closes both files and publishes them under their final names; throws OutputError (and
+  // publishes nothing) if anything written was lost. Observing afterwards is an error. Thread-safe: solves
+  // running in several threads may share one writer; each node is written whole.
   void close();
+  // Closes and removes both files without publishing them (done by the destructor of an unclosed writer).
+  void discard();
   int next_qid() const { return locked(next_qid_); }
   int nodes_written() const { return locked(written_); }
   int nodes_skipped() const { return locked(skipped_); }
@@ -59,7 +64,7 @@ class DatasetWriter : public NodeObserver {
     return value;
   }
   mutable std::mutex mutex_;
-  std::string svmrank_path_, sidecar_path_;
+  std::string svmrank_path_, sidecar_path_, svmrank_temporary_, sidecar_temporary_;
   std::FILE* svmrank_ = nullptr;
   std::FILE* sidecar_ = nullptr;
   std::string instance_;

@@ -56,9 +56,9 @@ class MlcbsSweeper(BasicSweeper):
             tic = time.perf_counter()
             todo, pending, skipped = sweep.check_jobs(self.hydra_context.config_loader, self.config, jobs,
                                                       self.skip_done)
-        except ValueError as e:  # a bad job config (InputError is a ValueError): one line, status 2, nothing ran
-            print(f"error: {e}", file=sys.stderr)
-            sys.exit(2)
+        except (ValueError, OSError) as e:  # a bad job config (InputError is a ValueError): one line, nothing ran
+            from mlcbs.errors import report
+            sys.exit(report(e) or 2)
         log.info(f"{len(jobs)} jobs, checked in {time.perf_counter() - tic:.1f} s: {skipped} already done, "
                  f"{len(todo)} to run")
         if self.dry_run:
@@ -87,8 +87,11 @@ class MlcbsSweeper(BasicSweeper):
                 bar.finish()
         sweep.write_report(self.config, list(pending) or [Path(str(OmegaConf.select(self.config, "results")))])
         if failed:
+            from mlcbs.errors import exit_status
             overrides, first = failed[0]
             print(f"error: {len(failed)} of {initial_job_idx} jobs failed (logs under {sweep_dir}); the first, "
-                  f"{' '.join(overrides)}: {first._return_value!r}", file=sys.stderr)
-            sys.exit(1)
+                  f"{' '.join(overrides)}: {first._return_value}", file=sys.stderr)
+            # Bad input or an unwritable output (statuses 2 and 4, as the executable's) when every failure is one
+            statuses = {exit_status(r._return_value) for _, r in failed}
+            sys.exit(statuses.pop() if len(statuses) == 1 and None not in statuses else 1)
         return returns

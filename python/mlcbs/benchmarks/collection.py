@@ -34,6 +34,7 @@ from pathlib import Path
 import mlcbs
 
 from .. import protocol
+from ..errors import reports_input_errors
 from ..model_files import SCHEMA_FEATURES
 
 # What `before` runs: only the API every release has had (no threads, no reuse option).
@@ -92,6 +93,7 @@ def same_data(a: Path, b: Path) -> bool:
             and schema1_lines(a.with_suffix(".svmrank")) == schema1_lines(b.with_suffix(".svmrank")))
 
 
+@reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", nargs="+", default=list(protocol.SHORT_NAMES), choices=list(protocol.SHORT_NAMES))

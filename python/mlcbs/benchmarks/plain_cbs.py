@@ -17,6 +17,7 @@ import pandas as pd
 
 from ..configs import CONFIGS
 from ..runs import Job, run_jobs
+from mlcbs.errors import reports_input_errors
 
 
 def summarize(df: pd.DataFrame, time_limit: float) -> str:
@@ -29,6 +30,7 @@ def summarize(df: pd.DataFrame, time_limit: float) -> str:
     return "\n".join(lines)
 
 
+@reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", type=Path, default=Path("maps/movingai"))

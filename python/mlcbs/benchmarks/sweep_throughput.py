@@ -19,6 +19,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from mlcbs.errors import reports_input_errors
 
 DEFAULT_SWEEP = ["experiment=main", "map=random-20-20-25-v1", "k=22", "solver=cbsh2,ml-s", "instances=60",
                  "time_limit=10", "clock=cpu"]
@@ -43,6 +44,7 @@ def outcomes(rows: list[dict]) -> list[tuple]:
     return sorted(tuple(r[c] for c in OUTCOME) for r in rows)
 
 
+@reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--n-jobs", type=int, default=2, help="joblib worker processes")
