@@ -193,9 +193,11 @@ class ProductStates {
 
 }  // namespace
 
-bool mdds_dependent(const Mdd& a, const Mdd& b) { return mdds_dependent(a, b, 4096); }
+bool mdds_dependent(const Mdd& a, const Mdd& b, const Deadline* deadline) {
+  return mdds_dependent(a, b, 4096, deadline);
+}
 
-bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after) {
+bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after, const Deadline* deadline) {
   const int last = std::max(a.cost(), b.cost());
   // Depth-first through the product of the two MDDs, stopping at the first conflict-free joint path: when the
   // agents are independent (the common answer) this visits about one path instead of the whole product.
@@ -210,7 +212,8 @@ bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after) {
   ProductStates seen(a, b, last, dense_after);
   std::vector<State> stack{{ra, rb, 0}};
   seen.insert(ra, rb, 0);
-  while (!stack.empty()) {
+  for (std::size_t popped = 1; !stack.empty(); ++popped) {
+    if (deadline != nullptr && (popped & 4095) == 0) deadline->check();
     const State s = stack.back();
     stack.pop_back();
     const int* xa = s.t >= a.cost() ? &s.x : a.children_begin(s.x);

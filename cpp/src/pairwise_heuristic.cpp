@@ -19,7 +19,7 @@ int PairwiseHeuristic::evaluate(CTNode& node, const std::vector<const AgentState
   node.pair_weights.clear();
   for (const auto& [pair, cardinal] : pairs) {
     deadline.check();
-    const int w = pair_weight(pair.first, pair.second, cardinal, node, view, mdd_of, solve_pair);
+    const int w = pair_weight(pair.first, pair.second, cardinal, node, view, mdd_of, solve_pair, deadline);
     node.pair_weights.push_back({pair.first, pair.second, w});
     if (w > 0) edges.push_back({pair.first, pair.second, w});
   }

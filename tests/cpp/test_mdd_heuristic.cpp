@@ -145,7 +145,7 @@ TEST(mdd_dependency_matches_enumeration) {
     const bool expected = dependent_by_enumeration(a, b);
     (expected ? dependent : independent)++;
     CHECK_EQ(mdds_dependent(a, b), expected);
-    CHECK_EQ(mdds_dependent(a, b, 0), expected);
+    CHECK_EQ(mdds_dependent(a, b, std::size_t{0}), expected);
     CHECK_EQ(mdds_dependent(a, b, 3), expected);
     CHECK_EQ(mdds_dependent(a, b, ~std::size_t(0)), expected);
   }

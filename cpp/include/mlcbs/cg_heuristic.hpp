@@ -7,7 +7,7 @@ namespace mlcbs {
 class CgHeuristic : public PairwiseHeuristic {
  protected:
   int pair_weight(int, int, bool cardinal, const CTNode&, const std::vector<const AgentState*>&, const MddOf&,
-                  const SolvePair&) override {
+                  const SolvePair&, const Deadline&) override {
     return cardinal ? 1 : 0;
   }
 };

@@ -37,9 +37,10 @@ class Mdd {
 
 // True when the two agents cannot both follow cost-minimal paths (at these MDDs' costs) without a conflict:
 // the product of the two MDDs, with vertex and swap conflicts removed, never reaches the last level.
-bool mdds_dependent(const Mdd& a, const Mdd& b);
+// With a deadline, polls it (TimeLimitReached): the product of two long MDDs can have millions of states.
+bool mdds_dependent(const Mdd& a, const Mdd& b, const Deadline* deadline = nullptr);
 // The same, with the search's visited set turning dense after `dense_after` states (tests set it low).
-bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after);
+bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after, const Deadline* deadline = nullptr);
 
 // Whether every path of the MDD is at cell v at some time >= t, counting the rest at the goal after its cost
 // (false for an empty MDD): then a VertexFrom(v, t) constraint raises the agent's cost.

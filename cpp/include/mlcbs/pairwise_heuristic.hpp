@@ -21,7 +21,7 @@ class PairwiseHeuristic : public Heuristic {
  protected:
   // The weight of pair a < b at `node`, cardinal if any of its conflicts is; may run on several threads at once.
   virtual int pair_weight(int a, int b, bool cardinal, const CTNode& node, const std::vector<const AgentState*>& view,
-                          const MddOf& mdd_of, const SolvePair& solve_pair) = 0;
+                          const MddOf& mdd_of, const SolvePair& solve_pair, const Deadline& deadline) = 0;
 
   mutable std::mutex mutex_;  // guards stats_ and what a subclass memoises
   HeuristicStats stats_;
