@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.18)
-project(mlcbs VERSION 0.1.0 LANGUAGES CXX)
+# The version is pyproject.toml's, the one place it is written.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml" MLCBS_VERSION_LINE REGEX "^version = \"[^\"]+\"" LIMIT_COUNT 1)
+string(REGEX REPLACE "^version = \"([^\"]+)\".*" "\\1" MLCBS_VERSION "${MLCBS_VERSION_LINE}")
+project(mlcbs VERSION ${MLCBS_VERSION} LANGUAGES CXX)
 
 # One build for everything: the core library, the standalone executable `mlcbs`, the Python module (under
 # scikit-build-core, or when pybind11 is found), and the C++ tests.
@@ -69,6 +72,7 @@ endif()
 add_executable(mlcbs_cli cpp/cli/main.cpp)
 set_target_properties(mlcbs_cli PROPERTIES OUTPUT_NAME mlcbs)
 target_link_libraries(mlcbs_cli PRIVATE mlcbs_core)
+target_compile_definitions(mlcbs_cli PRIVATE MLCBS_VERSION="${PROJECT_VERSION}")  # mlcbs --version
 
 # The Python module: always under scikit-build-core, and in a plain build when pybind11 can be found.
 if(SKBUILD OR Python_Development.Module_FOUND)

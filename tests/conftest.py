@@ -20,7 +20,10 @@ SAFETY_TIME_LIMIT = 120.0
 
 
 def solve_checked(instance: mlcbs.Instance, **options) -> mlcbs.SolveResult:
-    """Solve; if solved, the independent validator must accept the paths at the reported cost."""
+    """Solve; if solved, the independent validator must accept the paths at the reported cost. The options apply to
+    the paper's baseline, CBSH2-WDG, unless they name another configuration (config=...): the solver tests vary one
+    option at a time from it."""
+    options.setdefault("config", mlcbs.PAPER_BASELINE)
     result = mlcbs.solve(instance, **options)
     if result.solved:
         assert mlcbs.validate(instance, result.paths) == result.cost

@@ -12,7 +12,7 @@ from omegaconf import OmegaConf
 import mlcbs
 from mlcbs.files import read_rows
 from mlcbs import configs
-from mlcbs.experiment import SolverConfig
+from mlcbs.experiment import SolverConfig, resolved_solver
 
 REPO = Path(__file__).resolve().parents[1]
 MAPS = REPO / "maps" / "movingai"
@@ -62,13 +62,12 @@ def executable_solver(tmp_path: Path, args: list[str]) -> str:
 
 
 def test_hydra_solver_presets_of_registry_names_have_its_options():
-    defaults = {f.name: f.default for f in dataclasses.fields(SolverConfig)}
     checked = set()
     for path in sorted((REPO / "conf" / "solver").glob("*.yaml")):
         preset = OmegaConf.to_container(OmegaConf.load(path))
         if preset.get("name") not in configs.REGISTRY:
             continue
-        options = {**defaults, **{k: v for k, v in preset.items() if k != "defaults"}}
+        options = resolved_solver(SolverConfig(**{k: v for k, v in preset.items() if k != "defaults"}))
         expected = {"selector": "o0", "bypass": True, **configs.REGISTRY[preset["name"]]}
         assert {k: options[k] for k in expected} == expected, path
         checked.add(preset["name"])

@@ -87,8 +87,9 @@ def test_the_configurations_name_corridor_reasoning():
     assert set(NODE_LIMITS) == set(CONFIGS)
     inst = instance(["..."], [(0, 0)], [(2, 0)])
     for name, options in CONFIGS.items():
-        assert mlcbs.solve(inst, **options).solver == name
-    assert mlcbs.solve(inst).solver == "CBSH2-WDG" and mlcbs.solve(inst, corridor=False).solver == "CBSH2-WDG"
+        assert mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, **options).solver == name
+    assert mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE).solver == "CBSH2-WDG"
+    assert mlcbs.solve(inst).solver == mlcbs.DEFAULT_CONFIGURATION  # the default of every door
 
 
 @pytest.fixture(scope="module")
@@ -250,7 +251,7 @@ def test_the_executable_takes_corridor(tmp_path):
     assert both.stdout.strip().endswith("solver=CBSH2-WDG+T+C")
     assert ",CBSH2-WDG+C," in (tmp_path / "s.csv").read_text()
     bad = subprocess.run([exe, *base, "--corridor", "2"], capture_output=True, text=True)
-    assert bad.returncode == 2 and "option --corridor: '2' must be 0 or 1" in bad.stderr
+    assert bad.returncode == 2 and "option --corridor: '2' is not 0 or 1" in bad.stderr
     usage = subprocess.run([exe, "--help"], capture_output=True, text=True)
     assert "--corridor" in usage.stdout + usage.stderr
 
@@ -262,10 +263,10 @@ def test_the_hydra_solver_configs_turn_it_on():
     with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
         for name, solver, target in (("cbsh2-c", "CBSH2-WDG+C", False), ("cbsh2-tc", "CBSH2-WDG+T+C", True)):
             settings = app.settings_of(compose("config", overrides=[f"solver={name}"]))
-            assert settings.solver.name == solver and settings.solver.corridor is True
+            assert settings.solver.name == solver and app.solve_options(settings)["corridor"] is True
             options = app.solve_options(settings)
             assert options["corridor"] is True and options["target"] is target
-            assert mlcbs.solve(corridor_rooms(), **{**options, "time_limit": 60}).solver == solver
+            assert mlcbs.solve(corridor_rooms(), config=mlcbs.PAPER_BASELINE, **{**options, "time_limit": 60}).solver == solver
         plain = app.settings_of(compose("config", overrides=["solver=cbsh2"]))
         assert app.solve_options(plain)["corridor"] is False
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import subprocess
 import sys
 
@@ -139,14 +138,13 @@ def test_a_sweep_preset_without_multirun_is_refused(tmp_path):
 
 
 def test_the_job_key_covers_every_solve_option_and_the_model_content(tmp_path):
-    # runs.SOLVE_DEFAULTS is every keyword of mlcbs.solve (but the recorder) with the binding's default
-    signature = mlcbs.solve.__doc__.splitlines()[0]
-    found = dict(re.findall(r"(\w+): [\w.:]+ = (\(\)|[^,)]+)", signature))
-    found.pop("recorder")
-    assert set(found) == set(runs.SOLVE_DEFAULTS)
-    for name, text in found.items():
-        value = runs.SOLVE_DEFAULTS[name]
-        assert (text.strip("'") if isinstance(value, str) else eval(text)) == value, name
+    # runs.SOLVE_DEFAULTS is every option of the table (mlcbs.solve's keywords but config and the recorder), at the
+    # paper's baseline configuration and the table's other defaults: what a job that does not set them runs.
+    table = {o["name"]: o["default"] for o in mlcbs.OPTIONS}
+    assert set(table) == set(runs.SOLVE_DEFAULTS)
+    expected = {**table, **mlcbs.configurations()[mlcbs.PAPER_BASELINE]}
+    for name, value in runs.SOLVE_DEFAULTS.items():
+        assert (list(value) if name == "linear_weights" else value) == expected[name], name
     m = str(REPO / "maps" / "movingai" / "empty-16-16.map")
     scen = str(REPO / "maps" / "movingai" / "empty-16-16-random-1.scen")
     base = Job(m, scen, 8, "X", {})

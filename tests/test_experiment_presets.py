@@ -112,7 +112,7 @@ def test_oracles_is_table_1_of_the_benchmark_script(tmp_path):
     expected = {(k, m, s) for k, pairs in oracles.SETS.values() for m, s in pairs}
     assert instances == expected
     assert {int(j["k"]) for j in jobs} == {protocol.get("random").k, protocol.get("game").k}
-    selectors = {job_config(f"solver={s}").solver.selector for s in {j["solver"] for j in jobs}}
+    selectors = {app.solve_options(job_config(f"solver={s}"))["selector"] for s in {j["solver"] for j in jobs}}
     assert selectors == set(oracles.SELECTORS)
     # ML-S on the random maps is the random map's model, on lak503d its own
     ml = job_config("experiment=oracles", "solver=ml-s", "map=random-20-20-25-v3", "k=18", "scen=1")
@@ -131,10 +131,10 @@ def test_suite_is_the_cbsh2_suite_of_the_benchmark_script(tmp_path):
     names = {"cbs": "CBS", "icbs": "ICBS", "cbsh-cg": "CBSH-CG", "cbsh-dg": "CBSH-DG", "cbsh2": "CBSH2-WDG"}
     assert sorted(solvers.split(",")) == sorted(names)
     for name, config in names.items():
-        solver = job_config(f"solver={name}").solver
-        options = {"heuristic": solver.heuristic, "selector": solver.selector, "bypass": solver.bypass,
-                   "target": solver.target, "corridor": solver.corridor, "rectangle": solver.rectangle}
-        assert (solver.name, options) == (config, cbsh2_suite.CONFIGS[config])
+        settings = job_config(f"solver={name}")
+        resolved = app.solve_options(settings)
+        options = {k: resolved[k] for k in ("heuristic", "selector", "bypass", "target", "corridor", "rectangle")}
+        assert (settings.solver.name, options) == (config, cbsh2_suite.CONFIGS[config])
 
 
 def test_accuracy_writes_table_2(tmp_path):

@@ -47,14 +47,14 @@ BEFORE_SCHEMA_2 = [
 def test_a_schema_1_model_searches_exactly_as_before_schema_2(case, options, expected):
     model = mlcbs.read_model("room-32-32-4-ml-s")
     assert model.schema_version == 1 and len(model.weights) == 72 and model.weights[67:] == [0.0] * 5
-    r = mlcbs.solve(instance(*case), selector="linear", linear_weights=model.weights, node_limit=3000, **options)
+    r = mlcbs.solve(instance(*case), config=mlcbs.PAPER_BASELINE, selector="linear", linear_weights=model.weights, node_limit=3000, **options)
     assert (r.cost, r.stats["hl_expanded"], r.stats["ll_expanded"]) == expected
 
 
 def record(tmp_path: Path, name: str, **options) -> np.ndarray:
     prefix = tmp_path / name
     with mlcbs.DatasetWriter(str(prefix) + ".svmrank", str(prefix) + ".csv", name) as writer:
-        mlcbs.solve(instance("room-32-32-4", 22, 1), node_limit=30, recorder=writer, **options)
+        mlcbs.solve(instance("room-32-32-4", 22, 1), config=mlcbs.PAPER_BASELINE, node_limit=30, recorder=writer, **options)
     x, _, _ = load_svmlight_file(str(prefix) + ".svmrank", n_features=72, query_id=True)
     return x.toarray()
 

@@ -188,7 +188,7 @@ def read_paths_file(path: Path) -> list:
 def test_model_in_the_executable_matches_the_python_linear_selector(tmp_path, scen, k, o0_when_cardinals, shortlist):
     weights = mlcbs.load_model(SHIPPED)
     inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
-    res = mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000,
+    res = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, selector="linear", linear_weights=weights, node_limit=20000,
                       o0_when_cardinals=o0_when_cardinals, shortlist=shortlist)
     paths = tmp_path / "paths.txt"
     # The paper's baseline with the model, as Python's solve() (whose default has no reasoning).
@@ -214,7 +214,7 @@ def test_the_learned_selectors_options_change_the_search(option, values, scen, k
     # so that the executable's match above with the option is a check that it passes it on
     weights = mlcbs.load_model(SHIPPED)
     inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
-    runs = [mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000, **{option: v})
+    runs = [mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, selector="linear", linear_weights=weights, node_limit=20000, **{option: v})
             for v in values]
     assert runs[0].stats["hl_expanded"] != runs[1].stats["hl_expanded"]
 
@@ -224,9 +224,9 @@ def test_a_shortlist_of_every_conflict_stays_optimal(scen, k):
     # O1 among all conflicts, its ties in the model's order: finishes where O1 and O0 do, with O0's optimal cost
     weights = mlcbs.load_model(SHIPPED)
     inst = mlcbs.Instance.load(RMAP, rscen(scen), k)
-    short = mlcbs.solve(inst, selector="linear", linear_weights=weights, node_limit=20000, shortlist=1_000_000)
-    o1 = mlcbs.solve(inst, selector="o1", node_limit=20000)
-    o0 = mlcbs.solve(inst, node_limit=20000)
+    short = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, selector="linear", linear_weights=weights, node_limit=20000, shortlist=1_000_000)
+    o1 = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, selector="o1", node_limit=20000)
+    o0 = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, node_limit=20000)
     assert short.status == o1.status == o0.status == "optimal"
     assert short.cost == o0.cost == mlcbs.validate(inst, short.paths)
     assert short.solver == "CBSH2-WDG+linear+shortlist1000000"
@@ -268,7 +268,7 @@ def test_collect_writes_the_same_data_as_python(tmp_path):
     default = {**mlcbs.configurations()[mlcbs.DEFAULT_CONFIGURATION], "selector": "o1"}
     with mlcbs.DatasetWriter(str(tmp_path / "py.svmrank"), str(tmp_path / "py.csv"), "x", first_qid=1,
                              label_fraction=0.2) as rec:
-        res = mlcbs.solve(inst, recorder=rec, node_limit=20000, **default)
+        res = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, recorder=rec, node_limit=20000, **default)
     assert (tmp_path / "py.svmrank").read_bytes() == Path(str(prefix) + ".svmrank").read_bytes()
     assert int(summary(done.stdout)["hl_expanded"]) == res.stats["hl_expanded"]
 
@@ -278,7 +278,7 @@ def test_collect_follows_the_model_and_the_label_fraction(tmp_path):
     inst = mlcbs.Instance.load(RMAP, rscen(7), 16)
     with mlcbs.DatasetWriter(str(tmp_path / "py.svmrank"), str(tmp_path / "py.csv"), "x", first_qid=1,
                              label_fraction=0.5) as rec:
-        res = mlcbs.solve(inst, selector="linear", linear_weights=weights, recorder=rec, node_limit=20000)
+        res = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, selector="linear", linear_weights=weights, recorder=rec, node_limit=20000)
     done = run("-m", RMAP, "-a", rscen(7), "-k", 16, "--model", SHIPPED, "--collect", tmp_path / "cli",
                "--labelFraction", 0.5, "--nodeLimit", 20000, "--config", "CBSH2-WDG")
     assert done.returncode == 0, done.stderr
@@ -326,7 +326,7 @@ def test_hydra_ml_s_uses_the_maps_shipped_model(tmp_path):
     with open(results) as f:
         row = next(csv.DictReader(f))
     inst = mlcbs.Instance.load(RMAP, rscen(2), 10)
-    res = mlcbs.solve(inst, selector="linear", linear_weights=mlcbs.load_model(SHIPPED))
+    res = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, selector="linear", linear_weights=mlcbs.load_model(SHIPPED))
     assert row["solver"] == "ML-S" and int(row["hl_expanded"]) == res.stats["hl_expanded"]
     missing = experiment("map=random-32-32-20", "solver=ml-o", "k=10", f"results={results}", tmp_path=tmp_path)
     assert missing.returncode != 0 and "no shipped model random-32-32-20-ml-o" in missing.stderr

@@ -92,7 +92,8 @@ def test_ml_s_with_the_states_its_model_reaches(tmp_path, capsys):
     weights = mlcbs.load_model(first)
     assert [row["status"] for row in rows] == ["optimal", "optimal"]
     for row in rows:   # the trajectory is the model's: the same search as solving with it
-        alone = mlcbs.solve(mlcbs.Instance.random(mlcbs.Grid.load(MAP), 18, row["seed"]), selector="linear",
+        alone = mlcbs.solve(mlcbs.Instance.random(mlcbs.Grid.load(MAP), 18, row["seed"]), config=mlcbs.PAPER_BASELINE,
+                            selector="linear",
                             linear_weights=weights, seed=row["seed"], time_limit=SAFETY_TIME_LIMIT)
         assert (row["status"], row["hl_expanded"], row["cost"]) == (alone.status, alone.stats["hl_expanded"], alone.cost)
         assert row["selector"] == "linear" and row["follow"].startswith(f"{first}@")

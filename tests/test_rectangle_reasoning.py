@@ -144,8 +144,8 @@ def test_the_crossings_exercise_rectangle_reasoning():
     for seed in CROSSINGS:
         rows, starts, goals = crossing_case(seed)
         inst = grid_instance(rows, starts, goals)
-        off = mlcbs.solve(inst, node_limit=NODE_LIMITS["CBSH2-WDG+R"], time_limit=60)
-        on = mlcbs.solve(inst, node_limit=NODE_LIMITS["CBSH2-WDG+R"], time_limit=60, rectangle=True)
+        off = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, node_limit=NODE_LIMITS["CBSH2-WDG+R"], time_limit=60)
+        on = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, node_limit=NODE_LIMITS["CBSH2-WDG+R"], time_limit=60, rectangle=True)
         if off.status == on.status == "optimal":
             assert off.cost == on.cost
             fewer += on.stats["hl_expanded"] < off.stats["hl_expanded"]
@@ -157,8 +157,9 @@ def test_the_configurations_name_rectangle_reasoning():
     assert set(NODE_LIMITS) == set(CONFIGS)
     inst = grid_instance(["..."], [(0, 0)], [(2, 0)])
     for name, options in CONFIGS.items():
-        assert mlcbs.solve(inst, **options).solver == name
-    assert mlcbs.solve(inst).solver == "CBSH2-WDG" and mlcbs.solve(inst, rectangle=False).solver == "CBSH2-WDG"
+        assert mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, **options).solver == name
+    assert mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE).solver == "CBSH2-WDG"
+    assert mlcbs.solve(inst).solver == mlcbs.DEFAULT_CONFIGURATION  # the default of every door
 
 
 def test_rectangle_reasoning_turns_a_crossing_of_an_open_area_into_one_split():
@@ -229,7 +230,7 @@ def test_the_executable_takes_rectangle(tmp_path):
     assert field(on.stdout, "hl_expanded") == "1" and int(field(off.stdout, "hl_expanded")) >= 40
     assert ",CBSH2-WDG+R," in (tmp_path / "s.csv").read_text()
     bad = subprocess.run([exe, *base, "--rectangle", "2"], capture_output=True, text=True)
-    assert bad.returncode == 2 and "option --rectangle: '2' must be 0 or 1" in bad.stderr
+    assert bad.returncode == 2 and "option --rectangle: '2' is not 0 or 1" in bad.stderr
     assert "--rectangle" in subprocess.run([exe, "--help"], capture_output=True, text=True).stdout
 
 
@@ -239,7 +240,7 @@ def test_the_hydra_solver_configs_turn_it_on():
     from mlcbs import experiment as app
     with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
         settings = app.settings_of(compose("config", overrides=["solver=cbsh2-r"]))
-        assert settings.solver.name == "CBSH2-WDG+R" and settings.solver.rectangle is True
+        assert settings.solver.name == "CBSH2-WDG+R" and app.solve_options(settings)["rectangle"] is True
         assert app.solve_options(settings)["rectangle"] is True and app.solve_options(settings)["target"] is False
         both = app.settings_of(compose("config", overrides=["solver=cbsh2-tr"]))
         assert both.solver.name == "CBSH2-WDG+T+R" and app.solve_options(both)["target"] is True

@@ -188,12 +188,12 @@ def test_none_for_a_grid_is_an_input_error():
 
 
 @pytest.mark.parametrize("flag,value,message", [
-    ("--memoryLimit", "-5", "option --memoryLimit: must be a finite number"),
-    ("--memoryLimit", "nan", "option --memoryLimit: must be a finite number"),
-    ("--memoryLimit", "inf", "option --memoryLimit: must be a finite number"),
-    ("-t", "nan", "option -t: the time limit must be positive"),
-    ("--seed", "-1", "option --seed: '-1' is not a valid number"),
-    ("--seed", "18446744073709551616", "is not a valid number"),
+    ("--memoryLimit", "-5", "option --memoryLimit: '-5' is not a finite number >= 0"),
+    ("--memoryLimit", "nan", "option --memoryLimit: 'nan' is not a finite number >= 0"),
+    ("--memoryLimit", "inf", "option --memoryLimit: 'inf' is not a finite number >= 0"),
+    ("-t", "nan", "option -t: 'nan' is not a finite number > 0"),
+    ("--seed", "-1", "option --seed: '-1' is not an integer in 0..2^64-1"),
+    ("--seed", "18446744073709551616", "is not an integer in 0..2^64-1"),
 ])
 def test_the_executable_refuses_bad_limits_instead_of_defaulting(flag, value, message):
     done = cli("-m", RANDOM_MAP, "-a", RANDOM_SCEN, "-k", 5, flag, value)

@@ -84,7 +84,7 @@ def test_solve_releases_the_gil(maps):
 
     def work():
         try:
-            result.append(mlcbs.solve(inst, heuristic="none", node_limit=5_000, time_limit=SAFETY_TIME_LIMIT))
+            result.append(mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, heuristic="none", node_limit=5_000, time_limit=SAFETY_TIME_LIMIT))
         finally:
             done.set()  # also if solve() raised, so that the loop below ends
 

@@ -189,7 +189,7 @@ def test_seeded_random_instances_are_reproducible_and_in_one_component(maps):
 
 def test_unknown_option_names_raise_value_error():
     inst = instance(["..."], [(0, 0)], [(2, 0)])
-    with pytest.raises(ValueError, match="unknown heuristic 'xyz'"):
+    with pytest.raises(ValueError, match="argument heuristic: 'xyz' is not one of none, cg, dg, wdg"):
         mlcbs.solve(inst, heuristic="xyz")
-    with pytest.raises(ValueError, match="unknown conflict selector 'best'"):
+    with pytest.raises(ValueError, match="argument selector: 'best' is not one of o0, earliest"):
         mlcbs.solve(inst, selector="best")

@@ -48,8 +48,9 @@ def test_the_configurations_name_target_reasoning():
     assert set(NODE_LIMITS) == set(CONFIGS)
     inst = instance(["..."], [(0, 0)], [(2, 0)])
     for name, options in CONFIGS.items():
-        assert mlcbs.solve(inst, **options).solver == name
-    assert mlcbs.solve(inst).solver == "CBSH2-WDG" and mlcbs.solve(inst, target=False).solver == "CBSH2-WDG"
+        assert mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, **options).solver == name
+    assert mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE).solver == "CBSH2-WDG"
+    assert mlcbs.solve(inst).solver == mlcbs.DEFAULT_CONFIGURATION  # the default of every door
 
 
 @pytest.fixture(scope="module")
@@ -170,7 +171,7 @@ def test_the_executable_takes_target(tmp_path, maps):
     assert cost(on.stdout) == cost(off.stdout) == "cost=637"
     assert ",CBSH2-WDG+T," in (tmp_path / "s.csv").read_text()
     bad = subprocess.run([exe, *base, "--target", "2"], capture_output=True, text=True)
-    assert bad.returncode == 2 and "option --target: '2' must be 0 or 1" in bad.stderr
+    assert bad.returncode == 2 and "option --target: '2' is not 0 or 1" in bad.stderr
 
 
 def test_the_hydra_solver_config_turns_it_on(tmp_path):
@@ -179,7 +180,7 @@ def test_the_hydra_solver_config_turns_it_on(tmp_path):
     from mlcbs import experiment as app
     with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
         settings = app.settings_of(compose("config", overrides=["solver=cbsh2-t"]))
-        assert settings.solver.name == "CBSH2-WDG+T" and settings.solver.target is True
+        assert settings.solver.name == "CBSH2-WDG+T" and app.solve_options(settings)["target"] is True
         assert app.solve_options(settings)["target"] is True
         plain = app.settings_of(compose("config", overrides=["solver=cbsh2"]))
         assert app.solve_options(plain)["target"] is False

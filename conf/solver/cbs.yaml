@@ -1,8 +1,6 @@
 # Plain CBS (Sharon et al. 2015): no heuristic, the earliest conflict, no bypass.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: CBS
-heuristic: none
-selector: earliest
-bypass: false
+config: CBS   # a named configuration (mlcbs.configurations()); the options below override it

@@ -1,6 +1,6 @@
 # CBSH2 with the DG heuristic.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: CBSH-DG
-heuristic: dg
+config: CBSH-DG   # a named configuration (mlcbs.configurations()); the options below override it

@@ -2,9 +2,7 @@
 # neighbours) in opposite directions is split by range constraints (corridor_reasoning.hpp) instead of vertex or
 # edge constraints.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: CBSH2-WDG+C
-heuristic: wdg
-selector: o0
-corridor: true
+config: CBSH2-WDG+C   # a named configuration (mlcbs.configurations()); the options below override it

@@ -1,7 +1,6 @@
 # CBSH2-WDG with O0 (cardinal first): the paper's baseline, CBSH2.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: CBSH2-WDG
-heuristic: wdg
-selector: o0
+config: CBSH2-WDG   # a named configuration (mlcbs.configurations()); the options below override it

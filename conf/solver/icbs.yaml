@@ -1,8 +1,6 @@
 # ICBS: conflicts classified by MDDs, cardinal first (O0), bypass; no heuristic.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: ICBS
-heuristic: none
-selector: o0
-bypass: true
+config: ICBS   # a named configuration (mlcbs.configurations()); the options below override it

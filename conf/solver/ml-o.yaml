@@ -1,8 +1,9 @@
 # ML-O: the shipped model trained on the five other maps, `<map>-ml-o` (<map> = the map file's stem, or the
 # map config's models_of). A map without one is an error naming the missing model.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: ML-O
+config: CBSH2-WDG   # a named configuration (mlcbs.configurations()); the options below override it
 selector: linear
 model: "{map}-ml-o"   # a shipped model name ({map} is filled in) or a model file path

@@ -2,11 +2,9 @@
 # with them on (feature schema 2), `<map>-ml-s-tcr` (python -m mlcbs.protocol_models --reasoning). A map without
 # one is an error naming the missing model.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: ML-S+TCR
+config: CBSH2-WDG+T+C+R   # a named configuration (mlcbs.configurations()); the options below override it
 selector: linear
-target: true
-corridor: true
-rectangle: true
 model: "{map}-ml-s-tcr"   # a shipped model name ({map} is filled in) or a model file path

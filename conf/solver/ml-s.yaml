@@ -2,8 +2,9 @@
 # map config's models_of: random-20-20-25-v2..v5 use random-20-20-25-v1's). A map without one is an error naming
 # the missing model.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: ML-S
+config: CBSH2-WDG   # a named configuration (mlcbs.configurations()); the options below override it
 selector: linear
 model: "{map}-ml-s"   # a shipped model name ({map} is filled in) or a model file path

@@ -2,8 +2,9 @@
 # file path (with a '/' or ending in .json); set solver.name to tell models apart in the report.
 # ml-s / ml-o pick the shipped model of the map being solved.
 defaults:
-  - base_solver   # mlcbs.experiment.SolverConfig: every option of mlcbs.solve, with its default
+  - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: ML
+config: CBSH2-WDG   # a named configuration (mlcbs.configurations()); the options below override it
 selector: linear
 model: random-20-20-25-v1-ml-s

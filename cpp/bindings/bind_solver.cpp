@@ -9,6 +9,7 @@
 #include "mlcbs/error.hpp"
 #include "mlcbs/features.hpp"
 #include "mlcbs/memory.hpp"
+#include "mlcbs/option_table.hpp"
 #include "mlcbs/solution.hpp"
 
 namespace py = pybind11;
@@ -44,6 +45,42 @@ struct PyResult {
   std::shared_ptr<const Grid> grid;
   std::string solver;  // solver_name() of the options
 };
+
+// A keyword argument of solve() as its option's value: checked strictly by the option's type (bypass=2, seed=-1,
+// a NaN limit are InputErrors naming the argument), then by its range and choices.
+OptionValue option_arg(const OptionSpec& spec, const py::handle& value) {
+  const char* name = spec.name.c_str();
+  OptionValue v;
+  switch (spec.type) {
+    case OptionType::Flag: v = bool_arg(value, name); break;
+    case OptionType::Count:
+      v = static_cast<std::uint64_t>(int_arg(value, name, static_cast<long long>(spec.lo), static_cast<long long>(
+                                                 std::min(spec.hi, 9.2e18))));
+      break;
+    case OptionType::Seed: v = seed_arg(value, name); break;
+    case OptionType::Real: v = number_arg(value, name); break;
+    case OptionType::Choice: v = str_arg(value, name); break;
+    case OptionType::Weights: v = numbers_arg(value, name); break;
+  }
+  check_option(spec, v, "argument " + spec.name);
+  return v;
+}
+
+// solve()'s docstring, from the option table: every keyword with its type, default and help.
+std::string solve_docstring() {
+  const SolverOptions defaults = default_options();
+  std::string doc =
+      "Solve optimally (sum of costs) within the limits. The defaults are " + std::string(kDefaultConfiguration) +
+      ", the strongest configuration, as for the executable; config names another (configurations(), applied "
+      "first, the keywords override it): config='" + kPaperBaseline + "' is the paper's baseline. With a recorder "
+      "(DatasetWriter), every conflict selection is written as training data; a recorder with max_nodes stops the "
+      "solve once full (status 'node_limit'). Arguments are checked strictly: a wrong type or value raises "
+      "InputError.\n\nKeyword arguments (the executable's flag in brackets):\n";
+  for (const OptionSpec& s : option_table())
+    doc += "  " + s.name + ": " + python_type(s.type) + " = " + option_text(s, s.get(defaults)) + "  " + s.help +
+           (s.flag.empty() ? "" : " [--" + s.flag + "]") + "\n";
+  return doc;
+}
 
 }  // namespace
 
@@ -85,33 +122,20 @@ void bind_solver(py::module_& m) {
       });
 
   m.def("solve",
-        [](const Instance* instance, const py::object& time_limit, const py::object& node_limit, const py::object& seed,
-           const py::object& selector, const py::object& heuristic, const py::object& bypass,
-           const py::object& pair_node_budget, const py::object& memory_limit_mb, const py::object& linear_weights,
-           const py::object& o0_when_cardinals, DatasetWriter* recorder, const py::object& reuse_lookahead, const py::object& threads,
-           const py::object& target, const py::object& clock, const py::object& corridor,
-           const py::object& rectangle, const py::object& shortlist) {
+        [](const Instance* instance, const py::object& config, DatasetWriter* recorder, const py::kwargs& kwargs) {
           if (instance == nullptr) throw InputError("", 0, "argument instance must be an Instance, got None");
-          SolverOptions options;
-          options.time_limit_s = number_arg(time_limit, "time_limit");
-          options.node_limit = static_cast<std::uint64_t>(int_arg(node_limit, "node_limit", 0, INT64_MAX));
-          options.seed = seed_arg(seed, "seed");
-          const std::string selector_name = str_arg(selector, "selector");
-          const std::string heuristic_name = str_arg(heuristic, "heuristic");
-          options.bypass = bool_arg(bypass, "bypass");
-          options.pair_node_budget = static_cast<int>(int_arg(pair_node_budget, "pair_node_budget", 1, INT32_MAX));
-          options.memory_limit_mb = number_arg(memory_limit_mb, "memory_limit_mb");
-          options.linear_weights = numbers_arg(linear_weights, "linear_weights");
-          options.o0_when_cardinals = bool_arg(o0_when_cardinals, "o0_when_cardinals");
-          options.reuse_lookahead = bool_arg(reuse_lookahead, "reuse_lookahead");
-          options.threads = static_cast<int>(int_arg(threads, "threads", 0, 1024));
-          options.target = bool_arg(target, "target");
-          if (!parse_budget_clock(str_arg(clock, "clock"), options.clock))
-            throw InputError("", 0, "argument clock must be 'wall' or 'cpu', got '" + str_arg(clock, "clock") + "'");
-          options.corridor = bool_arg(corridor, "corridor");
-          options.rectangle = bool_arg(rectangle, "rectangle");
-          options.shortlist = static_cast<std::size_t>(int_arg(shortlist, "shortlist", 0, INT32_MAX));
-          set_named_options(options, heuristic_name, selector_name);
+          std::vector<std::pair<const OptionSpec*, OptionValue>> given;
+          for (const auto& [key, value] : kwargs) {
+            const std::string name = py::str(key);
+            const OptionSpec* spec = find_option(name);
+            if (spec == nullptr) {
+              std::string known;
+              for (const OptionSpec& o : option_table()) known += (known.empty() ? "" : ", ") + o.name;
+              throw InputError("", 0, "unknown argument " + name + " (the options: " + known + ")");
+            }
+            given.emplace_back(spec, option_arg(*spec, value));
+          }
+          const SolverOptions options = make_options(config.is_none() ? "" : str_arg(config, "config"), given);
           PyResult r{SolveResult{}, instance->grid_ptr(), solver_name(options)};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL
@@ -124,37 +148,8 @@ void bind_solver(py::module_& m) {
             r.result.status = Status::NodeLimit;
           return r;
         },
-        py::arg("instance"), py::kw_only(), py::arg("time_limit") = 60.0, py::arg("node_limit") = 0,
-        py::arg("seed") = 0, py::arg("selector") = "o0", py::arg("heuristic") = "wdg", py::arg("bypass") = true,
-        py::arg("pair_node_budget") = 16, py::arg("memory_limit_mb") = 0.0,
-        py::arg("linear_weights") = py::tuple(), py::arg("o0_when_cardinals") = false,
-        py::arg("recorder") = nullptr, py::arg("reuse_lookahead") = true, py::arg("threads") = 0,
-        py::arg("target") = false, py::arg("clock") = "wall", py::arg("corridor") = false,
-        py::arg("rectangle") = false, py::arg("shortlist") = 0,
-        "Solve optimally (sum of costs) within the limits; node_limit 0 means none, memory_limit_mb 0 means\n"
-        "80% of the smaller of physical memory and the cgroup limit. Defaults are CBSH2-WDG with O0 selection\n"
-        "and bypass; plain CBS is heuristic='none', selector='earliest', bypass=False. selector='linear' ranks\n"
-        "conflicts by features . linear_weights (one finite weight per name in feature_names(), features\n"
-        "normalised per node); o0_when_cardinals=True decides nodes with two or more cardinal conflicts by O0;\n"
-        "shortlist=N > 0 takes the first of the model's top N conflicts (non-cardinal ones skipped) whose two\n"
-        "children both raise g + h (O1's lookahead), else the model's top pick.\n"
-        "With a recorder (DatasetWriter), every conflict selection is written as training data; a recorder with\n"
-        "max_nodes stops the solve once full (status 'node_limit').\n"
-        "threads: threads scoring a node's children while recording (0: all cores); the data are the same.\n"
-        "target=True turns on target reasoning: a conflict with an agent resting at its goal is split by length\n"
-        "constraints (its path ends by t / after t) instead of vertex constraints; the solver is named e.g.\n"
-        "'CBSH2-WDG+T'.\n"
-        "corridor=True turns on corridor reasoning: a conflict of two agents crossing a corridor (a chain of cells\n"
-        "with two neighbours) in opposite directions is split by range constraints (one agent kept off its exit\n"
-        "until the other can have passed); the solver is named e.g. 'CBSH2-WDG+C' ('CBSH2-WDG+T+C' with both).\n"
-        "clock='cpu' counts time_limit in CPU seconds of the process (the same budget however loaded the machine\n"
-        "is; stats['runtime_s'] is then CPU time), clock='wall' (default) in elapsed seconds.\n"
-        "rectangle=True turns on rectangle reasoning: a vertex conflict of two agents crossing a rectangle of\n"
-        "equally short paths is split by barrier constraints found with their MDDs; the solver is named e.g.\n"
-        "'CBSH2-WDG+R' ('CBSH2-WDG+T+R' with target=True).\n"
-        "reuse_lookahead=False turns off the exact reuse of low-level searches across nodes in lookaheads\n"
-        "(the same results, slower: for measuring what it saves). Arguments are\n"
-        "checked strictly: a wrong type or value (bypass=2, seed=-1, NaN limits or weights) raises InputError.");
+        py::arg("instance"), py::kw_only(), py::arg("config") = py::none(), py::arg("recorder") = nullptr,
+        solve_docstring().c_str());
 
   py::class_<DatasetWriter>(m, "DatasetWriter",
                             "Writes SVMrank training data (labels from the O1 ranking) and a CSV sidecar of the\n"
@@ -218,6 +213,26 @@ void bind_solver(py::module_& m) {
         },
         "The named solver configurations (mlcbs.solve keyword arguments by name, the paper's first); each name is "
         "the solver name solve() gives those options.");
+  m.def("option_table",
+        [] {
+          const SolverOptions defaults = default_options();
+          py::list out;
+          for (const OptionSpec& s : option_table()) {
+            py::dict d(py::arg("name") = s.name, py::arg("flag") = s.flag.empty() ? py::object(py::none()) : py::str("--" + s.flag),
+                       py::arg("type") = python_type(s.type), py::arg("help") = s.help);
+            const OptionValue v = s.get(defaults);
+            d["default"] = std::visit([](const auto& x) { return py::cast(x); }, v);
+            if (s.type == OptionType::Count || s.type == OptionType::Real) {
+              d["min"] = s.lo;
+              d["max"] = s.hi;
+            }
+            if (s.type == OptionType::Choice) d["choices"] = s.choices();
+            out.append(d);
+          }
+          return out;
+        },
+        "The solver's options, one dict each (name, flag, type, default, help; min and max, or choices): the table "
+        "solve()'s keywords, the executable's flags and Hydra's solver schema are made from.");
   m.attr("DEFAULT_CONFIGURATION") = kDefaultConfiguration;
   m.attr("PAPER_BASELINE") = kPaperBaseline;
   m.def("feature_names", [] { return std::vector<std::string>(feature_names().begin(), feature_names().end()); },

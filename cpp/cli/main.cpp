@@ -1,8 +1,9 @@
 // mlcbs: the standalone solver. Exit status: 0 solved or stopped at a limit, 2 bad input, 3 internal error,
-// 4 a result could not be written (full disk, ...).
+// 4 a result could not be written (full disk, ...). The solver's flags and their usage text are made from the option
+// table (option_table.hpp), which Python's keyword arguments and Hydra's solver schema are made from too.
 #include <sys/stat.h>
 
-#include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -12,72 +13,117 @@
 
 #include "mlcbs/cbs.hpp"
 #include "mlcbs/configurations.hpp"
-#include "mlcbs/conflict_selector.hpp"
 #include "mlcbs/dataset.hpp"
-#include "mlcbs/error.hpp"
-#include "mlcbs/heuristic.hpp"
 #include "mlcbs/deadline.hpp"
+#include "mlcbs/error.hpp"
 #include "mlcbs/instance.hpp"
 #include "mlcbs/model_file.hpp"
+#include "mlcbs/option_table.hpp"
 #include "mlcbs/output_file.hpp"
 #include "mlcbs/solution.hpp"
 #include "mlcbs/stats_csv.hpp"
 
+#ifndef MLCBS_VERSION
+#define MLCBS_VERSION "unknown"
+#endif
+
 namespace {
 
-const char* kUsage =
-    "usage: mlcbs -m MAP -a SCEN -k N [-t SECONDS] [-o stats.csv] [--outputPaths paths.txt] [--seed S]\n"
-    "             [--config NAME] [--clock wall|cpu] [--heuristic none|cg|dg|wdg]\n"
-    "             [--selector o0|earliest|random|o1|o2|o1o2]\n"
-    "             [--bypass 0|1] [--target 0|1] [--corridor 0|1] [--rectangle 0|1] [--nodeLimit N]\n"
-    "             [--model NAME|FILE.json [--o0WhenCardinals 0|1] [--shortlist N]]\n"
-    "             [--collect PREFIX [--labelFraction F]]\n"
-    "  -m, --map          MovingAI .map file\n"
-    "  -a, --agents       MovingAI .scen file; the first N rows are the agents\n"
-    "  -k, --agentNum     number of agents N (>= 1)\n"
-    "  -t, --cutoffTime   time limit in seconds (default 60), on --clock\n"
-    "  --config           a named configuration, applied first; the options below override it. Default\n"
-    "                     CBSH2-WDG+T+C+R (target, corridor and rectangle reasoning: the strongest); the\n"
-    "                     paper's baseline is CBSH2-WDG (none of them). Also CBS, ICBS, CBSH-CG, CBSH-DG and\n"
-    "                     CBSH2-WDG with any of +T, +C, +R (in that order)\n"
-    "  --clock            what the limit counts: wall = elapsed seconds (default), cpu = the process's CPU\n"
-    "                     seconds, the same budget however loaded the machine is (runtime_s is then CPU time)\n"
-    "  -o, --output       append one row of statistics to this CSV (header written when new)\n"
-    "  --outputPaths      write the paths, one line per time step: t:(x,y),(x,y),...,\n"
-    "  --seed             seed of all tie-breaking (default 0)\n"
-    "  --nodeLimit        stop after expanding this many CT nodes (default: no limit)\n"
-    "  --heuristic        CT-node heuristic (default wdg)\n"
-    "  --selector         conflict selection: o0 = cardinal first (default), earliest, random, or a lookahead\n"
-    "                     oracle: o1 = tightest child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2\n"
-    "  --model            select conflicts by a learned linear ranker: a shipped model's NAME (<map>-ml-s,\n"
-    "                     <map>-ml-o) or a model FILE (a path with a '/' or ending in .json); replaces\n"
-    "                     --selector. Shipped models are looked up in $MLCBS_MODELS_DIR if set, else in\n"
-    "                     <executable's folder>/../share/mlcbs/models (where pip install puts them)\n"
-    "  --o0WhenCardinals  with --model: O0's pick at nodes with two or more cardinal conflicts, the model's\n"
-    "                     elsewhere (default 0; +o0cardinals in the solver name)\n"
-    "  --shortlist        with --model: the first of the model's top N conflicts (non-cardinal ones skipped)\n"
-    "                     whose two children both raise the bound g + h (O1's lookahead), else its top pick\n"
-    "                     (default 0: the model's top pick; +shortlistN in the solver name)\n"
-    "  --collect          record every CT node of the run as training data: PREFIX.svmrank (SVMrank, the\n"
-    "                     O1 labels) and PREFIX.csv (sidecar); the search follows --selector or --model.\n"
-    "                     Existing files are refused\n"
-    "  --threads          threads scoring a node's children with --collect (default 0: all cores; the\n"
-    "                     recorded data are the same for every number)\n"
-    "  --labelFraction    with --collect: conflicts in this top fraction of the O1 ranking get label 1\n"
-    "                     (default 0.2)\n"
-    "  --bypass           adopt equally cheap child paths with fewer conflicts (default 1)\n"
-    "  --target           target reasoning: split a conflict with an agent resting at its goal by length\n"
-    "                     constraints (default 1; off, the solver is named without +T)\n"
-    "  --corridor         corridor reasoning: split a conflict of two agents crossing a corridor (a chain of\n"
-    "                     cells with two neighbours) in opposite directions by range constraints, one agent\n"
-    "                     kept off its exit until the other can have passed (default 1; +C in the name)\n"
-    "  --rectangle        rectangle reasoning: split a vertex conflict of two agents crossing a rectangle of\n"
-    "                     equally short paths by barrier constraints, found with the agents' MDDs (default 1;\n"
-    "                     +R in the name)\n"
-    "  --pairBudget       CT expansions per 2-agent WDG sub-search (default 16)\n"
-    "  --memoryLimit      stop at this resident memory in MB (default: 80% of the smaller of physical memory\n"
-    "                     and the container's cgroup limit)\n"
-    "the paper's baseline: --config CBSH2-WDG; plain CBS: --config CBS; ICBS: --config ICBS\n";
+// The executable's own options: the instance, the outputs, a model, recording. The solver's are the table's.
+struct Flag {
+  const char* name;   // without "--"
+  char short_name;    // or 0
+  const char* value;  // the value's placeholder in the usage text
+  const char* help;
+};
+const std::vector<Flag>& own_flags() {
+  static const std::vector<Flag> flags = {
+      {"map", 'm', "MAP", "MovingAI .map file"},
+      {"agents", 'a', "SCEN", "MovingAI .scen file; the first N rows are the agents"},
+      {"agentNum", 'k', "N", "number of agents N (>= 1)"},
+      {"config", 0, "NAME", "a named configuration, applied first; the solver options below override it"},
+      {"output", 'o', "stats.csv", "append one row of statistics to this CSV (header written when new)"},
+      {"outputPaths", 0, "paths.txt", "write the paths, one line per time step: t:(x,y),(x,y),...,"},
+      {"model", 0, "NAME|FILE.json",
+       "select conflicts by a learned linear ranker: a shipped model's NAME (<map>-ml-s, <map>-ml-o) or a model "
+       "FILE (a path with a '/' or ending in .json); replaces --selector. Shipped models are looked up in "
+       "$MLCBS_MODELS_DIR if set, else in <executable's folder>/../share/mlcbs/models (where pip install puts them)"},
+      {"collect", 0, "PREFIX",
+       "record every CT node of the run as training data: PREFIX.svmrank (SVMrank, the O1 labels) and PREFIX.csv "
+       "(sidecar), published when complete; the search follows --selector or --model. Existing files are refused"},
+      {"labelFraction", 0, "F", "with --collect: conflicts in this top fraction of the O1 ranking get label 1 (0.2)"},
+      {"version", 0, nullptr, "print the version and exit"},
+      {"help", 'h', nullptr, "print this text and exit"},
+  };
+  return flags;
+}
+
+const char* placeholder(mlcbs::OptionType type) {
+  switch (type) {
+    case mlcbs::OptionType::Flag: return "0|1";
+    case mlcbs::OptionType::Count:
+    case mlcbs::OptionType::Seed: return "N";
+    case mlcbs::OptionType::Real: return "X";
+    case mlcbs::OptionType::Choice: return "NAME";
+    case mlcbs::OptionType::Weights: return "";
+  }
+  return "";
+}
+
+// One entry of the usage text: "  -t, --cutoffTime X    help (default 60)", the help wrapped at 110 columns.
+void usage_entry(std::ostream& out, char short_name, const std::string& name, const std::string& value,
+                 std::string help) {
+  std::string head = std::string("  ") + (short_name != 0 ? std::string("-") + short_name + ", " : "    ") + "--" + name +
+                     (value.empty() ? "" : " " + value);
+  constexpr std::size_t kHelpColumn = 34, kWidth = 110;
+  if (head.size() + 2 > kHelpColumn) {
+    out << head << '\n';
+    head.clear();
+  }
+  head.resize(kHelpColumn, ' ');
+  std::istringstream words(help);
+  std::string line = head, word;
+  bool first = true;
+  while (words >> word) {
+    if (!first && line.size() + 1 + word.size() > kWidth) {
+      out << line << '\n';
+      line = std::string(kHelpColumn, ' ');
+      first = true;
+    }
+    line += (first ? "" : " ") + word;
+    first = false;
+  }
+  out << line << '\n';
+}
+
+std::string usage() {
+  std::ostringstream out;
+  out << "usage: mlcbs -m MAP -a SCEN -k N [options]   (--name value or --name=value)\n\n"
+      << "Instance, outputs, models:\n";
+  for (const Flag& f : own_flags()) usage_entry(out, f.short_name, f.name, f.value ? f.value : "", f.help);
+  const mlcbs::SolverOptions defaults = mlcbs::default_options();
+  out << "\nSolver (defaults: " << mlcbs::kDefaultConfiguration << ", the strongest configuration; the paper's baseline "
+      << "is --config " << mlcbs::kPaperBaseline << "; Python's keyword in brackets):\n";
+  for (const mlcbs::OptionSpec& s : mlcbs::option_table()) {
+    if (s.flag.empty()) continue;
+    const mlcbs::OptionValue value = s.get(defaults);
+    const std::string shown = s.type == mlcbs::OptionType::Flag ? (std::get<bool>(value) ? "1" : "0")
+                                                                 : mlcbs::option_text(s, value);
+    std::string help = s.help + " [" + s.name + "] (default " + shown + ")";
+    if (s.type == mlcbs::OptionType::Choice) {
+      std::string choices;
+      for (const std::string& c : s.choices()) choices += (choices.empty() ? "" : "|") + c;
+      usage_entry(out, s.short_flag, s.flag, choices, help);
+    } else {
+      usage_entry(out, s.short_flag, s.flag, placeholder(s.type), help);
+    }
+  }
+  std::string named;
+  for (const mlcbs::Configuration& c : mlcbs::configurations()) named += (named.empty() ? "" : ", ") + c.name;
+  out << '\n';
+  usage_entry(out, 0, "config", "NAME", "one of " + named);
+  return out.str();
+}
 
 struct Arguments {
   std::string map, scen, stats_csv, paths_out;
@@ -106,17 +152,11 @@ T parse_number(const std::string& flag, const std::string& text) {
   try {
     T value;
     if constexpr (std::is_same_v<T, double>) value = std::stod(text, &used);
-    else if constexpr (std::is_same_v<T, int>) value = std::stoi(text, &used);
-    else value = std::stoull(text, &used);
-    if (used == text.size() && !(text[0] == '-' && !std::is_signed_v<T>)) return value;
+    else value = std::stoi(text, &used);
+    if (used == text.size()) return value;
   } catch (const std::exception&) {
   }
   throw mlcbs::InputError("", 0, "option " + flag + ": '" + text + "' is not a valid number");
-}
-
-bool parse_flag(const std::string& flag, const std::string& text) {
-  if (text == "0" || text == "1") return text == "1";
-  throw mlcbs::InputError("", 0, "option " + flag + ": '" + text + "' must be 0 or 1");
 }
 
 // Outputs are checked before the solve, so that a long run is never thrown away for an unwritable file.
@@ -145,70 +185,69 @@ void check_outputs(const Arguments& args) {
   if (!args.paths_out.empty()) mlcbs::check_writable(args.paths_out);
 }
 
+// One command-line argument as (flag as typed, name without dashes, value after '=' if any).
+struct Token {
+  std::string shown, name;
+  std::optional<std::string> value;
+};
+Token token_of(const std::string& arg) {
+  if (arg.size() > 2 && arg.compare(0, 2, "--") == 0) {
+    const std::size_t eq = arg.find('=');
+    if (eq == std::string::npos) return {arg, arg.substr(2), std::nullopt};
+    return {arg.substr(0, eq), arg.substr(2, eq - 2), arg.substr(eq + 1)};
+  }
+  if (arg.size() == 2 && arg[0] == '-') return {arg, arg.substr(1), std::nullopt};
+  throw mlcbs::InputError("", 0, "unexpected argument '" + arg + "' (options are -x VALUE or --name VALUE)");
+}
+
 Arguments parse(int argc, char** argv) {
   Arguments args;
-  bool have_k = false, have_selector = false, have_label_fraction = false;
-  std::string model_ref;
-  // --config applies first wherever it stands, so that the single options given beside it override it.
-  std::string config = mlcbs::kDefaultConfiguration;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--config") config = argv[i + 1];
-  const mlcbs::Configuration& named = mlcbs::configuration(config);
-  mlcbs::apply(named, args.options);
-  std::string heuristic = named.heuristic, selector = named.selector;  // by name until the options are validated
+  bool have_k = false, have_label_fraction = false;
+  std::string model_ref, config, selector;
+  std::vector<std::pair<const mlcbs::OptionSpec*, mlcbs::OptionValue>> given;
   for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      std::cout << kUsage;
+    const Token t = token_of(argv[i]);
+    const auto own = std::find_if(own_flags().begin(), own_flags().end(), [&](const Flag& f) {
+      return t.name == f.name || (f.short_name != 0 && t.name == std::string(1, f.short_name));
+    });
+    const mlcbs::OptionSpec* spec = own == own_flags().end() ? mlcbs::find_flag(t.name) : nullptr;
+    if (own == own_flags().end() && spec == nullptr) throw mlcbs::InputError("", 0, "unknown option " + t.shown);
+    if (own != own_flags().end() && own->value == nullptr) {
+      if (t.value) throw mlcbs::InputError("", 0, "option " + t.shown + " takes no value");
+      if (std::string(own->name) == "help") std::cout << usage();
+      else std::cout << "mlcbs " << MLCBS_VERSION << '\n';
       std::exit(0);
     }
     // Fetched only for a known flag, so an unknown last argument is reported as unknown.
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw mlcbs::InputError("", 0, "option " + flag + " needs a value");
-      return argv[++i];
-    };
-    if (flag == "-m" || flag == "--map") args.map = value();
-    else if (flag == "-a" || flag == "--agents") args.scen = value();
-    else if (flag == "-k" || flag == "--agentNum") args.k = parse_number<int>(flag, value()), have_k = true;
-    else if (flag == "-t" || flag == "--cutoffTime") args.options.time_limit_s = parse_number<double>(flag, value());
-    else if (flag == "--clock") {
-      if (!mlcbs::parse_budget_clock(value(), args.options.clock))
-        throw mlcbs::InputError("", 0, "option --clock: must be wall or cpu, got '" + std::string(argv[i]) + "'");
-    } else if (flag == "-o" || flag == "--output") args.stats_csv = value();
-    else if (flag == "--outputPaths") args.paths_out = value();
-    else if (flag == "--seed") args.options.seed = parse_number<std::uint64_t>(flag, value());
-    else if (flag == "--nodeLimit") args.options.node_limit = parse_number<std::uint64_t>(flag, value());
-    else if (flag == "--selector") selector = value(), have_selector = true;
-    else if (flag == "--model") model_ref = value();
-    else if (flag == "--o0WhenCardinals") args.options.o0_when_cardinals = parse_flag(flag, value());
-    else if (flag == "--shortlist") args.options.shortlist = parse_number<std::size_t>(flag, value());
-    else if (flag == "--config") value();  // applied above
-    else if (flag == "--collect") args.collect_prefix = value();
-    else if (flag == "--labelFraction")
-      args.label_fraction = parse_number<double>(flag, value()), have_label_fraction = true;
-    else if (flag == "--heuristic") heuristic = value();
-    else if (flag == "--bypass") args.options.bypass = parse_flag(flag, value());
-    else if (flag == "--target") args.options.target = parse_flag(flag, value());
-    else if (flag == "--corridor") args.options.corridor = parse_flag(flag, value());
-    else if (flag == "--rectangle") args.options.rectangle = parse_flag(flag, value());
-    else if (flag == "--pairBudget") args.options.pair_node_budget = parse_number<int>(flag, value());
-    else if (flag == "--memoryLimit") args.options.memory_limit_mb = parse_number<double>(flag, value());
-    else if (flag == "--threads") args.options.threads = parse_number<int>(flag, value());
-    else throw mlcbs::InputError("", 0, "unknown option " + flag);
+    std::string value;
+    if (t.value) value = *t.value;
+    else if (i + 1 < argc) value = argv[++i];
+    else throw mlcbs::InputError("", 0, "option " + t.shown + " needs a value");
+    if (spec != nullptr) {
+      if (spec->name == "selector") selector = value;
+      given.emplace_back(spec, mlcbs::parse_option(*spec, value, "option " + t.shown));
+      continue;
+    }
+    const std::string name = own->name;
+    if (name == "map") args.map = value;
+    else if (name == "agents") args.scen = value;
+    else if (name == "agentNum") args.k = parse_number<int>(t.shown, value), have_k = true;
+    else if (name == "config") config = value;
+    else if (name == "output") args.stats_csv = value;
+    else if (name == "outputPaths") args.paths_out = value;
+    else if (name == "model") model_ref = value;
+    else if (name == "collect") args.collect_prefix = value;
+    else if (name == "labelFraction") args.label_fraction = parse_number<double>(t.shown, value), have_label_fraction = true;
   }
   if (args.map.empty()) throw mlcbs::InputError("", 0, "missing -m MAP");
   if (args.scen.empty()) throw mlcbs::InputError("", 0, "missing -a SCEN");
   if (!have_k) throw mlcbs::InputError("", 0, "missing -k N");
-  if (!(args.options.time_limit_s > 0)) throw mlcbs::InputError("", 0, "option -t: the time limit must be positive");
-  const double memory = args.options.memory_limit_mb;
-  if (!(memory >= 0) || std::isinf(memory))
-    throw mlcbs::InputError("", 0, "option --memoryLimit: must be a finite number of MB >= 0 (0: the default)");
   if (!model_ref.empty()) {
-    if (have_selector && selector != "linear")
+    if (!selector.empty() && selector != "linear")
       throw mlcbs::InputError("", 0, "--model selects by the model: it cannot be combined with --selector " + selector);
     mlcbs::ModelFile model = mlcbs::read_model_file(model_ref);
-    selector = "linear";
-    args.options.linear_weights = std::move(model.weights);
+    given.emplace_back(mlcbs::find_option("selector"), std::string("linear"));
+    given.emplace_back(mlcbs::find_option("linear_weights"), std::move(model.weights));
     args.model_name = model.name;
   }
   if (have_label_fraction && args.collect_prefix.empty())
@@ -217,7 +256,7 @@ Arguments parse(int argc, char** argv) {
     throw mlcbs::InputError("", 0, "option --labelFraction: must be in (0, 1]");
   if (args.collect_prefix.find('\0') != std::string::npos || (!args.collect_prefix.empty() && args.collect_prefix.back() == '/'))
     throw mlcbs::InputError(args.collect_prefix, 0, "--collect needs a file prefix, not a folder");
-  mlcbs::set_named_options(args.options, heuristic, selector);  // before any work: bad names or weights
+  args.options = mlcbs::make_options(config, given);  // before any work: bad names or weights
   check_outputs(args);
   return args;
 }

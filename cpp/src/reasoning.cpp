@@ -16,9 +16,18 @@ std::unique_ptr<ReasoningModule> make(const Grid& grid) {
 
 const std::vector<ReasoningType>& reasoning_types() {
   static const std::vector<ReasoningType> types{
-      {"target", "+T", &SolverOptions::target, make<TargetReasoning>},
-      {"corridor", "+C", &SolverOptions::corridor, make<CorridorReasoning>},
-      {"rectangle", "+R", &SolverOptions::rectangle, make<RectangleReasoning>},
+      {"target", "+T",
+       "target reasoning: split a conflict with an agent resting at its goal by length constraints",
+       &SolverOptions::target, make<TargetReasoning>},
+      {"corridor", "+C",
+       "corridor reasoning: split a conflict of two agents crossing a corridor (a chain of cells with two "
+       "neighbours) in opposite directions by range constraints, one agent kept off its exit until the other can "
+       "have passed",
+       &SolverOptions::corridor, make<CorridorReasoning>},
+      {"rectangle", "+R",
+       "rectangle reasoning: split a vertex conflict of two agents crossing a rectangle of equally short paths by "
+       "barrier constraints, found with the agents' MDDs",
+       &SolverOptions::rectangle, make<RectangleReasoning>},
   };
   return types;
 }

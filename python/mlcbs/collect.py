@@ -113,8 +113,8 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
     with mlcbs.DatasetWriter(str(final["svmrank"]), str(final["csv"]), job.name,
                              label_fraction=label_fraction, label_rule=label_rule,
                              max_nodes=max_nodes_per_instance) as writer:
-        result = mlcbs.solve(instance, time_limit=time_limit, **choice, recorder=writer, seed=job.seed,
-                             threads=threads, clock=clock, **(protocol.REASONING if reasoning else {}))
+        result = mlcbs.solve(instance, config=mlcbs.PAPER_BASELINE, time_limit=time_limit, **choice, recorder=writer,
+                             seed=job.seed, threads=threads, clock=clock, **(protocol.REASONING if reasoning else {}))
         written, skipped = writer.nodes_written, writer.nodes_skipped
         if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
             raise AssertionError(f"{job.name}: validated cost differs from the reported one")

@@ -26,7 +26,7 @@ import functools
 import logging
 import math
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, make_dataclass
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
@@ -38,7 +38,9 @@ from omegaconf.errors import OmegaConfBaseException
 from . import protocol
 from .errors import report
 from .files import InputError, read_text
+from ._core import DEFAULT_CONFIGURATION, configurations
 from .model_files import is_model_name, models
+from .options import OPTIONS, option_defaults
 from .runs import Job, check_results_file, is_done, record, run_job
 
 log = logging.getLogger("mlcbs.experiment")
@@ -52,8 +54,6 @@ def config_dir() -> Path:
     return installed if (installed / "config.yaml").is_file() else _SOURCE_ROOT / "conf"
 
 
-HEURISTICS = ("none", "cg", "dg", "wdg")
-SELECTORS = ("o0", "earliest", "random", "o1", "o2", "o1o2", "linear")
 PIPELINES = ("quickstart", "accuracy")
 
 
@@ -66,24 +66,34 @@ class MapConfig:
     models_of: Optional[str] = None        # the map stem whose shipped models apply (default: this map's stem)
 
 
-@dataclass
-class SolverConfig:
-    """A name and every option of mlcbs.solve (the job's key includes all of them)."""
-    name: str = MISSING
-    heuristic: str = "wdg"
-    selector: str = "o0"
-    bypass: bool = True
-    target: bool = False                   # target reasoning (length constraints for conflicts at a goal)
-    corridor: bool = False                 # corridor reasoning (range constraints for agents crossing a corridor)
-    rectangle: bool = False                # rectangle reasoning (barrier constraints for crossing agents)
-    model: Optional[str] = None            # a shipped model name or a model file, for selector=linear
-    o0_when_cardinals: bool = False
-    shortlist: int = 0                     # selector=linear: the first of the model's top N whose children both raise g + h; 0: off
-    pair_node_budget: int = 16
-    node_limit: int = 0                    # CT expansions; 0: none
-    memory_limit_mb: float = 0.0           # 0: 80% of the machine's (or the cgroup's) memory
-    reuse_lookahead: bool = True
-    threads: int = 0
+# The options set per experiment rather than per solver (ExperimentConfig), and the weights (from solver.model).
+EXPERIMENT_OPTIONS = ("time_limit", "clock", "seed", "linear_weights")
+_PYTHON_TYPES = {"bool": bool, "int": int, "float": float, "str": str}
+
+
+def _solver_config() -> type:
+    """SolverConfig, made from the option table (mlcbs.options): a name, a named configuration (mlcbs.configurations(),
+    the strongest by default) and every other option of mlcbs.solve, null meaning the configuration's value (else the
+    table's default), and a model for selector=linear. The job's key includes every option, resolved."""
+    fields = [("name", str, MISSING), ("config", str, DEFAULT_CONFIGURATION)]
+    fields += [(o["name"], Optional[_PYTHON_TYPES[o["type"]]], None) for o in OPTIONS
+               if o["name"] not in EXPERIMENT_OPTIONS]
+    fields.append(("model", Optional[str], None))  # a shipped model name or a model file, for selector=linear
+    return make_dataclass("SolverConfig", fields, namespace={"__doc__": _solver_config.__doc__})
+
+
+SolverConfig = _solver_config()
+
+
+def resolved_solver(s) -> dict:
+    """A solver config's options, every one written out: the table's defaults, then its configuration's, then the
+    options it sets."""
+    named = configurations()
+    if s.config not in named:
+        raise InputError(f"solver {s.name}: config={s.config} is not a configuration (one of {', '.join(named)})")
+    given = {o["name"]: getattr(s, o["name"]) for o in OPTIONS if o["name"] not in EXPERIMENT_OPTIONS}
+    return {**{k: v for k, v in option_defaults().items() if k not in EXPERIMENT_OPTIONS}, **named[s.config],
+            **{k: v for k, v in given.items() if v is not None}}
 
 
 @dataclass
@@ -137,14 +147,13 @@ class ExperimentConfig:
     accuracy: AccuracyConfig = field(default_factory=AccuracyConfig)
 
     def __post_init__(self) -> None:
-        s = self.solver
-        if s.heuristic not in HEURISTICS:
-            raise InputError(f"solver.heuristic={s.heuristic}: one of {', '.join(HEURISTICS)}")
-        if s.selector not in SELECTORS:
-            raise InputError(f"solver.selector={s.selector}: one of {', '.join(SELECTORS)}")
-        if (s.selector == "linear") != (s.model is not None):
-            raise InputError(f"solver {s.name}: selector=linear needs a model and a model needs selector=linear "
-                             f"(selector={s.selector}, model={s.model})")
+        s = resolved_solver(self.solver)
+        for o in OPTIONS:
+            if o.get("choices") and o["name"] in s and s[o["name"]] not in o["choices"]:
+                raise InputError(f"solver.{o['name']}={s[o['name']]}: one of {', '.join(o['choices'])}")
+        if (s["selector"] == "linear") != (self.solver.model is not None):
+            raise InputError(f"solver {self.solver.name}: selector=linear needs a model and a model needs "
+                             f"selector=linear (selector={s['selector']}, model={self.solver.model})")
         for name, value in [("time_limit", self.time_limit), *((f"time_limit_by_map.{m}", v)
                                                               for m, v in self.time_limit_by_map.items())]:
             if not (math.isfinite(value) and value > 0):
@@ -262,12 +271,9 @@ def scen_of(settings: ExperimentConfig) -> str:
 
 
 def solve_options(settings: ExperimentConfig) -> dict:
-    s = settings.solver
-    return {"heuristic": s.heuristic, "selector": s.selector, "bypass": s.bypass, "seed": settings.seed,
-            "time_limit": time_limit_of(settings), "node_limit": s.node_limit, "pair_node_budget": s.pair_node_budget,
-            "memory_limit_mb": s.memory_limit_mb, "o0_when_cardinals": s.o0_when_cardinals,
-            "reuse_lookahead": s.reuse_lookahead, "threads": s.threads, "target": s.target,
-            "clock": settings.clock, "corridor": s.corridor, "rectangle": s.rectangle, "shortlist": s.shortlist}
+    """Every option of the job's solve, written out (the solver's resolved, the experiment's limits and seed)."""
+    return {**resolved_solver(settings.solver), "seed": settings.seed, "time_limit": time_limit_of(settings),
+            "clock": settings.clock}
 
 
 def job_from(settings: ExperimentConfig) -> Job:

@@ -47,8 +47,10 @@ RUN_COLUMNS = ["map", "scen", "k", "solver", "seed", "status", "cost", "lower_bo
 # After the solver's statistics: what the report needs (the limit for PAR10, the model) and the job's identity.
 EXTRA_COLUMNS = ["time_limit", "model", "model_sha256", "version", "job_key", "job"]
 
-# Every keyword of mlcbs.solve that can change a run, with the binding's defaults (cpp/bindings/bind_solver.cpp;
-# tests/test_experiment.py checks this table against mlcbs.solve's signature). `recorder` is not a job option.
+# Every keyword of mlcbs.solve that can change a run (the option table's names; `recorder` is not a job option), with
+# the values a job that does not set them runs with and is keyed by: the paper's baseline, CBSH2-WDG, as every job
+# was before the front doors' default became the strongest configuration. Fixed here, so that old keys stay valid
+# (tests/test_experiment.py checks it against the option table and the baseline's configuration).
 SOLVE_DEFAULTS = {"time_limit": 60.0, "node_limit": 0, "seed": 0, "selector": "o0", "heuristic": "wdg",
                   "bypass": True, "pair_node_budget": 16, "memory_limit_mb": 0.0, "linear_weights": (),
                   "o0_when_cardinals": False, "reuse_lookahead": True, "threads": 0, "target": False,
@@ -172,7 +174,7 @@ def run_job(job: Job, log_dir: Optional[Path] = None) -> dict:
         log = open(Path(log_dir) / f"{key}.log", "w", encoding="utf-8")
         print(f"job {key}\n{json.dumps(identity, indent=1, sort_keys=True)}", file=log, flush=True)
     try:
-        options = dict(job.options)
+        options = job.solve_options()  # every option written out: what ran is what the key says
         if job.model is not None:
             from .model_files import load_model
             options["linear_weights"] = load_model(job.model)

@@ -62,6 +62,7 @@ struct SolverOptions;  // cbs.hpp
 struct ReasoningType {
   const char* name;              // "target", "corridor", "rectangle"
   const char* suffix;            // "+T", "+C", "+R" (solver_name() in cbs.hpp)
+  const char* help;              // one sentence for the option table (option_table.hpp)
   bool SolverOptions::*option;   // switches it on
   std::unique_ptr<ReasoningModule> (*make)(const Grid& grid);
 };

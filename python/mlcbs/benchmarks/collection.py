@@ -59,8 +59,8 @@ SCHEMA1_FEATURES = SCHEMA_FEATURES[1]
 def record(instance: mlcbs.Instance, files: Path, name: str, nodes: int, time_limit: float, **options) -> dict:
     with mlcbs.DatasetWriter(f"{files}.svmrank", f"{files}.csv", name) as writer:
         start, cpu = time.monotonic(), time.process_time()
-        result = mlcbs.solve(instance, time_limit=time_limit, node_limit=nodes, selector="o1", recorder=writer,
-                             **options)
+        result = mlcbs.solve(instance, config=mlcbs.PAPER_BASELINE, time_limit=time_limit, node_limit=nodes,
+                             selector="o1", recorder=writer, **options)
         seconds, cpu = time.monotonic() - start, time.process_time() - cpu
         return {"status": result.status, "seconds": seconds, "cpu": cpu, "written": writer.nodes_written,
                 "observed": writer.nodes_written + writer.nodes_skipped}

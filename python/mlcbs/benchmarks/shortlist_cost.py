@@ -42,7 +42,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--shortlist", type=int, default=5)
     a = p.parse_args(argv)
     weights = mlcbs.load_model(a.model)
-    limits = {"node_limit": a.nodes, "time_limit": 3600.0, "clock": "cpu"}
+    limits = {"config": mlcbs.PAPER_BASELINE, "node_limit": a.nodes, "time_limit": 3600.0, "clock": "cpu"}
     print(f"{a.map.name} k={a.k}, {a.nodes} CT nodes each, model {a.model} with shortlist {a.shortlist}")
     print(f"{'seed':>6} {'cbsh2_ms/node':>14} {'short_ms/node':>14} {'time_ratio':>10} {'ll_exp_ratio':>12}")
     logs = []

@@ -1,0 +1,35 @@
+"""The solver's options as Python sees them, made from the C++ option table (option_table.hpp): solve()'s typed
+keyword signature and docstring, and what Hydra's solver schema is made from (mlcbs.experiment)."""
+
+from __future__ import annotations
+
+import inspect
+from typing import Any, Optional
+
+from . import _core
+
+__all__ = ["OPTIONS", "option_defaults", "solve"]
+
+OPTIONS: list[dict] = _core.option_table()  # name, flag, type, default, help; min/max or choices
+_TYPES = {"bool": bool, "int": int, "float": float, "str": str, "list[float]": "list[float]"}
+
+
+def option_defaults() -> dict[str, Any]:
+    """Every option's default: the strongest configuration (mlcbs.DEFAULT_CONFIGURATION), as for every door."""
+    return {o["name"]: o["default"] for o in OPTIONS}
+
+
+def solve(instance: _core.Instance, *, config: Optional[str] = None, recorder: Optional[_core.DatasetWriter] = None,
+          **options: Any) -> _core.SolveResult:
+    return _core.solve(instance, config=config, recorder=recorder, **options)
+
+
+solve.__doc__ = _core.solve.__doc__.split("\n", 1)[-1].lstrip() if _core.solve.__doc__ else None
+solve.__signature__ = inspect.Signature(
+    [inspect.Parameter("instance", inspect.Parameter.POSITIONAL_OR_KEYWORD, annotation=_core.Instance),
+     inspect.Parameter("config", inspect.Parameter.KEYWORD_ONLY, default=None, annotation=Optional[str]),
+     inspect.Parameter("recorder", inspect.Parameter.KEYWORD_ONLY, default=None,
+                       annotation=Optional[_core.DatasetWriter]),
+     *(inspect.Parameter(o["name"], inspect.Parameter.KEYWORD_ONLY, default=o["default"], annotation=_TYPES[o["type"]])
+       for o in OPTIONS)],
+    return_annotation=_core.SolveResult)
