@@ -41,11 +41,11 @@ def test_learned_name_is_the_executables_with_the_model(name, tmp_path):
     assert configs.solver_name(name, MODEL) == f"{name}:{MODEL}"
     assert executable_solver(tmp_path, configs.executable_args(name, MODEL)) == f"{name}:{MODEL}"
     assert configs.config_of(f"{name}:{MODEL}") == name and configs.config_of("CBSH2-WDG+T") == "CBSH2-WDG+T"
-    # Python names the same search by its selector (the weights have no name there)
+    # Python names the same search the same way: +ML, and the model when it is given by name
     weights = mlcbs.load_model(MODEL)
     inst = mlcbs.Instance.load(MAPS / "empty-16-16.map", MAPS / "empty-16-16-random-1.scen", k=2)
-    solved = mlcbs.solve(inst, **configs.REGISTRY[name], linear_weights=weights).solver
-    assert solved == name.replace("+ML", "+linear")
+    assert mlcbs.solve(inst, **configs.REGISTRY[name], linear_weights=weights).solver == name
+    assert mlcbs.solve(inst, **configs.REGISTRY[name], model=MODEL).solver == f"{name}:{MODEL}"
     with pytest.raises(ValueError, match="needs a model"):
         configs.executable_args(name)
     with pytest.raises(ValueError, match="takes no model"):

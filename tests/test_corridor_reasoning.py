@@ -29,7 +29,7 @@ CONFIGS.update({f"{name}+T+C": {**options, "target": True, "corridor": True}
 CONFIGS.update({"CBSH2-WDG+C+o1": dict(heuristic="wdg", selector="o1", corridor=True),
                 "CBSH2-WDG+C+o2": dict(heuristic="wdg", selector="o2", corridor=True),
                 "CBSH2-WDG+C+o1o2": dict(heuristic="wdg", selector="o1o2", corridor=True),
-                "CBSH2-WDG+C+linear": dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
+                "CBSH2-WDG+C+ML": dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
                                            corridor=True),
                 "CBSH2-WDG+T+C+o1": dict(heuristic="wdg", selector="o1", target=True, corridor=True)})
 # CT nodes each configuration may expand on a solvable case; measured over CASES and CORRIDOR_CASES: the most any
@@ -48,7 +48,7 @@ NODE_LIMITS = {
     "CBSH2-WDG+C+o1": 3_500,        # [437 spread 73 / 845]
     "CBSH2-WDG+C+o2": 20_000,       # [4,882 spread 89 / 845]
     "CBSH2-WDG+C+o1o2": 3_500,      # [443 spread 73 / 845]
-    "CBSH2-WDG+C+linear": 20_000,   # [4,827 spread 89 / 845]
+    "CBSH2-WDG+C+ML": 20_000,   # [4,827 spread 89 / 845]
     "CBSH2-WDG+T+C+o1": 8_000,      # [126 spread 73 / 1,938]
 }
 

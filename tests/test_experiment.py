@@ -202,5 +202,5 @@ def test_every_solver_config_is_named_as_the_engine_names_its_options():
                 engine = mlcbs.solve(inst, **{**options, "linear_weights": [0.0] * 72}).solver
                 reasoning = "".join(f"+{c}" for c, o in (("T", "target"), ("C", "corridor"), ("R", "rectangle"))
                                     if options[o])
-                assert engine == f"CBSH2-WDG{reasoning}+linear", name
+                assert engine == f"CBSH2-WDG{reasoning}+ML", name
                 assert settings.solver.name.endswith("+TCR") == (reasoning == "+T+C+R"), name

@@ -34,7 +34,7 @@ def test_cardinality_weights_reproduce_o0_exactly(scen, k, maps):
     inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / f"random-32-32-20-random-{scen}.scen"), k)
     o0 = solve_optimal(inst, NODE_LIMIT)
     lin = solve_optimal(inst, NODE_LIMIT, selector="linear", linear_weights=weights(is_cardinal=1.0, is_semi_cardinal=0.5))
-    assert lin.solver == "CBSH2-WDG+linear"
+    assert lin.solver == "CBSH2-WDG+ML"
     assert (lin.cost, lin.paths) == (o0.cost, o0.paths)
     for key in ("hl_expanded", "hl_generated", "ll_calls", "bypasses"):
         assert lin.stats[key] == o0.stats[key], key
@@ -62,5 +62,5 @@ def test_o0_at_nodes_with_cardinal_conflicts_is_an_explicit_option(maps):
     plain = solve_optimal(inst, NODE_LIMIT, selector="linear", linear_weights=latest)
     mixed = solve_optimal(inst, NODE_LIMIT, selector="linear", linear_weights=latest, o0_when_cardinals=True)
     assert mixed.cost == plain.cost
-    assert mixed.solver == "CBSH2-WDG+linear+o0cardinals" and plain.solver == "CBSH2-WDG+linear"
+    assert mixed.solver == "CBSH2-WDG+ML+o0cardinals" and plain.solver == "CBSH2-WDG+ML"
     assert mixed.stats["hl_expanded"] != plain.stats["hl_expanded"]

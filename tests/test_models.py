@@ -126,7 +126,7 @@ def test_the_models_folder_can_be_overridden(tmp_path, monkeypatch):
     monkeypatch.setenv("MLCBS_MODELS_DIR", str(tmp_path))
     assert mlcbs.models() == ["mine-ml-o"] and len(mlcbs.load_model("mine-ml-o")) == NF
     done = run("-m", RMAP, "-a", rscen(2), "-k", 10, "--model", "mine-ml-o", env={**os.environ})
-    assert done.returncode == 0 and "solver=CBSH2-WDG+T+C+R+ML:mine-ml-o" in done.stdout, done.stderr  # the default
+    assert done.returncode == 0 and "solver=CBSH2-WDG+ML:mine-ml-o" in done.stdout, done.stderr  # the model's configuration
     done = run("-m", RMAP, "-a", rscen(2), "-k", 10, "--model", SHIPPED, env={**os.environ})
     assert done.returncode == 2 and str(tmp_path) in done.stderr and "mine-ml-o" in done.stderr
 
@@ -229,7 +229,7 @@ def test_a_shortlist_of_every_conflict_stays_optimal(scen, k):
     o0 = mlcbs.solve(inst, config=mlcbs.PAPER_BASELINE, node_limit=20000)
     assert short.status == o1.status == o0.status == "optimal"
     assert short.cost == o0.cost == mlcbs.validate(inst, short.paths)
-    assert short.solver == "CBSH2-WDG+linear+shortlist1000000"
+    assert short.solver == "CBSH2-WDG+ML+shortlist1000000"
 
 
 def test_model_options_are_checked(tmp_path):

@@ -28,7 +28,7 @@ CONFIGS = {f"{name}+R": {**options, "rectangle": True} for name, options in mlcb
 CONFIGS.update({"CBSH2-WDG+T+R": dict(heuristic="wdg", target=True, rectangle=True),
                 "CBSH2-WDG+R+o1": dict(heuristic="wdg", selector="o1", rectangle=True),
                 "CBSH2-WDG+R+o2": dict(heuristic="wdg", selector="o2", rectangle=True),
-                "CBSH2-WDG+R+linear": dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
+                "CBSH2-WDG+R+ML": dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
                                            rectangle=True)})
 # Node limits: 3x to 5x the most any case needs with rectangle reasoning, over the random cases of
 # test_solver_small.py (the configurations run on them) and the crossings below (measured, in brackets: the random
@@ -42,7 +42,7 @@ NODE_LIMITS = {
     "CBSH2-WDG+T+R": 1_500,       # [277] [9]
     "CBSH2-WDG+R+o1": 2_000,      # [437] [9]
     "CBSH2-WDG+R+o2": 5_000,      # [-] [19]
-    "CBSH2-WDG+R+linear": 7_000,  # [-] [11]
+    "CBSH2-WDG+R+ML": 7_000,  # [-] [11]
 }
 
 

@@ -20,9 +20,9 @@ CONFIGS = {**mlcbs.configs.CONFIGS, "CBSH2-WDG+random": dict(heuristic="wdg", se
 PAPER_TOP_WEIGHTS = [0.0] * len(mlcbs.feature_names())
 for index, weight in [(67, 0.858), (5, -0.833), (23, 0.776), (3, 0.540), (12, -0.539)]:
     PAPER_TOP_WEIGHTS[index - 1] = weight
-CONFIGS["CBSH2-WDG+linear"] = dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS)
+CONFIGS["CBSH2-WDG+ML"] = dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS)
 # The shortlist: its lookahead, and the target conflicts' side-0 children it defers (built when first popped).
-CONFIGS["CBSH2-WDG+linear+shortlist"] = dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
+CONFIGS["CBSH2-WDG+ML+shortlist"] = dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
                                              shortlist=3)
 
 
@@ -134,8 +134,8 @@ NODE_LIMITS = {
     "CBSH2-WDG+o2": 5_000,        # [1,309] spread 89
     "CBSH2-WDG+o1o2": 4_000,      # [879] spread 89
     "ICBS+o1": 25_000,            # [6,949] spread 89
-    "CBSH2-WDG+linear": 7_000,    # [1,705] spread 89
-    "CBSH2-WDG+linear+shortlist": 4_000,  # [847] spread 89
+    "CBSH2-WDG+ML": 7_000,    # [1,705] spread 89
+    "CBSH2-WDG+ML+shortlist": 4_000,  # [847] spread 89
 }
 # On the 9 cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100

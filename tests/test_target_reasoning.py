@@ -24,7 +24,7 @@ CONFIGS = {f"{name}+T": {**options, "target": True} for name, options in mlcbs.c
 CONFIGS.update({"CBSH2-WDG+T+o1": dict(heuristic="wdg", selector="o1", target=True),
                 "CBSH2-WDG+T+o2": dict(heuristic="wdg", selector="o2", target=True),
                 "CBSH2-WDG+T+o1o2": dict(heuristic="wdg", selector="o1o2", target=True),
-                "CBSH2-WDG+T+linear": dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
+                "CBSH2-WDG+T+ML": dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
                                            target=True)})
 NODE_LIMITS = {
     "CBS+T": 1_000_000,            # [285,650] spread 12
@@ -35,7 +35,7 @@ NODE_LIMITS = {
     "CBSH2-WDG+T+o1": 1_000,       # [251] spread 89
     "CBSH2-WDG+T+o2": 5_000,       # [1,296] spread 89
     "CBSH2-WDG+T+o1o2": 3_000,     # [745] spread 89
-    "CBSH2-WDG+T+linear": 4_000,   # [962] spread 89
+    "CBSH2-WDG+T+ML": 4_000,   # [962] spread 89
 }
 
 

@@ -5,6 +5,5 @@ defaults:
   - base_solver   # mlcbs.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_
 name: ML-S
-config: CBSH2-WDG   # a named configuration (mlcbs.configurations()); the options below override it
-selector: linear
+selector: linear   # under the configuration its model was trained for (config: null)
 model: "{map}-ml-s"   # a shipped model name ({map} is filled in) or a model file path

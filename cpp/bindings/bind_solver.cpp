@@ -1,6 +1,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "arguments.hpp"
 #include "bindings.hpp"
 #include "mlcbs/cbs.hpp"
@@ -9,6 +11,7 @@
 #include "mlcbs/error.hpp"
 #include "mlcbs/features.hpp"
 #include "mlcbs/memory.hpp"
+#include "mlcbs/model_binding.hpp"
 #include "mlcbs/option_table.hpp"
 #include "mlcbs/solution.hpp"
 
@@ -66,13 +69,20 @@ OptionValue option_arg(const OptionSpec& spec, const py::handle& value) {
   return v;
 }
 
+// A note or warning for the user, as a Python UserWarning.
+void warn(const std::string& message) {
+  py::module_::import("warnings").attr("warn")(message.substr(message.find(": ") + 2), py::module_::import("builtins").attr("UserWarning"), 2);
+}
+
 // solve()'s docstring, from the option table: every keyword with its type, default and help.
 std::string solve_docstring() {
   const SolverOptions defaults = default_options();
   std::string doc =
       "Solve optimally (sum of costs) within the limits. The defaults are " + std::string(kDefaultConfiguration) +
       ", the strongest configuration, as for the executable; config names another (configurations(), applied "
-      "first, the keywords override it): config='" + kPaperBaseline + "' is the paper's baseline. With a recorder "
+      "first, the keywords override it): config='" + kPaperBaseline + "' is the paper's baseline. model (a shipped name or a model file) selects "
+      "conflicts by that learned ranker, under the configuration it was trained for unless config asks for another "
+      "(then the map's model trained for that one, or a warning). With a recorder "
       "(DatasetWriter), every conflict selection is written as training data; a recorder with max_nodes stops the "
       "solve once full (status 'node_limit'). Arguments are checked strictly: a wrong type or value raises "
       "InputError.\n\nKeyword arguments (the executable's flag in brackets):\n";
@@ -122,8 +132,10 @@ void bind_solver(py::module_& m) {
       });
 
   m.def("solve",
-        [](const Instance* instance, const py::object& config, DatasetWriter* recorder, const py::kwargs& kwargs) {
+        [](const Instance* instance, const py::object& config, const py::object& model, const py::object& models_dir,
+           DatasetWriter* recorder, const py::kwargs& kwargs) {
           if (instance == nullptr) throw InputError("", 0, "argument instance must be an Instance, got None");
+          std::string configuration = config.is_none() ? "" : str_arg(config, "config");
           std::vector<std::pair<const OptionSpec*, OptionValue>> given;
           for (const auto& [key, value] : kwargs) {
             const std::string name = py::str(key);
@@ -135,8 +147,21 @@ void bind_solver(py::module_& m) {
             }
             given.emplace_back(spec, option_arg(*spec, value));
           }
-          const SolverOptions options = make_options(config.is_none() ? "" : str_arg(config, "config"), given);
-          PyResult r{SolveResult{}, instance->grid_ptr(), solver_name(options)};
+          // A model runs under the configuration it was trained for (model_binding.hpp), as at the other doors.
+          std::optional<BoundModel> bound;
+          if (!model.is_none()) {
+            if (kwargs.contains("linear_weights")) throw InputError("", 0, "give a model or linear_weights, not both");
+            const std::vector<std::string> dirs{models_dir.is_none() ? "" : path_arg(models_dir, "models_dir")};
+            bound = bind_model(path_arg(model, "model"), configuration, models_dir.is_none() ? nullptr : &dirs);
+            if (!bound->note.empty()) warn(bound->note);
+            configuration = bound->configuration;
+            given.emplace_back(find_option("selector"), std::string("linear"));
+            given.emplace_back(find_option("linear_weights"), bound->model.weights);
+          }
+          const SolverOptions options = make_options(configuration, given);
+          if (bound && bound->note.rfind("warning", 0) != 0)
+            if (const std::string mismatch = configuration_mismatch(bound->model, options); !mismatch.empty()) warn(mismatch);
+          PyResult r{SolveResult{}, instance->grid_ptr(), solver_name(options) + (bound ? ":" + bound->model.name : "")};
           {
             py::gil_scoped_release release;  // the long call runs without the GIL
             r.result = solve(*instance, options, recorder);
@@ -148,7 +173,8 @@ void bind_solver(py::module_& m) {
             r.result.status = Status::NodeLimit;
           return r;
         },
-        py::arg("instance"), py::kw_only(), py::arg("config") = py::none(), py::arg("recorder") = nullptr,
+        py::arg("instance"), py::kw_only(), py::arg("config") = py::none(), py::arg("model") = py::none(),
+        py::arg("models_dir") = py::none(), py::arg("recorder") = nullptr,
         solve_docstring().c_str());
 
   py::class_<DatasetWriter>(m, "DatasetWriter",
@@ -213,6 +239,19 @@ void bind_solver(py::module_& m) {
         },
         "The named solver configurations (mlcbs.solve keyword arguments by name, the paper's first); each name is "
         "the solver name solve() gives those options.");
+  m.def("bind_model",
+        [](const py::object& model, const py::object& config, const py::object& models_dir) {
+          const std::vector<std::string> dirs{models_dir.is_none() ? "" : path_arg(models_dir, "models_dir")};
+          const BoundModel bound = bind_model(path_arg(model, "model"), config.is_none() ? "" : str_arg(config, "config"),
+                                              models_dir.is_none() ? nullptr : &dirs);
+          return py::dict(py::arg("name") = bound.model.name, py::arg("path") = path_str(bound.model.path),
+                          py::arg("trained_for") = bound.model.configuration,
+                          py::arg("configuration") = bound.configuration, py::arg("note") = bound.note);
+        },
+        py::arg("model"), py::kw_only(), py::arg("config") = py::none(), py::arg("models_dir") = py::none(),
+        "The model a run of configuration `config` (None: none asked) uses and the configuration it runs under "
+        "(model_binding.hpp): its own; another asked, the map's model trained for that one, else a note warning of "
+        "the mix. A dict: name, path, trained_for, configuration, note.");
   m.def("option_table",
         [] {
           const SolverOptions defaults = default_options();

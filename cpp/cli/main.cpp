@@ -17,6 +17,7 @@
 #include "mlcbs/deadline.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/instance.hpp"
+#include "mlcbs/model_binding.hpp"
 #include "mlcbs/model_file.hpp"
 #include "mlcbs/option_table.hpp"
 #include "mlcbs/output_file.hpp"
@@ -134,14 +135,11 @@ struct Arguments {
   double label_fraction = 0.2;
   std::string svmrank_out() const { return collect_prefix + ".svmrank"; }
   std::string sidecar_out() const { return collect_prefix + ".csv"; }
-  // solver_name() of the options, with the model named last: CBSH2-WDG+ML:<model> instead of CBSH2-WDG+linear
-  // (CBSH2-WDG+ML+o0cardinals:<model> with --o0WhenCardinals 1).
+  // solver_name() of the options, with the model named last: CBSH2-WDG+ML:<model> (CBSH2-WDG+ML+o0cardinals:<model>
+  // with --o0WhenCardinals 1), as Python's mlcbs.solve(..., model=<model>) names it.
   std::string solver() const {
-    std::string name = mlcbs::solver_name(options);
-    if (model_name.empty()) return name;
-    const std::size_t at = name.find("+linear");
-    if (at != std::string::npos) name.replace(at, 7, "+ML");
-    return name + ":" + model_name;
+    const std::string name = mlcbs::solver_name(options);
+    return model_name.empty() ? name : name + ":" + model_name;
   }
 };
 
@@ -205,6 +203,8 @@ Arguments parse(int argc, char** argv) {
   bool have_k = false, have_label_fraction = false;
   std::string model_ref, config, selector;
   std::vector<std::pair<const mlcbs::OptionSpec*, mlcbs::OptionValue>> given;
+  std::optional<mlcbs::ModelFile> model;
+  bool forced_mix = false;
   for (int i = 1; i < argc; ++i) {
     const Token t = token_of(argv[i]);
     const auto own = std::find_if(own_flags().begin(), own_flags().end(), [&](const Flag& f) {
@@ -245,10 +245,16 @@ Arguments parse(int argc, char** argv) {
   if (!model_ref.empty()) {
     if (!selector.empty() && selector != "linear")
       throw mlcbs::InputError("", 0, "--model selects by the model: it cannot be combined with --selector " + selector);
-    mlcbs::ModelFile model = mlcbs::read_model_file(model_ref);
+    // The model runs under the configuration it was trained for, unless --config asks for another (then the map's
+    // model trained for that one, or a warning).
+    mlcbs::BoundModel bound = mlcbs::bind_model(model_ref, config);
+    if (!bound.note.empty()) std::cerr << "mlcbs: " << bound.note << '\n';
+    config = bound.configuration;
     given.emplace_back(mlcbs::find_option("selector"), std::string("linear"));
-    given.emplace_back(mlcbs::find_option("linear_weights"), std::move(model.weights));
-    args.model_name = model.name;
+    given.emplace_back(mlcbs::find_option("linear_weights"), bound.model.weights);
+    args.model_name = bound.model.name;
+    model = std::move(bound.model);
+    forced_mix = bound.note.rfind("warning", 0) == 0;
   }
   if (have_label_fraction && args.collect_prefix.empty())
     throw mlcbs::InputError("", 0, "option --labelFraction needs --collect PREFIX");
@@ -257,6 +263,9 @@ Arguments parse(int argc, char** argv) {
   if (args.collect_prefix.find('\0') != std::string::npos || (!args.collect_prefix.empty() && args.collect_prefix.back() == '/'))
     throw mlcbs::InputError(args.collect_prefix, 0, "--collect needs a file prefix, not a folder");
   args.options = mlcbs::make_options(config, given);  // before any work: bad names or weights
+  if (model && !forced_mix)  // single options that change the model's search
+    if (const std::string mismatch = mlcbs::configuration_mismatch(*model, args.options); !mismatch.empty())
+      std::cerr << "mlcbs: " << mismatch << '\n';
   check_outputs(args);
   return args;
 }

@@ -34,8 +34,10 @@ std::string solver_name(const SolverOptions& o) {
   std::string name = plain ? "CBS" : o.heuristic->solver_name;
   for (const ReasoningType& reasoning : reasoning_types())
     if (o.*reasoning.option) name += reasoning.suffix;
-  if (!plain && o.selector != o0) name += std::string("+") + o.selector->name;
-  if (plain && o.selector != earliest) name += std::string("+") + o.selector->name;
+  // The learned selector is "+ML" at every door (the executable and Python add ":<model>" when they know it).
+  const std::string selector = o.selector->takes_weights ? "ML" : o.selector->name;
+  if (!plain && o.selector != o0) name += "+" + selector;
+  if (plain && o.selector != earliest) name += "+" + selector;
   if (plain && o.bypass) name += "+bypass";
   if (!plain && !o.bypass) name += "-nobypass";
   if (o.selector->takes_weights && o.o0_when_cardinals) name += "+o0cardinals";

@@ -11,8 +11,10 @@
 #include <limits>
 #include <utility>
 
+#include "mlcbs/configurations.hpp"
 #include "mlcbs/error.hpp"
 #include "mlcbs/features.hpp"
+#include "mlcbs/reasoning.hpp"
 #include "text_input.hpp"
 
 namespace mlcbs {
@@ -366,7 +368,28 @@ std::vector<std::string> shipped_model_dirs() {
   return dirs;
 }
 
-std::vector<double> parse_model_weights(const std::string& text, const std::string& path) {
+// The configuration a model was trained for (ModelFile::configuration).
+std::string trained_configuration(const Json& model, const std::string& path) {
+  if (const Json* given = model.find("configuration")) {
+    if (given->kind != Json::Kind::String) throw InputError(path, 0, "configuration is not a configuration's name");
+    try {
+      configuration(given->text);
+    } catch (const InputError& e) {
+      throw InputError(path, 0, e.problem());
+    }
+    return given->text;
+  }
+  std::string name = kPaperBaseline;
+  const Json* provenance = model.find("provenance");
+  const Json* reasoning = provenance != nullptr && provenance->kind == Json::Kind::Object ? provenance->find("reasoning") : nullptr;
+  if (reasoning != nullptr && reasoning->kind == Json::Kind::Object)
+    for (const ReasoningType& type : reasoning_types())
+      if (const Json* on = reasoning->find(type.name); on != nullptr && on->kind == Json::Kind::Bool && on->boolean)
+        name += type.suffix;
+  return name;
+}
+
+ModelFile parse_model(const std::string& text, const std::string& path) {
   check_utf8(text, path);
   const Json model = Parser(text, path).document();
   if (model.kind != Json::Kind::Object) throw InputError(path, 0, "not a model file (not a JSON object)");
@@ -410,13 +433,16 @@ std::vector<double> parse_model_weights(const std::string& text, const std::stri
   }
   if (bad_count > 0) throw InputError(path, 0, "weights [" + bad + "] are not finite numbers");
   out.resize(kNumFeatures, 0.0);
-  return out;
+  ModelFile parsed;
+  parsed.weights = std::move(out);
+  parsed.configuration = trained_configuration(model, path);
+  return parsed;
 }
 
-ModelFile read_model_file(const std::string& ref) {
+ModelFile read_model_file(const std::string& ref, const std::vector<std::string>* searched) {
   ModelFile model;
   if (is_model_name(ref)) {
-    const std::vector<std::string> dirs = shipped_model_dirs();
+    const std::vector<std::string> dirs = searched != nullptr ? *searched : shipped_model_dirs();
     for (const std::string& dir : dirs) {
       if (is_regular_file(dir + "/" + ref + ".json")) {
         model.path = dir + "/" + ref + ".json";
@@ -443,7 +469,9 @@ ModelFile read_model_file(const std::string& ref) {
   std::string text;
   for (const std::string& line : detail::read_lines(model.path)) (text += line) += '\n';
   if (!text.empty()) text.pop_back();  // so that an error at the very end names the last line
-  model.weights = parse_model_weights(text, model.path);
+  ModelFile parsed = parse_model(text, model.path);
+  model.weights = std::move(parsed.weights);
+  model.configuration = std::move(parsed.configuration);
   return model;
 }
 

@@ -39,7 +39,8 @@ from . import protocol
 from .errors import report
 from .files import InputError, read_text
 from ._core import DEFAULT_CONFIGURATION, configurations
-from .model_files import is_model_name, models
+from . import _core
+from .model_files import is_model_name, models, shipped_models_dir
 from .options import OPTIONS, option_defaults
 from .runs import Job, check_results_file, is_done, record, run_job
 
@@ -72,10 +73,11 @@ _PYTHON_TYPES = {"bool": bool, "int": int, "float": float, "str": str}
 
 
 def _solver_config() -> type:
-    """SolverConfig, made from the option table (mlcbs.options): a name, a named configuration (mlcbs.configurations(),
-    the strongest by default) and every other option of mlcbs.solve, null meaning the configuration's value (else the
-    table's default), and a model for selector=linear. The job's key includes every option, resolved."""
-    fields = [("name", str, MISSING), ("config", str, DEFAULT_CONFIGURATION)]
+    """SolverConfig, made from the option table (mlcbs.options): a name, a named configuration (mlcbs.configurations();
+    null: the model's, the one it was trained for, or without a model the strongest) and every other option of
+    mlcbs.solve, null meaning the configuration's value (else the table's default), and a model for selector=linear.
+    The job's key includes every option, resolved."""
+    fields = [("name", str, MISSING), ("config", Optional[str], None)]
     fields += [(o["name"], Optional[_PYTHON_TYPES[o["type"]]], None) for o in OPTIONS
                if o["name"] not in EXPERIMENT_OPTIONS]
     fields.append(("model", Optional[str], None))  # a shipped model name or a model file, for selector=linear
@@ -85,14 +87,15 @@ def _solver_config() -> type:
 SolverConfig = _solver_config()
 
 
-def resolved_solver(s) -> dict:
-    """A solver config's options, every one written out: the table's defaults, then its configuration's, then the
-    options it sets."""
+def resolved_solver(s, configuration: Optional[str] = None) -> dict:
+    """A solver config's options, every one written out: the table's defaults, then its configuration's (or
+    `configuration`, the one its model runs under), then the options it sets."""
     named = configurations()
-    if s.config not in named:
-        raise InputError(f"solver {s.name}: config={s.config} is not a configuration (one of {', '.join(named)})")
+    config = configuration or s.config or DEFAULT_CONFIGURATION
+    if config not in named:
+        raise InputError(f"solver {s.name}: config={config} is not a configuration (one of {', '.join(named)})")
     given = {o["name"]: getattr(s, o["name"]) for o in OPTIONS if o["name"] not in EXPERIMENT_OPTIONS}
-    return {**{k: v for k, v in option_defaults().items() if k not in EXPERIMENT_OPTIONS}, **named[s.config],
+    return {**{k: v for k, v in option_defaults().items() if k not in EXPERIMENT_OPTIONS}, **named[config],
             **{k: v for k, v in given.items() if v is not None}}
 
 
@@ -270,17 +273,35 @@ def scen_of(settings: ExperimentConfig) -> str:
     return str(resolve_path(settings.map.scen_pattern.format(scen=settings.scen), settings.root))
 
 
-def solve_options(settings: ExperimentConfig) -> dict:
-    """Every option of the job's solve, written out (the solver's resolved, the experiment's limits and seed)."""
-    return {**resolved_solver(settings.solver), "seed": settings.seed, "time_limit": time_limit_of(settings),
-            "clock": settings.clock}
+def bound_model(settings: ExperimentConfig) -> Optional[dict]:
+    """The model a job runs and the configuration it runs under, as at every door (model_binding.hpp): the model
+    solver.model names, under the configuration it was trained for; solver.config asking for another, the map's
+    model trained for that one, else that model with a warning. None without a model."""
+    model = model_of(settings)
+    if model is None:
+        return None
+    bound = _core.bind_model(model, config=settings.solver.config,
+                             models_dir=str(shipped_models_dir()) if is_model_name(model) else None)
+    if bound["note"]:
+        log.warning(f"solver {settings.solver.name}: {bound['note']}")
+    return bound
+
+
+def solve_options(settings: ExperimentConfig, bound: Optional[dict] = None) -> dict:
+    """Every option of the job's solve, written out (the solver's resolved, under its model's configuration when it
+    has one, the experiment's limits and seed)."""
+    bound = bound if bound is not None else bound_model(settings)
+    return {**resolved_solver(settings.solver, bound and bound["configuration"]), "seed": settings.seed,
+            "time_limit": time_limit_of(settings), "clock": settings.clock}
 
 
 def job_from(settings: ExperimentConfig) -> Job:
     """The solve a (checked) job config describes."""
     map_path = str(resolve_path(settings.map.path, settings.root))
-    return Job(map_path, scen_of(settings), k_of(settings), settings.solver.name, solve_options(settings),
-               model=model_of(settings))
+    bound = bound_model(settings)
+    model = None if bound is None else bound["name"] if is_model_name(model_of(settings)) else bound["path"]
+    return Job(map_path, scen_of(settings), k_of(settings), settings.solver.name, solve_options(settings, bound),
+               model=model)
 
 
 def job_and_results(cfg: DictConfig) -> tuple[Optional[Job], Path]:
@@ -414,6 +435,8 @@ def check_config_dir(folder: Path) -> None:
             raise InputError(f"{where}: not YAML ({getattr(e, 'problem', None) or e})") from None
         except RecursionError:
             raise InputError(f"{path}: not a config (nested too deeply)") from None
+        except ValueError as e:  # a number PyYAML cannot convert (an integer of thousands of digits)
+            raise InputError(f"{path}: not a config ({e})") from None
 
 
 if __name__ == "__main__":

@@ -134,7 +134,7 @@ def read_csv_table(path: os.PathLike | str, **options):
     text = read_text(path)
     try:
         return pd.read_csv(io.StringIO(text), **options)
-    except (ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
+    except (ValueError, OverflowError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
         raise InputError(f"{_shown(path)}: not a CSV table of the expected columns ({e})") from None
 
 

@@ -139,6 +139,8 @@ class Model:
     metrics: dict
     provenance: Optional[Provenance]
     schema_version: int = FEATURE_SCHEMA_VERSION  # of the file
+    configuration: str = "CBSH2-WDG"  # the named configuration it was trained for (model_binding.hpp), which it runs
+                                       # under unless a run asks for another
 
 
 def shipped_models_dir() -> Path:
@@ -204,10 +206,12 @@ def read_model(ref: ModelRef) -> Model:
         if not isinstance(model.get(key, {}), dict):
             raise InputError(f"{shown}: {key} is not an object")
     padded = [float(v) for v in weights] + [0.0] * (len(feature_names()) - count)
+    from ._core import bind_model
+    trained_for = bind_model(path if "/" in shown or shown.endswith(".json") else f"./{shown}")["trained_for"]
     return Model(name=ref if is_model_name(ref) else path.stem, path=shown, weights=padded,
                  training=model.get("training", {}), metrics=model.get("metrics", {}),
                  provenance=None if provenance is None else Provenance.from_dict(provenance, shown),
-                 schema_version=version)
+                 schema_version=version, configuration=trained_for)
 
 
 def load_model(ref: ModelRef) -> list:

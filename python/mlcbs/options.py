@@ -4,6 +4,7 @@ keyword signature and docstring, and what Hydra's solver schema is made from (ml
 from __future__ import annotations
 
 import inspect
+import os
 from typing import Any, Optional
 
 from . import _core
@@ -19,8 +20,15 @@ def option_defaults() -> dict[str, Any]:
     return {o["name"]: o["default"] for o in OPTIONS}
 
 
-def solve(instance: _core.Instance, *, config: Optional[str] = None, recorder: Optional[_core.DatasetWriter] = None,
-          **options: Any) -> _core.SolveResult:
+def solve(instance: _core.Instance, *, config: Optional[str] = None, model: Optional[str] = None,
+          recorder: Optional[_core.DatasetWriter] = None, **options: Any) -> _core.SolveResult:
+    if model is not None:
+        from .model_files import is_model_name, shipped_models_dir
+        models_dir = str(shipped_models_dir()) if is_model_name(model) else None
+        model = model if is_model_name(model) else os.fspath(model)
+        if not is_model_name(model) and "/" not in model and not model.endswith(".json"):
+            model = f"./{model}"  # a path given as os.PathLike: the executable's rule would take it for a name
+        return _core.solve(instance, config=config, model=model, models_dir=models_dir, recorder=recorder, **options)
     return _core.solve(instance, config=config, recorder=recorder, **options)
 
 
@@ -28,6 +36,7 @@ solve.__doc__ = _core.solve.__doc__.split("\n", 1)[-1].lstrip() if _core.solve._
 solve.__signature__ = inspect.Signature(
     [inspect.Parameter("instance", inspect.Parameter.POSITIONAL_OR_KEYWORD, annotation=_core.Instance),
      inspect.Parameter("config", inspect.Parameter.KEYWORD_ONLY, default=None, annotation=Optional[str]),
+     inspect.Parameter("model", inspect.Parameter.KEYWORD_ONLY, default=None, annotation=Optional[str]),
      inspect.Parameter("recorder", inspect.Parameter.KEYWORD_ONLY, default=None,
                        annotation=Optional[_core.DatasetWriter]),
      *(inspect.Parameter(o["name"], inspect.Parameter.KEYWORD_ONLY, default=o["default"], annotation=_TYPES[o["type"]])

@@ -18,6 +18,9 @@ struct ModelFile {
   std::string name;             // the shipped name, or the file's stem
   std::string path;             // the file read
   std::vector<double> weights;  // one per feature of this build (features.hpp), finite
+  // The named configuration (configurations.hpp) of the search the model was trained in: the file's
+  // "configuration", else the paper's baseline with the reasoning its provenance switched on (older files).
+  std::string configuration;
 };
 
 // Whether `ref` names a shipped model (no '/', not ending in ".json") rather than a file.
@@ -31,9 +34,13 @@ std::vector<std::string> shipped_model_dirs();
 // feature_names other than that schema's (the first num_features_of_schema(version) of feature_names()), weights of
 // the wrong number or not finite. A schema-1 model (the paper's 67 features) reads with zero weights for the
 // features schema 2 added (features.hpp: without reasoning it then scores exactly as it did).
-ModelFile read_model_file(const std::string& ref);
+// `dirs`: the folders searched for a shipped name instead of shipped_model_dirs() (Python's package folder).
+ModelFile read_model_file(const std::string& ref, const std::vector<std::string>* dirs = nullptr);
 
-// The checks of read_model_file on text already read; `path` names the file in messages.
-std::vector<double> parse_model_weights(const std::string& text, const std::string& path);
+// The checks of read_model_file on text already read; `path` names the file in messages (name and path unset).
+ModelFile parse_model(const std::string& text, const std::string& path);
+inline std::vector<double> parse_model_weights(const std::string& text, const std::string& path) {
+  return parse_model(text, path).weights;
+}
 
 }  // namespace mlcbs
