@@ -110,7 +110,7 @@ def main():
     print(f"{len(rows)} runs, children cpu {cpu:.2f}s (user {r1.ru_utime - r0.ru_utime:.2f}s), wall {time.time() - t0:.1f}s, "
           f"ll_expanded total {ll}", file=sys.stderr)
     if a.mode == "record":
-        with open(a.file, "w") as f:
+        with open(a.file, "x") as f:  # expectations are re-recorded deliberately: remove the file first
             for r in rows:
                 f.write(json.dumps(r, sort_keys=True) + "\n")
         return 0

@@ -166,11 +166,6 @@ void bind_solver(py::module_& m) {
             py::gil_scoped_release release;  // the long call runs without the GIL
             r.result = solve(*instance, options, recorder);
           }
-          // A full recorder (max_nodes) stops the search as its deadline would (RecordingFull); a run that
-          // ended before its time limit was stopped by the recorder: a limit on nodes, not on time.
-          if (recorder != nullptr && r.result.status == Status::Timeout && recorder->full() &&
-              r.result.stats.runtime_s < options.time_limit_s)
-            r.result.status = Status::NodeLimit;
           return r;
         },
         py::arg("instance"), py::kw_only(), py::arg("config") = py::none(), py::arg("model") = py::none(),

@@ -139,7 +139,8 @@ SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObse
   const int k = instance.num_agents();
   const Grid& grid = instance.grid();
   // A lookahead (oracle or recorder) reuses low-level searches, which needs distances from the starts too.
-  const bool lookahead = observer != nullptr || make_selector(*options.selector, options.linear_weights)->needs_lookahead();
+  const bool lookahead = (observer != nullptr && observer->needs().o1_scores) ||
+                         make_selector(*options.selector, options.linear_weights)->needs_lookahead();
   const int tables = lookahead ? 2 : 1;
   // Every agent's distance tables are built up front: refuse at once what cannot fit, rather than fail late.
   const double tables_mb = 4.0 * tables * k * static_cast<double>(grid.num_cells()) / (1024.0 * 1024.0);

@@ -151,14 +151,14 @@ void DatasetWriter::close() {
   drop();
 }
 
-void DatasetWriter::observe(const NodeObservation& o) {
+Observed DatasetWriter::observe(const NodeObservation& o) {
   const std::lock_guard<std::mutex> lock(mutex_);  // one node at a time, whole, when solves share a writer
   if (svmrank_ == nullptr) throw InputError("", 0, "the dataset writer of '" + instance_ + "' is closed");
-  if (max_nodes_ > 0 && written_ >= max_nodes_) throw RecordingFull{};  // a solve sharing a full writer
+  if (max_nodes_ > 0 && written_ >= max_nodes_) return Observed::Stop;  // a solve sharing a full writer
   const std::vector<double>& scores = *o.o1_scores;
   if (!informative(scores)) {
     ++skipped_;
-    return;
+    return Observed::Continue;
   }
   const std::vector<int> labels = o1_labels(scores, label_fraction_, label_rule_);
   const int qid = next_qid_++;
@@ -177,7 +177,7 @@ void DatasetWriter::observe(const NodeObservation& o) {
   if (std::ferror(svmrank_) || std::ferror(sidecar_))  // fail the run now rather than lose the rest of it
     throw OutputError(std::ferror(svmrank_) ? svmrank_path_ : sidecar_path_, "write error while recording");
   ++written_;
-  if (max_nodes_ > 0 && written_ >= max_nodes_) throw RecordingFull{};  // stop the solve: the cap is reached
+  return max_nodes_ > 0 && written_ >= max_nodes_ ? Observed::Stop : Observed::Continue;  // the cap ends the solve
 }
 
 }  // namespace mlcbs

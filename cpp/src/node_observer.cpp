@@ -4,13 +4,21 @@
 
 namespace mlcbs {
 
-void report_selection(NodeObserver& observer, const NodeView& node, Lookahead& lookahead, NodeFeatures& features,
-                      std::size_t chosen) {
+Observed report_selection(NodeObserver& observer, const NodeView& node, Lookahead* lookahead, NodeFeatures* features,
+                          std::size_t chosen) {
   const CTNode& n = node.node;
-  const std::vector<double> scores = o1_scores(n.conflicts.size(), lookahead);
-  const NodeObservation observation{n.id,     n.depth, n.g, n.h, &n.conflicts, &features.raw(), &features.normalized(),
-                                    &scores,  chosen,  &node};
-  observer.observe(observation);
+  const std::vector<double> scores = lookahead != nullptr ? o1_scores(n.conflicts.size(), *lookahead) : std::vector<double>();
+  const NodeObservation observation{n.id,
+                                    n.depth,
+                                    n.g,
+                                    n.h,
+                                    &n.conflicts,
+                                    features != nullptr ? &features->raw() : nullptr,
+                                    features != nullptr ? &features->normalized() : nullptr,
+                                    lookahead != nullptr ? &scores : nullptr,
+                                    chosen,
+                                    &node};
+  return observer.observe(observation);
 }
 
 }  // namespace mlcbs

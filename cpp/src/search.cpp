@@ -54,6 +54,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       heuristic_(options.heuristic->bounds() ? options.heuristic->make() : nullptr),
       avoid_(scratch_.avoid),
       observer_(observer),
+      observer_needs_(observer != nullptr ? observer->needs() : ObserverNeeds{}),
       reasoning_(reasoning_of(options, *problem.grid, enclosing)),
       classify_all_(heuristic_ != nullptr || selector_->needs_cardinality() || observer != nullptr ||
                     std::any_of(reasoning_.begin(), reasoning_.end(), [](const auto& m) { return m->upgrades(); })),
@@ -133,6 +134,7 @@ Status Search::search(SolveResult& result) {
       }
     }
     expand(*node, view);
+    if (observer_stopped_) return Status::NodeLimit;
   }
   return Status::NoSolution;  // every branch was infeasible
 }
@@ -208,20 +210,25 @@ void Search::expand(CTNode& node, std::vector<const AgentState*>& view) {
         if (leave && std::uncaught_exceptions() > 0) detail::leave_to_exit(lookahead);
       }
     } left_on_unwind{lookahead, leave_to_exit_};
-    if (selector_->needs_lookahead() || observer_ != nullptr) lookahead = std::make_unique<NodeLookahead>(*this, node, view);
+    if (selector_->needs_lookahead() || observer_needs_.o1_scores)
+      lookahead = std::make_unique<NodeLookahead>(*this, node, view);
     // Recording scores every child: build them all at once, on several threads when there are enough.
-    if (observer_ != nullptr && threads_ > 1 && node.conflicts.size() >= 4) {
+    if (observer_needs_.o1_scores && threads_ > 1 && node.conflicts.size() >= 4) {
       Profiler::Scope timed(profiler_, Section::Oracle);
       lookahead->build_all(threads_);
     }
     std::unique_ptr<NodeFeatures> features;
-    if (selector_->needs_features() || observer_ != nullptr)
+    if (selector_->needs_features() || observer_needs_.features)
       features = std::make_unique<NodeFeatures>(node_view, [this, &node, &view] { complete_pair_weights(node, view); });
     const std::size_t chosen =
         choose_conflict(node_view, selector_->needs_lookahead() ? lookahead.get() : nullptr, features.get());
     if (observer_ != nullptr) {
       Profiler::Scope timed(profiler_, Section::Oracle);
-      report_selection(*observer_, node_view, *lookahead, *features, chosen);
+      if (report_selection(*observer_, node_view, observer_needs_.o1_scores ? lookahead.get() : nullptr,
+                           observer_needs_.features ? features.get() : nullptr, chosen) == Observed::Stop) {
+        observer_stopped_ = true;  // the search loop ends with node_limit; this node is left unexpanded
+        return;
+      }
     }
     for (int side = 0; side < 2; ++side)
       children[side] =

@@ -145,6 +145,7 @@ class Search {
   std::unique_ptr<Heuristic> heuristic_;  // null: none (h is the pathmax bound)
   ConflictAvoidanceTable& avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
+  ObserverNeeds observer_needs_;  // what it asks computed at every selection
   ReasoningModules reasoning_;    // those switched on, in the registry's order (reasoning.hpp)
   bool classify_all_;             // every conflict needs its cardinality (heuristic, selector, recorder or reasoning)
   ResolutionCounts resolved_;     // conflicts split on so far (features 6-11)
@@ -167,6 +168,7 @@ class Search {
   int threads_;                        // for lookaheads that build every child (recording)
   double memory_limit_mb_;
   bool leave_to_exit_ = false;
+  bool observer_stopped_ = false;  // the observer answered Stop (a full recorder)
   std::atomic<std::uint64_t> children_built_{0};  // the memory limit is checked every few children
   std::atomic<std::uint64_t> next_version_{1};    // AgentState::version of the next state created or changed
   std::unique_ptr<LowLevelMemo> memo_;

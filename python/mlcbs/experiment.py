@@ -360,7 +360,10 @@ def run_one(cfg: DictConfig) -> str:
     settings = settings_of(cfg)
     if settings.pipeline is not None:
         from . import presets
-        return presets.run_pipeline(settings)
+        job = None if settings.pipeline != "quickstart" else presets.PipelineJob(
+            str(resolve_path(settings.map.path, settings.root)), k_of(settings),
+            instance_seeds(settings.instance_set, settings.instances), solve_options(settings))
+        return presets.run_pipeline(settings, job)
     job = job_from(settings)
     results = Path(settings.results)
     check_results_file(results)

@@ -28,7 +28,7 @@ def reasoning_rank(df, svmrank: Path, data=None):
     if column is not None and not (column == UNKNOWN_REASONING).any():
         return column.map(REASONING_ORDER).to_numpy()
     if data is None:
-        from .ranker import load_svmrank  # the ranker relabels with this module
+        from .svmrank_data import load_svmrank
         data = load_svmrank(svmrank)
     if len(data.qid) != len(df):
         raise InputError(f"{svmrank.with_suffix('.csv')}: {len(df)} rows, but {svmrank} has {len(data.qid)} conflicts")

@@ -10,7 +10,9 @@ import io
 import logging
 import os
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Optional
 
 from . import protocol
 from .files import InputError, read_text
@@ -19,9 +21,19 @@ from .runs import Job, default_workers, run_jobs
 log = logging.getLogger("mlcbs.presets")
 
 
-def run_pipeline(settings) -> str:
+@dataclass(frozen=True)
+class PipelineJob:
+    """What the quickstart needs of its job's config, resolved by the experiment app (mlcbs.experiment), which
+    calls the pipelines: the map file, k, the evaluation instances' seeds and the configured solver's options."""
+    map_path: str
+    k: int
+    evaluation_seeds: list
+    solve_options: dict
+
+
+def run_pipeline(settings, job: Optional[PipelineJob]) -> str:
     if settings.pipeline == "quickstart":
-        return quickstart(settings)
+        return quickstart(settings, job)
     if settings.pipeline == "accuracy":
         return accuracy(settings)
     raise InputError(f"pipeline={settings.pipeline}: unknown")
@@ -50,18 +62,17 @@ def _replace(path: Path, write) -> None:
         tmp.unlink(missing_ok=True)
 
 
-def quickstart(settings) -> str:
+def quickstart(settings, job: PipelineJob) -> str:
     """Collect a little on the map, train a ranker, compare ML-S (the configured solver with the learned model)
     with the configured solver (CBSH2) on evaluation instances, then write the report."""
-    from . import collect, experiment, ranker, report
+    from . import collect, ranker, report
     from .model_files import Provenance, save_model
     if settings.report.out is None:
         raise InputError("the quickstart writes its model, tables and plots into report.out: set it")
     out = Path(settings.report.out)
     out.mkdir(parents=True, exist_ok=True)
     c = settings.collect
-    map_path = str(experiment.resolve_path(settings.map.path, settings.root))
-    k = experiment.k_of(settings)
+    map_path, k = job.map_path, job.k
     workers = _workers(settings)
 
     # 1. collection (resumable: mlcbs.collect keeps the finished instances and refuses other settings)
@@ -105,8 +116,7 @@ def quickstart(settings) -> str:
              f"{found['train']['top_pick_accuracy']:.3f} (on the training set)")
 
     # 3. ML-S against the configured solver on evaluation instances
-    seeds = experiment.instance_seeds(settings.instance_set, settings.instances)
-    base_options = experiment.solve_options(settings)
+    seeds, base_options = job.evaluation_seeds, job.solve_options
     ml_options = {**base_options, "selector": "linear"}
     results = Path(settings.results)
     runs = [Job(map_path, f"random:{s}", k, settings.solver.name, base_options) for s in seeds] + \

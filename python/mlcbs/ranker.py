@@ -29,42 +29,18 @@ import csv
 import io
 import re
 import sys
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 from sklearn.svm import LinearSVC
 
 import mlcbs
-from mlcbs import _core
 from mlcbs.errors import reports_input_errors
 from mlcbs.collect import parse_seeds
 from mlcbs.files import InputError, read_csv_table, read_text
 from mlcbs.o0_order import SIDECAR_COLUMNS, o0_keys
+from mlcbs.svmrank_data import RankData, load_svmrank  # noqa: F401 (re-exported: mlcbs.ranker's data types)
 from mlcbs.model_files import DataSet, Provenance, load_model, read_model, save_model  # noqa: F401 (re-exported)
-
-
-@dataclass
-class RankData:
-    x: np.ndarray      # (conflicts, features)
-    y: np.ndarray      # labels, 1 = among the oracle's best
-    qid: np.ndarray    # query (CT node) of each row; rows of a query are contiguous
-    source: str = "<data>"  # the file it was read from, for messages
-
-    def queries(self):
-        starts = np.flatnonzero(np.r_[True, self.qid[1:] != self.qid[:-1]])
-        ends = np.r_[starts[1:], len(self.qid)]
-        return zip(starts, ends)
-
-
-def load_svmrank(path: Path) -> RankData:
-    """A data set in SVMrank format (1-based indices, as SVMrank and mlcbs.collect write them), read by the C++
-    core (about 11x sklearn's load_svmlight_file, which took minutes on the big maps' sets)."""
-    try:
-        x, y, qid = _core.read_svmrank(path, len(mlcbs.feature_names()))
-    except (ValueError, OSError) as e:
-        raise InputError(f"{path}: not SVMrank data with {len(mlcbs.feature_names())} features ({e})") from None
-    return RankData(x, y.astype(int), qid, str(path))
 
 
 LABEL_TIES = ("equal", "o0")  # how equal O1 scores are ranked for the labels (relabel)

@@ -10,13 +10,16 @@ namespace check {
 
 struct Case {
   const char* name;
+  const char* file;  // the test file, as __FILE__ gives it
   std::function<void()> body;
 };
 std::vector<Case>& registry();
 void fail(const char* file, int line, const std::string& what);
 
 struct Register {
-  Register(const char* name, std::function<void()> body) { registry().push_back({name, std::move(body)}); }
+  Register(const char* name, const char* file, std::function<void()> body) {
+    registry().push_back({name, file, std::move(body)});
+  }
 };
 
 }  // namespace check
@@ -25,7 +28,7 @@ struct Register {
 #define CHECK_CONCAT(a, b) CHECK_CONCAT2(a, b)
 #define TEST(name)                                                               \
   static void name();                                                            \
-  static check::Register CHECK_CONCAT(register_, name)(#name, name);             \
+  static check::Register CHECK_CONCAT(register_, name)(#name, __FILE__, name);   \
   static void name()
 #define CHECK(cond) \
   do { if (!(cond)) check::fail(__FILE__, __LINE__, "CHECK(" #cond ")"); } while (0)

@@ -21,26 +21,22 @@ const char* label_rule_name(LabelRule rule);
 // InputError unless the fraction is in (0, 1], and at least kAuthorsTopFraction with the authors' rule.
 void check_label_fraction(double fraction, LabelRule rule);
 
-// Thrown by a full writer (max_nodes) to stop the solve it observes. It derives from TimeLimitReached, so the
-// search stops as at its deadline, with its statistics, and reports Status::Timeout; callers that set max_nodes
-// tell the two apart with full() (the Python binding reports status "node_limit" then).
-struct RecordingFull : TimeLimitReached {};
-
 class DatasetWriter : public NodeObserver {
  public:
   // Records into two temporary files beside the final names (<path>.partial-XXXXXX); close() publishes them under
   // the final names, discard() (or destroying an unclosed writer) removes them, so that a failed or interrupted
   // run leaves nothing under the final names. An existing file is never overwritten (InputError, here and at
   // close). Queries are numbered from first_qid.
-  // With max_nodes > 0, the writer writes at most max_nodes nodes: right after the last one it throws
-  // RecordingFull, which ends the solve (and so does any later observation).
+  // With max_nodes > 0, the writer writes at most max_nodes nodes: right after the last one it answers Stop, which
+  // ends the solve with status node_limit (and so does any later observation).
   DatasetWriter(const std::string& svmrank_path, const std::string& sidecar_path, std::string instance_name,
                 int first_qid, double label_fraction, LabelRule label_rule = LabelRule::Paper, int max_nodes = 0);
   ~DatasetWriter() override;
   DatasetWriter(const DatasetWriter&) = delete;
   DatasetWriter& operator=(const DatasetWriter&) = delete;
 
-  void observe(const NodeObservation& observation) override;
+  ObserverNeeds needs() const override { return {true, true}; }  // the features and the O1 labels' scores
+  Observed observe(const NodeObservation& observation) override;
   // Flushes, syncs and closes both files and publishes them under their final names; throws OutputError (and
   // publishes nothing) if anything written was lost. Observing afterwards is an error. Thread-safe: solves
   // running in several threads may share one writer; each node is written whole.
