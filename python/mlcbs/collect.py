@@ -56,7 +56,7 @@ from typing import Iterable, Iterator, TextIO
 
 import mlcbs
 
-from .model_files import load_model, model_path
+from .model_files import model_path
 from .runs import run_in_pool, sha256_bytes
 from .errors import reports_input_errors
 from . import protocol
@@ -103,7 +103,10 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
     instance = mlcbs.Instance.random(mlcbs.Grid.load(job.map_path), job.k, job.seed)
     if (selector == "linear") != bool(follow):
         raise InputError("selector 'linear' is followed with a model (follow=...), and only it")
-    choice = {"selector": selector, "linear_weights": load_model(follow)} if follow else {"selector": selector}
+    # A followed model runs under the collection's configuration: the same model or the map's model trained for it
+    # (a model trained for another warns: mlcbs.solve's binding).
+    choice = {"model": follow} if follow else {"selector": selector}
+    config = protocol.REASONING_CONFIGURATION if reasoning else protocol.CONFIGURATION
     final = {ext: out_dir / f"{job.name}.{ext}" for ext in ("svmrank", "csv")}
     for p in final.values():  # a job not in the manifest: its files are left by a run killed before its row
         p.unlink(missing_ok=True)
@@ -113,8 +116,8 @@ def collect_instance(job: CollectJob, out_dir: Path, time_limit: float = 60.0, s
     with mlcbs.DatasetWriter(str(final["svmrank"]), str(final["csv"]), job.name,
                              label_fraction=label_fraction, label_rule=label_rule,
                              max_nodes=max_nodes_per_instance) as writer:
-        result = mlcbs.solve(instance, config=mlcbs.PAPER_BASELINE, time_limit=time_limit, **choice, recorder=writer,
-                             seed=job.seed, threads=threads, clock=clock, **(protocol.REASONING if reasoning else {}))
+        result = mlcbs.solve(instance, config=config, time_limit=time_limit, **choice, recorder=writer, seed=job.seed,
+                             threads=threads, clock=clock)
         written, skipped = writer.nodes_written, writer.nodes_skipped
         if result.solved and mlcbs.validate(instance, result.paths) != result.cost:
             raise AssertionError(f"{job.name}: validated cost differs from the reported one")

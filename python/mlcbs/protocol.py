@@ -61,6 +61,8 @@ ML_O_MAX_PER_INSTANCE = 100      # 10% of a map's share, 2% of the ML-O set
 MERGE_SEED = 0
 
 REASONING = {"target": True, "corridor": True, "rectangle": True}  # mlcbs.solve options
+# The named configurations of the collections without and with REASONING (mlcbs.configurations()).
+CONFIGURATION, REASONING_CONFIGURATION = "CBSH2-WDG", "CBSH2-WDG+T+C+R"
 REASONING_SUFFIX = "-tcr"
 FOLLOW_SUFFIX = "-follow"
 
