@@ -42,7 +42,7 @@ NODE_LIMITS = {
     "CBSH2-WDG+C": 4_000,           # [929 spread 89 / 845]
     "CBS+T+C": 1_000_000,           # [285,650 spread 12 / 9,045]
     "ICBS+T+C": 3_000,              # [491 spread 89 / 675]
-    "CBSH-CG+T+C": 1_800,           # [344 spread 89 / 399]
+    "CBSH-CG+T+C": 6_000,           # [1,819 spread 148]
     "CBSH-DG+T+C": 1_500,           # [165 spread 89 / 346]
     "CBSH2-WDG+T+C": 8_000,         # [147 spread 73 / 1,938]
     "CBSH2-WDG+C+o1": 3_500,        # [437 spread 73 / 845]

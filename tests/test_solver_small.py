@@ -104,16 +104,23 @@ def brute_force_case(kind: str, seed: int) -> tuple[list[str], mlcbs.Instance] |
 # Valid seeds left out because some configuration needs far more search than a unit test affords (measured:
 # CBSH2-WDG and its variants unfinished after 10,000 to 70,000 CT nodes and 10 s, the others after 200,000+):
 # spread 29 and 125 (optimum 28), crowded 53 (optimum 46). Crowded 47 (optimum 28) is solved by all, but
-# needs up to 216,393 CT nodes (CBS) and about 30 s over the configurations. (Spread 125 lies beyond the
-# seeds used now; it is listed for whoever raises the count.)
-TOO_HARD = {("spread", 29), ("spread", 125), ("crowded", 47), ("crowded", 53)}
+# needs up to 216,393 CT nodes (CBS) and about 30 s over the configurations. Crowded 73 (4 agents on 4x3):
+# CBSH2-WDG unfinished after 100,000 CT nodes and 16 s, its lower bound still rising.
+TOO_HARD = {("spread", 29), ("spread", 125), ("crowded", 47), ("crowded", 53), ("crowded", 73)}
+
+
+def branches(instance: mlcbs.Instance) -> bool:
+    """Whether the search must branch: the agents' individually shortest paths conflict (the root is not a goal)."""
+    return mlcbs.solve(instance, config="CBS", node_limit=1).stats["hl_expanded"] >= 1
 
 
 def valid_seeds(kind: str, count: int) -> list[int]:
-    """The first `count` seeds, from 0 up, that give a valid instance and are not TOO_HARD."""
+    """The first `count` seeds, from 0 up, that give a valid instance on which the search branches (a case whose root
+    is already a solution tests nothing of the search), and are not TOO_HARD."""
     seeds, seed = [], 0
     while len(seeds) < count:
-        if (kind, seed) not in TOO_HARD and brute_force_case(kind, seed) is not None:
+        case = None if (kind, seed) in TOO_HARD else brute_force_case(kind, seed)
+        if case is not None and branches(case[1]):
             seeds.append(seed)
         seed += 1
     return seeds
@@ -122,22 +129,22 @@ def valid_seeds(kind: str, count: int) -> list[int]:
 # Chosen at collection time, so that no case is ever skipped: every one is a valid instance.
 CASES = [("spread", s) for s in valid_seeds("spread", 120)] + [("crowded", s) for s in valid_seeds("crowded", 60)]
 # CT nodes each configuration may expand on a solvable case; every solvable case must finish within it.
-# Measured over CASES: the most any case needs (in brackets); each limit is 3.3x to 4.6x that.
+# Measured over CASES: the most any case needs (in brackets); each limit is 3.2x to 4.6x that.
 NODE_LIMITS = {
     "CBS": 600_000,               # [180,885] spread 12
     "ICBS": 25_000,               # [6,949] spread 89
     "CBSH-CG": 15_000,            # [3,573] spread 89
     "CBSH-DG": 10_000,            # [2,511] spread 89
-    "CBSH2-WDG": 2_500,           # [583] spread 73
-    "CBSH2-WDG+random": 10_000,   # [2,457] spread 89
-    "CBSH2-WDG+o1": 2_000,        # [437] spread 73
+    "CBSH2-WDG": 6_000,           # [1,783] spread 148
+    "CBSH2-WDG+random": 10_000,   # [3,122] spread 148
+    "CBSH2-WDG+o1": 5_000,        # [1,266] spread 148
     "CBSH2-WDG+o2": 5_000,        # [1,309] spread 89
     "CBSH2-WDG+o1o2": 4_000,      # [879] spread 89
     "ICBS+o1": 25_000,            # [6,949] spread 89
-    "CBSH2-WDG+ML": 7_000,    # [1,705] spread 89
-    "CBSH2-WDG+ML+shortlist": 4_000,  # [847] spread 89
+    "CBSH2-WDG+ML": 7_000,        # [1,705] spread 89
+    "CBSH2-WDG+ML+shortlist": 4_000,  # [880] spread 226
 }
-# On the 9 cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
+# On the cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100
 
 

@@ -31,8 +31,8 @@ NODE_LIMITS = {
     "ICBS+T": 6_000,               # [1,653] spread 89
     "CBSH-CG+T": 5_000,            # [1,255] spread 89
     "CBSH-DG+T": 1_500,            # [370] spread 89
-    "CBSH2-WDG+T": 1_000,          # [277] spread 89
-    "CBSH2-WDG+T+o1": 1_000,       # [251] spread 89
+    "CBSH2-WDG+T": 4_000,          # [1,177] spread 148
+    "CBSH2-WDG+T+o1": 4_000,       # [1,061] spread 148
     "CBSH2-WDG+T+o2": 5_000,       # [1,296] spread 89
     "CBSH2-WDG+T+o1o2": 3_000,     # [745] spread 89
     "CBSH2-WDG+T+ML": 4_000,   # [962] spread 89
