@@ -12,6 +12,7 @@
 #include "mlcbs/features.hpp"
 #include "mlcbs/memory.hpp"
 #include "mlcbs/model_binding.hpp"
+#include "mlcbs/model_file.hpp"
 #include "mlcbs/option_table.hpp"
 #include "mlcbs/solution.hpp"
 
@@ -57,8 +58,7 @@ OptionValue option_arg(const OptionSpec& spec, const py::handle& value) {
   switch (spec.type) {
     case OptionType::Flag: v = bool_arg(value, name); break;
     case OptionType::Count:
-      v = static_cast<std::uint64_t>(int_arg(value, name, static_cast<long long>(spec.lo), static_cast<long long>(
-                                                 std::min(spec.hi, 9.2e18))));
+      v = static_cast<std::uint64_t>(int_arg(value, name, static_cast<long long>(spec.lo), static_cast<long long>(spec.hi)));
       break;
     case OptionType::Seed: v = seed_arg(value, name); break;
     case OptionType::Real: v = number_arg(value, name); break;
@@ -247,6 +247,10 @@ void bind_solver(py::module_& m) {
         "The model a run of configuration `config` (None: none asked) uses and the configuration it runs under "
         "(model_binding.hpp): its own; another asked, the map's model trained for that one, else a note warning of "
         "the mix. A dict: name, path, trained_for, configuration, note.");
+  m.def("model_configuration",
+        [](const std::string& text, const py::object& path) { return parse_model(text, path_arg(path, "path")).configuration; },
+        py::arg("text"), py::arg("path"),
+        "The configuration a model file's text was trained for (ModelFile::configuration); InputError naming `path`.");
   m.def("option_table",
         [] {
           const SolverOptions defaults = default_options();

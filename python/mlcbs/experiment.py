@@ -41,7 +41,7 @@ from .files import InputError, read_text
 from ._core import DEFAULT_CONFIGURATION, configurations
 from . import _core
 from .model_files import is_model_name, models, shipped_models_dir
-from .options import OPTIONS, option_defaults
+from .options import OPTIONS, PYTHON_TYPES, option_defaults
 from .runs import Job, check_results_file, is_done, record, run_job
 
 log = logging.getLogger("mlcbs.experiment")
@@ -69,7 +69,6 @@ class MapConfig:
 
 # The options set per experiment rather than per solver (ExperimentConfig), and the weights (from solver.model).
 EXPERIMENT_OPTIONS = ("time_limit", "clock", "seed", "linear_weights")
-_PYTHON_TYPES = {"bool": bool, "int": int, "float": float, "str": str}
 
 
 def _solver_config() -> type:
@@ -78,7 +77,7 @@ def _solver_config() -> type:
     mlcbs.solve, null meaning the configuration's value (else the table's default), and a model for selector=linear.
     The job's key includes every option, resolved."""
     fields = [("name", str, MISSING), ("config", Optional[str], None)]
-    fields += [(o["name"], Optional[_PYTHON_TYPES[o["type"]]], None) for o in OPTIONS
+    fields += [(o["name"], Optional[PYTHON_TYPES[o["type"]]], None) for o in OPTIONS
                if o["name"] not in EXPERIMENT_OPTIONS]
     fields.append(("model", Optional[str], None))  # a shipped model name or a model file, for selector=linear
     return make_dataclass("SolverConfig", fields, namespace={"__doc__": _solver_config.__doc__})

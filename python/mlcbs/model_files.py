@@ -38,8 +38,8 @@ from importlib import metadata, resources
 from pathlib import Path
 from typing import Any, Optional, Union
 
-from ._core import FEATURE_SCHEMA_VERSION, feature_names
-from .files import InputError, read_json, write_new
+from ._core import FEATURE_SCHEMA_VERSION, feature_names, model_configuration
+from .files import InputError, parse_json, read_text, write_new
 
 __all__ = ["DataSet", "Model", "Provenance", "is_model_name", "load_model", "model_path", "models", "package_version",
            "read_model", "save_model", "shipped_models_dir"]
@@ -183,7 +183,8 @@ def read_model(ref: ModelRef) -> Model:
     feature schema or feature names, a wrong number of weights, weights that are not finite numbers."""
     path = model_path(ref)
     shown = os.fsdecode(path)
-    model = read_json(path, what="a model file")
+    text = read_text(path, max_bytes=64 << 20)
+    model = parse_json(text, shown, what="a model file")
     if not isinstance(model, dict):
         raise InputError(f"{shown}: not a model file (not a JSON object)")
     missing = [k for k in ("schema_version", "feature_names", "weights") if k not in model]
@@ -206,8 +207,7 @@ def read_model(ref: ModelRef) -> Model:
         if not isinstance(model.get(key, {}), dict):
             raise InputError(f"{shown}: {key} is not an object")
     padded = [float(v) for v in weights] + [0.0] * (len(feature_names()) - count)
-    from ._core import bind_model
-    trained_for = bind_model(path if "/" in shown or shown.endswith(".json") else f"./{shown}")["trained_for"]
+    trained_for = model_configuration(text, shown)
     return Model(name=ref if is_model_name(ref) else path.stem, path=shown, weights=padded,
                  training=model.get("training", {}), metrics=model.get("metrics", {}),
                  provenance=None if provenance is None else Provenance.from_dict(provenance, shown),

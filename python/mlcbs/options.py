@@ -9,10 +9,10 @@ from typing import Any, Optional
 
 from . import _core
 
-__all__ = ["OPTIONS", "option_defaults", "solve"]
+__all__ = ["OPTIONS", "PYTHON_TYPES", "option_defaults", "solve"]
 
 OPTIONS: list[dict] = _core.option_table()  # name, flag, type, default, help; min/max or choices
-_TYPES = {"bool": bool, "int": int, "float": float, "str": str, "list[float]": "list[float]"}
+PYTHON_TYPES = {"bool": bool, "int": int, "float": float, "str": str, "list[float]": "list[float]"}  # the table's types
 
 
 def option_defaults() -> dict[str, Any]:
@@ -39,6 +39,6 @@ solve.__signature__ = inspect.Signature(
      inspect.Parameter("model", inspect.Parameter.KEYWORD_ONLY, default=None, annotation=Optional[str]),
      inspect.Parameter("recorder", inspect.Parameter.KEYWORD_ONLY, default=None,
                        annotation=Optional[_core.DatasetWriter]),
-     *(inspect.Parameter(o["name"], inspect.Parameter.KEYWORD_ONLY, default=o["default"], annotation=_TYPES[o["type"]])
+     *(inspect.Parameter(o["name"], inspect.Parameter.KEYWORD_ONLY, default=o["default"], annotation=PYTHON_TYPES[o["type"]])
        for o in OPTIONS)],
     return_annotation=_core.SolveResult)

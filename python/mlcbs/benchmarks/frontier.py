@@ -45,7 +45,7 @@ DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T
 # The learned configuration's model on every map: trained with target, corridor and rectangle reasoning on (schema 2)
 # on a map outside the suite (31x79-w5, the paper's warehouse). Chosen by validation on scenarios 6-10 of the suite's
 # (map, k) (results/frontier_validation/): it solved 37 of 45, random-20-20-25-v1-ml-s-tcr 36 (the O0 order 38).
-# Before it, one v1 model per map, trained without reasoning (results/frontier-superseded/).
+# Before it, one v1 model per map, trained without reasoning (results/frontier-superseded/, removed; in git history up to e096337).
 ML_MODEL = "31x79-w5-ml-s-tcr"
 # Written beside the executable's stats columns: what the row was measured with.
 SETTINGS = ["clock", "time_limit"]
