@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.21)
 # The version is pyproject.toml's, the one place it is written.
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml" MLCBS_VERSION_LINE REGEX "^version = \"[^\"]+\"" LIMIT_COUNT 1)
 string(REGEX REPLACE "^version = \"([^\"]+)\".*" "\\1" MLCBS_VERSION "${MLCBS_VERSION_LINE}")
@@ -35,6 +35,31 @@ if(NOT Eigen3_FOUND)
   message(FATAL_ERROR "Eigen 3 not found: install it (apt install libeigen3-dev) or `pip install cmeel-eigen`.")
 endif()
 
+# pip builds in a new isolated environment each time, so the headers of Eigen (cmeel-eigen) and pybind11 move and
+# every file would compile again. Under scikit-build-core they are read from copies in the build tree, which keep
+# their timestamps while their content is the same: a second `pip install` reuses the first one's build.
+function(mlcbs_stable_includes target)
+  get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  string(REPLACE "::" "_" name "${target}")
+  set(copies "")
+  set(i 0)
+  foreach(dir IN LISTS dirs)
+    set(copy "${CMAKE_BINARY_DIR}/stable-include/${name}/${i}")
+    file(GLOB_RECURSE headers RELATIVE "${dir}" "${dir}/*")
+    foreach(header IN LISTS headers)
+      get_filename_component(parent "${copy}/${header}" DIRECTORY)
+      file(MAKE_DIRECTORY "${parent}")
+      file(COPY_FILE "${dir}/${header}" "${copy}/${header}" ONLY_IF_DIFFERENT)
+    endforeach()
+    list(APPEND copies "${copy}")
+    math(EXPR i "${i} + 1")
+  endforeach()
+  set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${copies}")
+endfunction()
+if(SKBUILD)
+  mlcbs_stable_includes(Eigen3::Eigen)
+endif()
+
 # CI builds with MLCBS_WERROR=ON so that a new warning fails the build instead of scrolling past.
 option(MLCBS_WERROR "Treat compiler warnings as errors" OFF)
 # MLCBS_SANITIZE=ON instruments every target with ASan + UBSan (gcc or clang); any report aborts the process.
@@ -57,69 +82,10 @@ elseif(MLCBS_WERROR OR MLCBS_SANITIZE)
   message(FATAL_ERROR "MLCBS_WERROR and MLCBS_SANITIZE need gcc or clang")
 endif()
 
-# The engine in layers, each a folder of cpp/ and a static library that links only the layers below it (a test,
-# tests/test_layers.py, checks every #include against these lines): the search never links learning.
-function(mlcbs_layer name)
-  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/${name}/*.cpp)
-  add_library(mlcbs_${name} STATIC ${sources})
-  target_include_directories(mlcbs_${name} PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
-  target_link_libraries(mlcbs_${name} PUBLIC ${ARGN})
-endfunction()
-mlcbs_layer(core Eigen3::Eigen)                           # grid, instance, paths, constraints, conflicts, CT node
-mlcbs_layer(low_level mlcbs_core)                         # space-time A*, MDDs
-mlcbs_layer(heuristics mlcbs_low_level)                   # CG, DG, WDG
-mlcbs_layer(reasoning mlcbs_low_level)                    # target, corridor, rectangle reasoning
-mlcbs_layer(selection mlcbs_reasoning)                    # conflict selectors and oracles
-mlcbs_layer(options mlcbs_selection mlcbs_heuristics)     # the option table, named configurations
-mlcbs_layer(search mlcbs_options)                         # the CT search
-mlcbs_layer(learning mlcbs_search)                        # features, labels, data sets, models
-mlcbs_layer(solver mlcbs_learning)                        # solve(), the stats CSV
-# The version (pyproject.toml's) the stats rows record and `mlcbs --version` prints.
-target_compile_definitions(mlcbs_solver PUBLIC MLCBS_VERSION="${PROJECT_VERSION}")
-
-# Shipped models (python/mlcbs/shipped_models) are found by the executable in $MLCBS_MODELS_DIR, else in
-# <exe>/../share/mlcbs/models (installed below), else, in a plain build, in the source tree (model_file.hpp).
-if(NOT SKBUILD)
-  set_property(SOURCE ${PROJECT_SOURCE_DIR}/cpp/learning/model_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-               MLCBS_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/python/mlcbs/shipped_models")
-endif()
-
-add_executable(mlcbs_cli cpp/cli/main.cpp)
-set_target_properties(mlcbs_cli PROPERTIES OUTPUT_NAME mlcbs)
-target_link_libraries(mlcbs_cli PRIVATE mlcbs_solver)
-
-# The Python module: always under scikit-build-core, and in a plain build when pybind11 can be found.
-if(SKBUILD OR Python_Development.Module_FOUND)
-  if(Python_Interpreter_FOUND)
-    execute_process(COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir OUTPUT_VARIABLE MLCBS_PYBIND11_DIR
-                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-    list(APPEND CMAKE_PREFIX_PATH "${MLCBS_PYBIND11_DIR}")
-  endif()
-  set(PYBIND11_FINDPYTHON ON)
-  if(SKBUILD)
-    find_package(pybind11 CONFIG REQUIRED)
-  else()
-    find_package(pybind11 CONFIG QUIET)
-  endif()
-  if(pybind11_FOUND)
-    file(GLOB MLCBS_BINDING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/bindings/*.cpp)
-    pybind11_add_module(_core ${MLCBS_BINDING_SOURCES})
-    target_link_libraries(_core PRIVATE mlcbs_solver)
-  endif()
-endif()
-
-if(SKBUILD)
-  install(TARGETS _core LIBRARY DESTINATION mlcbs)
-  install(TARGETS mlcbs_cli RUNTIME DESTINATION "${SKBUILD_SCRIPTS_DIR}")
-  # A second copy of the package's models for the executable: the wheel's data folder is the prefix whose
-  # bin/ holds the scripts, so they land in <exe>/../share/mlcbs/models.
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/mlcbs/shipped_models/ DESTINATION "${SKBUILD_DATA_DIR}/share/mlcbs/models"
-          FILES_MATCHING PATTERN "*.json")
-else()
-  install(TARGETS mlcbs_cli RUNTIME DESTINATION bin)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/mlcbs/shipped_models/ DESTINATION share/mlcbs/models
-          FILES_MATCHING PATTERN "*.json")
-endif()
+# The engine, the executable and the Python module (cpp/CMakeLists.txt). Their objects live in the build's cpp/
+# folder, which scikit-build-core keeps when a new isolated build environment makes it clear the top folder's CMake
+# files: with the stable headers above, a second `pip install` recompiles nothing.
+add_subdirectory(cpp)
 
 if(MLCBS_BUILD_TESTS)
   enable_testing()

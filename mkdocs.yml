@@ -5,6 +5,16 @@ strict: true
 theme:
   name: material
   features: [navigation.sections, content.code.copy]
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [python]
+          options:
+            show_root_heading: true
+            show_source: false
+            heading_level: 3
 markdown_extensions:
   - admonition
   - tables
@@ -20,4 +30,5 @@ nav:
   - Experiments: experiments.md
   - Benchmarks: benchmarks.md
   - A look at a solution: solutions.md
+  - Python API: api.md
   - Layout: layout.md

@@ -1,6 +1,6 @@
 """CBS, ICBS, CBSH-CG, CBSH-DG and CBSH2-WDG on the CBSH2 issue's suite, 60 s limit, one command:
 
-    python -m benchmarks.cbsh2_suite [--csv results/cbsh2_suite.csv] [--workers 2] [--time-limit 60]
+    python -m benchmarks.cbsh2_suite [--csv results/cbsh2-suite/runs.csv] [--workers 2] [--time-limit 60]
                                            [--configs NAME ...] [--clock wall|cpu]
 
 --configs also takes the reasoning configurations (CBSH2-WDG+T+C+R, ...; mlcbs.configs.REASONING), for the
@@ -73,27 +73,37 @@ def check_one_clock(csv_path: Path, clock: str) -> None:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", type=Path, default=Path("maps/movingai"))
-    p.add_argument("--csv", type=Path, default=Path("results/cbsh2_suite.csv"))
+    p.add_argument("--csv", type=Path, default=Path("results/cbsh2-suite/runs.csv"))
     p.add_argument("--time-limit", type=float, default=60.0)
     p.add_argument("--workers", type=int, default=default_workers())
     p.add_argument("--configs", nargs="+", choices=list(SUITE_CONFIGS), default=list(CONFIGS))
     p.add_argument("--clock", choices=["wall", "cpu"], default="wall", help="what the limit counts (default wall)")
     p.add_argument("--maps-only", nargs="+", metavar="MAP", help="only these maps of the suite")
+    p.add_argument("--report-only", action="store_true", help="print and write the report of the CSV, run nothing")
     a = p.parse_args(argv)
     check_one_clock(a.csv, a.clock)
-    run_with_progress(jobs(a.maps, a.time_limit, a.configs, a.maps_only, a.clock), a.csv, a.workers)
-    df = pd.read_csv(a.csv)
-    print(f"\nresults: {a.csv} ({a.time_limit:g} s limit on the {a.clock} clock; times and nodes on instances solved "
-          "by all)")
-    print(commonly_solved_table(df, a.configs))
-    if {"ICBS", "CBSH2-WDG"} <= set(a.configs):
-        ratio, n = node_ratio(df, "ICBS", "CBSH2-WDG")
-        print(f"\nCT nodes expanded, ICBS / CBSH2-WDG, over the {n} instances both solve: {ratio:.1f}x")
-    disagree = cost_disagreements(df)
-    print(f"instances where solved costs disagree between configurations: {len(disagree)}")
-    if len(disagree):
-        print(disagree.to_string())
+    if not a.report_only:
+        run_with_progress(jobs(a.maps, a.time_limit, a.configs, a.maps_only, a.clock), a.csv, a.workers)
+    text = report(pd.read_csv(a.csv), a.csv, a.time_limit, a.clock, a.configs)
+    print(text)
+    table = a.csv.with_name(f"{a.csv.stem}_table.txt")
+    table.write_text(text + "\n", encoding="utf-8")
+    print(f"\n(written to {table})")
     return 0
+
+
+def report(df: pd.DataFrame, csv_path: Path, time_limit: float, clock: str, configs: list[str]) -> str:
+    """Per (map, k) the solved counts and the times and nodes on the instances every configuration solves."""
+    lines = [f"results: {csv_path} ({time_limit:g} s limit on the {clock} clock; times and nodes on instances solved "
+             "by all)", str(commonly_solved_table(df, configs))]
+    if {"ICBS", "CBSH2-WDG"} <= set(configs):
+        ratio, n = node_ratio(df, "ICBS", "CBSH2-WDG")
+        lines.append(f"\nCT nodes expanded, ICBS / CBSH2-WDG, over the {n} instances both solve: {ratio:.1f}x")
+    disagree = cost_disagreements(df)
+    lines.append(f"instances where solved costs disagree between configurations: {len(disagree)}")
+    if len(disagree):
+        lines.append(disagree.to_string())
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """The frontier suite of issue 9, where symmetry reasoning decides, run with the executable, one command:
 
-    python -m benchmarks.frontier [--csv results/frontier.csv] [--time-limit 30] [--clock cpu] [--workers 1]
+    python -m benchmarks.frontier [--csv results/frontier/runs.csv] [--time-limit 30] [--clock cpu] [--workers 1]
         [--configs CBSH2-WDG CBSH2-WDG+T+C+R CBSH2-WDG+T+C CBSH2-WDG+T+C+R+ML CBSH2-WDG+T+C+R+ML+o0cardinals]
         [--maps-only MAP ...] [--exe mlcbs]
         [--model NAME] [--scenarios N ...]
@@ -45,7 +45,7 @@ DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T
                    "CBSH2-WDG+T+C+R+ML+o0cardinals"]
 # The learned configuration's model on every map: trained with target, corridor and rectangle reasoning on (schema 2)
 # on a map outside the suite (31x79-w5, the paper's warehouse). Chosen by validation on scenarios 6-10 of the suite's
-# (map, k) (results/frontier_validation/): it solved 37 of 45, random-20-20-25-v1-ml-s-tcr 36 (the O0 order 38).
+# (map, k) (results/frontier/validation/): it solved 37 of 45, random-20-20-25-v1-ml-s-tcr 36 (the O0 order 38).
 # Before it, one v1 model per map, trained without reasoning (results/frontier-superseded/, removed; in git history up to e096337).
 ML_MODEL = "31x79-w5-ml-s-tcr"
 # Written beside the executable's stats columns: what the row was measured with.
@@ -130,7 +130,7 @@ def run_one(exe: str, run: Job, limit: float, clock: str, memory_mb: float, colu
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", type=Path, default=Path("maps/movingai"))
-    p.add_argument("--csv", type=Path, default=Path("results/frontier.csv"))
+    p.add_argument("--csv", type=Path, default=Path("results/frontier/runs.csv"))
     p.add_argument("--time-limit", type=float, default=30.0)
     p.add_argument("--clock", choices=["cpu", "wall"], default="cpu")
     p.add_argument("--workers", type=int, default=1)

@@ -4,7 +4,7 @@ and lak503d (50 instances) with the protocol's game k (mlcbs.protocol: 55, scale
 no solver gets through in 60 s here; the first k agents of each 100-agent scenario), in one command:
 
     python -m benchmarks.oracles [--sets random lak503d] [--time-limit 60] [--workers 2]
-                                       [--csv results/oracles.csv]
+                                       [--csv results/oracles/benchmark.csv]
 
 The paper allows 20 min (random) and 1 h (lak503d); the default here is 60 s, so lak503d's O1 column is
 short of the paper's. Rows are appended as runs finish; run again to resume. Prints, per set, the solved
@@ -76,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", type=Path, default=Path("maps/paper"))
     p.add_argument("--sets", nargs="+", default=list(SETS), choices=list(SETS))
-    p.add_argument("--csv", type=Path, default=Path("results/oracles.csv"))
+    p.add_argument("--csv", type=Path, default=Path("results/oracles/benchmark.csv"))
     p.add_argument("--time-limit", type=float, default=60.0)
     p.add_argument("--workers", type=int, default=default_workers())
     a = p.parse_args(argv)

@@ -1,5 +1,5 @@
 """The engine's layers as the build declares them: every `#include` of a layer reaches only itself and the layers
-it links (CMakeLists.txt's `mlcbs_layer` lines, transitively), so that, for example, the search never includes
+it links (cpp/CMakeLists.txt's `mlcbs_layer` lines, transitively), so that, for example, the search never includes
 learning. The front ends (cpp/cli, cpp/bindings) may include any layer."""
 import re
 from pathlib import Path
@@ -10,8 +10,8 @@ FRONT_ENDS = {"cli", "bindings"}
 
 
 def declared_layers() -> dict[str, set[str]]:
-    """Each layer's direct dependencies, from CMakeLists.txt."""
-    text = (ROOT / "CMakeLists.txt").read_text()
+    """Each layer's direct dependencies, from cpp/CMakeLists.txt."""
+    text = (ROOT / "cpp" / "CMakeLists.txt").read_text()
     layers = {}
     for name, deps in re.findall(r"^mlcbs_layer\((\w+)((?:\s+[\w:]+)*)\)", text, re.M):
         layers[name] = {d.removeprefix("mlcbs_") for d in deps.split() if d.startswith("mlcbs_")}

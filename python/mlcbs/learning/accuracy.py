@@ -1,6 +1,6 @@
 """The paper's Table 2: how well ML-S and ML-O rank the conflicts of each map's test set, beside the paper.
 
-    python -m mlcbs.learning.accuracy [--data data] [--maps random room ...] [--models DIR] [--out results/table2.md]
+    python -m mlcbs.learning.accuracy [--data data] [--maps random room ...] [--models DIR] [--out results/table2/table2.md]
                              [--reasoning]
 
 For every protocol map (mlcbs.protocol) whose test set has been collected and merged

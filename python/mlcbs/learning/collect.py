@@ -488,6 +488,8 @@ def main(argv: list[str] | None = None) -> int:
                                                   "cores left per worker); the data do not depend on it")
     p.add_argument("--protocol", metavar="MAP", help=f"a protocol map: {', '.join(protocol.SHORT_NAMES)}")
     p.add_argument("--set", choices=list(protocol.COLLECTED_SETS), help="with --protocol: the instances to collect")
+    p.add_argument("--instances", type=_positive, help="with --protocol: only the set's first N seeds (a folder "
+                                                       "collected in parts resumes with the rest)")
     p.add_argument("--training-set", choices=["ml-s", "ml-o", "test"],
                    help="with --protocol: merge that set from the collected folders under --data")
     p.add_argument("--data", type=Path, default=Path("data"), help="with --protocol: the folder of collections")
@@ -524,12 +526,14 @@ def main(argv: list[str] | None = None) -> int:
             p.error("--protocol needs --set (to collect) or --training-set (to merge)")
         if a.map is not None or a.k is not None or a.seeds is not None:
             p.error("--protocol sets the map, --k and --seeds itself")
-        jobs = protocol_jobs(a.protocol, a.set, reasoning=a.reasoning)
+        jobs = protocol_jobs(a.protocol, a.set, reasoning=a.reasoning)[:a.instances]
         out = a.out or protocol.get(a.protocol).folder(a.set, a.data, a.reasoning, follow=bool(a.follow))
         options.update(protocol_options())
     else:
         if a.map is None or a.k is None or a.out is None:
             p.error("collecting needs MAP, --k and --out (or --protocol and --set)")
+        if a.instances is not None:
+            p.error("--instances counts a protocol set's seeds: without --protocol, give --seeds")
         jobs = [InstanceSpec.random(str(a.map), a.k, s) for s in (a.seeds or parse_seeds("1-30"))]
         out = a.out
         options.update(time_limit=60.0, max_nodes_per_instance=0)
