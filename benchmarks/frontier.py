@@ -4,6 +4,7 @@
         [--configs CBSH2-WDG CBSH2-WDG+T+C+R CBSH2-WDG+T+C CBSH2-WDG+T+C+R+ML CBSH2-WDG+T+C+R+ML+o0cardinals]
         [--maps-only MAP ...] [--exe mlcbs]
         [--model NAME] [--scenarios N ...]
+        [--external NAME=PATH[:FLAGS] ...] [--pin CORE]
 
 random-32-32-20 k = 45, 50, 55; room-32-32-4 k = 30, 35; maze-128-128-2 k = 20, 30; warehouse-10-20-10-2-1 k = 60,
 80; scenarios 1-5 (45 instances); 30 s on the CPU clock. Configurations are names of mlcbs.configs.REGISTRY; the
@@ -15,23 +16,31 @@ own (its memory capped by --memory-limit), its stats row appended to the CSV as 
 limit; a rerun skips the runs already there, and a CSV written with another clock or limit is refused. After the
 suite, CBSH2-WDG reruns the reference's suite p1 instances that CBSH2-RTC-wdg solved (the machine-speed check: it has no
 CBSH2-RTC-wdg frontier rows). The report (frontier_report) is printed and written to `<csv stem>_table.txt`.
+
+--external NAME=PATH[:FLAGS] (repeatable) runs an external solver's executable (CBSH2-RTC's command line, see
+benchmarks/external.py) on the same instances, after mlcbs's configurations of each instance, one run at a time pinned
+to one core (--pin), its solution checked by mlcbs's validator. A name of the reference (CBSH2-RTC-wdg,
+CBSH2-RTC-full, CBSH2-RTC-CHBP) without FLAGS takes the reference's flags. Its rows go to the same CSV (solver = NAME),
+keyed and resumed as mlcbs's; the report then compares the measured rows instead of the reference's figures.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import subprocess
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor, as_completed
+from dataclasses import dataclass
 from pathlib import Path
 
 from mlcbs import configs
 from mlcbs.errors import InputError, reports_input_errors
 from mlcbs.files import append_row, read_rows
-from mlcbs.runs import Job
-from benchmarks import frontier_report
+from mlcbs.runs import InstanceSpec, Job
+from benchmarks import external, frontier_report
 
 SUITE = [
     ("random-32-32-20", [45, 50, 55]),
@@ -61,15 +70,34 @@ def job(config: str, maps: Path, map_name: str, k: int, scen: int, model: str | 
                configs.solver_name(config, model), configs.REGISTRY[config], model)
 
 
-def key_of(job: Job) -> tuple:
+@dataclass(frozen=True)
+class ExternalJob(InstanceSpec):
+    """A run of an external solver (benchmarks.external) on an instance; `config` is its name, as a Job's."""
+    solver: external.Solver
+
+    @property
+    def config(self) -> str:
+        return self.solver.name
+
+
+def key_of(job: Job | ExternalJob) -> tuple:
     """What the results file identifies a run by."""
     return Path(job.map_path).name, job.scen_name(), job.k, job.config
 
 
 def runs(maps: Path, config_names: list[str], maps_only: list[str] | None = None, scenarios=SCENARIOS,
-         model: str | None = None) -> list[Job]:
-    return [job(c, maps, map_name, k, scen, model) for map_name, ks in SUITE if not maps_only or map_name in maps_only
-            for k in ks for scen in scenarios for c in config_names]
+         model: str | None = None, externals: list[external.Solver] = ()) -> list[Job | ExternalJob]:
+    """Instance by instance: mlcbs's configurations, then the external solvers."""
+    out = []
+    for map_name, ks in SUITE:
+        if maps_only and map_name not in maps_only:
+            continue
+        for k in ks:
+            for scen in scenarios:
+                out += [job(c, maps, map_name, k, scen, model) for c in config_names]
+                out += [ExternalJob(str(maps / f"{map_name}.map"), str(maps / f"{map_name}-random-{scen}.scen"), k, s)
+                        for s in externals]
+    return out
 
 
 def speed_runs(maps: Path, reference: Path) -> list[Job]:
@@ -79,17 +107,23 @@ def speed_runs(maps: Path, reference: Path) -> list[Job]:
     return [job(frontier_report.BASELINE, maps, m, int(k), int(s)) for m, k, s in instances.itertuples(index=False)]
 
 
-def check_settings(csv: Path, clock: str, time_limit: float) -> set:
-    """The keys of the runs already in `csv`; refuses a file measured with another clock or limit."""
+def check_settings(csv: Path, clock: str, time_limit: float, externals: list[external.Solver] = ()) -> set:
+    """The keys of the runs already in `csv`; refuses a file measured with another clock or limit, or an external
+    solver's rows measured under its name with another executable or flags (their `version` column)."""
     if not csv.exists() or csv.stat().st_size == 0:
         return set()
     done = set()
+    identities = {s.name: s.identity() for s in externals}
     for i, row in enumerate(read_rows(csv), start=2):
         if any(c not in row for c in SETTINGS):
             raise InputError(f"{csv}: not a frontier results file (no {' / '.join(SETTINGS)} columns); use a new --csv")
         if row["clock"] != clock or float(row["time_limit"]) != time_limit:
             raise InputError(f"{csv}, line {i}: measured with clock={row['clock']} time_limit={row['time_limit']}, "
                              f"not clock={clock} time_limit={time_limit:g}; use another --csv")
+        if row["solver"] in identities and row.get("version") != identities[row["solver"]]:
+            raise InputError(f"{csv}, line {i}: {row['solver']} was measured with another executable or flags "
+                             f"(version {row.get('version')}, now {identities[row['solver']]}); use another name "
+                             "or --csv")
         done.add((Path(row["map"]).name, Path(row["scen"]).name, int(row["k"]), row["solver"]))
     return done
 
@@ -126,6 +160,24 @@ def run_one(exe: str, run: Job, limit: float, clock: str, memory_mb: float, colu
     return row
 
 
+def run_external(run: ExternalJob, limit: float, clock: str, memory_mb: float, columns, core: int | None) -> dict:
+    """An external solver's run as a row of the same columns as mlcbs's: the fields it reports (external.Outcome),
+    the others empty, `version` its executable's and flags' identity."""
+    outcome = external.run(run.solver, run.map_path, run.scen_path, run.k, limit, core=core, memory_mb=memory_mb)
+    if outcome.status not in ("optimal", "timeout"):
+        print(f"warning: {run.config} on {run.scen_name()} k={run.k}: {outcome.status}: {outcome.problem}",
+              file=sys.stderr)
+    row = {**{c: "" for c in columns}, **outcome.fields(), "solver": run.config, "version": run.solver.identity()}
+    row.update(map=Path(run.map_path).name, scen=run.scen_name(), k=run.k, clock=clock, time_limit=f"{limit:g}")
+    return row
+
+
+def default_core() -> int:
+    """The core external runs are pinned to: the first this process may use (run the command under taskset to
+    choose)."""
+    return min(os.sched_getaffinity(0))
+
+
 @reports_input_errors
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -148,22 +200,46 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-speed-check", action="store_true",
                    help="do not rerun CBSH2-WDG on the reference's p1 instances (the machine-speed check)")
     p.add_argument("--report-only", action="store_true", help="print and write the report of the CSV, run nothing")
+    p.add_argument("--external", action="append", default=[], metavar="NAME=PATH[:FLAGS]",
+                   help="an external solver's executable in CBSH2-RTC's command line, run on the same instances "
+                        "(repeatable); FLAGS one quoted string, default for a reference name "
+                        f"({', '.join(external.PRESETS)}) the reference's flags")
+    p.add_argument("--pin", type=int, metavar="CORE",
+                   help="the core external runs are pinned to (default: the first this process may use)")
     a = p.parse_args(argv)
-    done = check_settings(a.csv, a.clock, a.time_limit)
+    externals = [] if a.report_only else [external.Solver.parse(spec) for spec in a.external]
+    if len({s.name for s in externals}) < len(externals):
+        raise InputError(f"--external: a name given twice ({', '.join(s.name for s in externals)})")
+    if externals and a.clock != external.CBSH2RTC.clock:
+        raise InputError(f"--external: CBSH2-RTC's limit and runtime count CPU seconds (clock()); use --clock "
+                         f"{external.CBSH2RTC.clock}, not {a.clock}")
+    core = default_core() if a.pin is None else a.pin
+    if externals and core not in os.sched_getaffinity(0):
+        raise InputError(f"--pin {core}: not a core this process may use ({sorted(os.sched_getaffinity(0))})")
+    done = check_settings(a.csv, a.clock, a.time_limit, externals)
     # The reference measured scenarios 1-5 only.
     compared = a.reference.exists() and set(a.scenarios) <= set(SCENARIOS)
     if not a.report_only:
         if a.exe is None:
             p.error("the mlcbs executable is not on PATH (pip install .); or give --exe")
-        planned = runs(a.maps, a.configs, a.maps_only, a.scenarios, a.model)
+        for s in externals:
+            s.check(a.maps, core)  # a one-agent probe: the executable runs, speaks the dialect and is right
+        planned = runs(a.maps, a.configs, a.maps_only, a.scenarios, a.model, externals)
         if frontier_report.BASELINE in a.configs and compared and not a.no_speed_check:
             planned += speed_runs(a.maps, a.reference)  # after the suite: it is short, and only a check
         todo = [r for r in planned if key_of(r) not in done]
         print(f"{len(todo)} runs to do ({len(done)} in {a.csv}), {a.time_limit:g} s ({a.clock} clock) each, "
-              f"{a.workers} at a time", flush=True)
+              f"{a.workers} at a time" + (f", external ones one at a time on core {core}" if externals else ""),
+              flush=True)
         columns = stats_columns(a.exe, a.maps)
+
+        def submit(r):
+            if isinstance(r, ExternalJob):
+                return pool.submit(run_external, r, a.time_limit, a.clock, a.memory_limit, columns, core)
+            return pool.submit(run_one, a.exe, r, a.time_limit, a.clock, a.memory_limit, columns)
+
         with ThreadPoolExecutor(max_workers=max(1, a.workers)) as pool:
-            futures = {pool.submit(run_one, a.exe, r, a.time_limit, a.clock, a.memory_limit, columns): r for r in todo}
+            futures = {submit(r): r for r in todo}
             for f in as_completed(futures):
                 row, r = f.result(), futures[f]
                 append_row(a.csv, row)

@@ -3,7 +3,12 @@ solvers of ../shared/reference/cbsh2rtc.csv and issue 9's criteria as PASS/FAIL 
 
 The reference has no CBSH2-RTC-wdg rows in the frontier suite, so the machine-speed check (c) compares CBSH2-WDG
 with it on the reference's suite p1 (instances of other (map, k), run by the same command): rows of the results on
-p1 instances are that check, the others the frontier suite."""
+p1 instances are that check, the others the frontier suite.
+
+Rows of a solver that is not an mlcbs configuration are an external solver measured by the same command (frontier
+--external, benchmarks/external.py). They are compared as the reference's solvers are, and in place of the
+reference's figures of a solver of the same name: the comparison solvers are the measured ones and the reference's
+others. Measured runs whose solution the validator refused (status invalid) are listed."""
 
 from __future__ import annotations
 
@@ -65,12 +70,16 @@ def _solved(df: pd.DataFrame, solver: str) -> pd.DataFrame:
     return df[(df.config == solver) & (df.status == "optimal")].set_index(INSTANCE)
 
 
-def gm_ratio(mine: pd.DataFrame, theirs: pd.DataFrame) -> tuple[float, int]:
-    """Geometric mean of runtime mine / theirs over the instances both solved (indexed by INSTANCE), and how many."""
-    both = mine.index.intersection(theirs.index)
+def gm_ratio(mine: pd.DataFrame, theirs: pd.DataFrame, column: str = "runtime_s",
+             floor: float = MIN_TIME) -> tuple[float, int]:
+    """Geometric mean of `column` (runtime, or CT nodes with floor 1) mine / theirs over the instances both solved
+    (indexed by INSTANCE) where both report it, and how many."""
+    both = [i for i in mine.index.intersection(theirs.index)
+            if not (pd.isna(mine[column][i]) or pd.isna(theirs[column][i]))]
     if len(both) == 0:
         return math.nan, 0
-    logs = [math.log(max(mine.runtime_s[i], MIN_TIME)) - math.log(max(theirs.runtime_s[i], MIN_TIME)) for i in both]
+    logs = [math.log(max(float(mine[column][i]), floor)) - math.log(max(float(theirs[column][i]), floor))
+            for i in both]
     return math.exp(sum(logs) / len(logs)), len(both)
 
 
@@ -89,8 +98,14 @@ class Frontier:
         self.speed_ref = ref[ref.suite == SPEED_SUITE]
         self.df = df[~speed & df.config.isin(config_names)]
         self.configs = [c for c in config_names if (self.df.config == c).any()]
-        self.ref = ref[ref.suite == SUITE]
-        self.ref_solvers = [s for s in REFERENCE_SOLVERS if (self.ref.config == s).any()]
+        # External solvers measured by the same command: in place of the reference's figures of the same name.
+        measured = df[~speed & ~df.config.isin(list(configs.REGISTRY))].assign(suite=SUITE)
+        self.measured = list(dict.fromkeys(measured.config))
+        self.ref_file = ref[ref.suite == SUITE]
+        kept = self.ref_file[~self.ref_file.config.isin(self.measured)]
+        self.ref = pd.concat([d for d in (kept, measured) if len(d)]) if len(measured) else kept
+        self.ref_solvers = [s for s in REFERENCE_SOLVERS if (self.ref.config == s).any()] + \
+                           [s for s in self.measured if s not in REFERENCE_SOLVERS]
 
     def speed_check(self) -> tuple[float, int, int]:
         """CBSH2-WDG / CBSH2-RTC-wdg runtime geometric mean on the p1 instances both solve, their count and the
@@ -108,8 +123,39 @@ class Frontier:
         s = _solved(self.ref, solver)
         return s if on is None else s[s.index.isin(on)]
 
-    def ratio(self, config: str, solver: str) -> tuple[float, int]:
-        return gm_ratio(self.solved(config), self.ref_solved(solver))
+    def ref_reached(self, solver: str) -> pd.Index:
+        return self.ref[self.ref.config == solver].set_index(INSTANCE).index
+
+    def label(self, solver: str) -> str:
+        return f"{solver} (measured)" if solver in self.measured else solver
+
+    def ratio(self, config: str, solver: str, column: str = "runtime_s") -> tuple[float, int]:
+        return gm_ratio(self.solved(config), self.ref_solved(solver), column, MIN_TIME if column == "runtime_s" else 1)
+
+    def measured_vs_reference(self) -> list[str]:
+        """Each measured solver against the reference's figures of the same name on the instances both have: does the
+        measurement reproduce them (status, CT nodes, cost) and at what speed (the machine's, for that solver)."""
+        lines = []
+        for s in self.measured:
+            ours = self.ref[self.ref.config == s].set_index(INSTANCE)
+            theirs = self.ref_file[self.ref_file.config == s].set_index(INSTANCE)
+            both = ours.index.intersection(theirs.index)
+            if len(both) == 0:
+                continue
+            ours, theirs = ours.loc[both], theirs.loc[both]
+            solved = (ours.status == "optimal") & (theirs.status == "optimal")
+            ratio, n = gm_ratio(ours[solved], theirs[solved])
+            nodes = int((ours.hl_expanded[solved].astype(float) == theirs.hl_expanded[solved].astype(float)).sum())
+            lines.append(f"  {s}: status the same on {int((ours.status == theirs.status).sum())} of {len(both)}; "
+                         f"on the {int(solved.sum())} both solve, CT nodes the same on {nodes}, runtime measured / "
+                         f"reference {_fmt_ratio(ratio, n)}")
+        return lines
+
+    def invalid(self) -> list[str]:
+        """The measured external runs whose claimed solution the validator refused."""
+        bad = self.ref[(self.ref.config.isin(self.measured)) & (self.ref.status == "invalid")]
+        return [f"  {r['map']} k={r.k} scen {r.scen_no}: {r.config} claimed cost "
+                f"{'-' if pd.isna(r.cost) else int(r.cost)}" for _, r in bad.iterrows()]
 
     def common(self) -> pd.Index:
         """The instances every configuration of the report solved."""
@@ -120,7 +166,10 @@ class Frontier:
         return out
 
     def cost_disagreements(self) -> list[str]:
-        rows = pd.concat([d[d.status == "optimal"] for d in (self.df, self.ref, self.speed, self.speed_ref)])
+        replaced = self.ref_file[self.ref_file.config.isin(self.measured)]
+        replaced = replaced.assign(config=replaced.config + " (reference)")
+        frames = [d[d.status == "optimal"] for d in (self.df, self.ref, replaced, self.speed, self.speed_ref)]
+        rows = pd.concat([d for d in frames if len(d)]) if any(len(d) for d in frames) else frames[0]
         out = []
         for key, g in rows.groupby(INSTANCE):
             if g.cost.astype(float).nunique() > 1:
@@ -139,10 +188,21 @@ def _cell(text: str, width: int) -> str:
     return f"{text:>{width}}"
 
 
+def _ref_count(f: Frontier, solver: str, g: pd.DataFrame) -> str:
+    """A comparison solver's solved count: of the instances reached when measured here, else the reference's."""
+    solved = int((g.status == "optimal").sum())
+    if solver not in f.measured:
+        return str(solved)
+    return f"{solved}/{len(g)}" if len(g) else "-"
+
+
 def _solved_table(f: Frontier, width: int) -> list[str]:
     names = f.configs + f.ref_solvers
-    lines = ["solved per (map, k): ours of the instances reached; the reference's of 5 (measured elsewhere)",
-             f"{'map':<24}{'k':>4}" + "".join(_cell(n, width) for n in names)]
+    lines = ["solved per (map, k): ours of the instances reached; the reference's of 5 (measured elsewhere)"]
+    if f.measured:
+        lines.append(f"measured in this run, of the instances reached (in place of any reference figures): "
+                     f"{', '.join(f.measured)}")
+    lines.append(f"{'map':<24}{'k':>4}" + "".join(_cell(n, width) for n in names))
     for m, k in _map_ks(f):
         row = f"{m:<24}{k:>4}"
         for c in f.configs:
@@ -150,10 +210,10 @@ def _solved_table(f: Frontier, width: int) -> list[str]:
             row += _cell(f"{int((g.status == 'optimal').sum())}/{len(g)}" if len(g) else "-", width)
         for s in f.ref_solvers:
             g = f.ref[(f.ref.config == s) & (f.ref["map"] == m) & (f.ref.k == k)]
-            row += _cell(str(int((g.status == "optimal").sum())), width)
+            row += _cell(_ref_count(f, s, g), width)
         lines.append(row)
     total = f"{'total':<28}" + "".join(_cell(f"{len(f.solved(c))}/{len(f.reached(c))}", width) for c in f.configs)
-    return lines + [total + "".join(_cell(str(len(f.ref_solved(s))), width) for s in f.ref_solvers)]
+    return lines + [total + "".join(_cell(_ref_count(f, s, f.ref[f.ref.config == s]), width) for s in f.ref_solvers)]
 
 
 def _common_table(f: Frontier, width: int) -> list[str]:
@@ -174,15 +234,25 @@ def _common_table(f: Frontier, width: int) -> list[str]:
 
 
 def _reference_table(f: Frontier, width: int) -> list[str]:
-    lines = ["against the reference: its solved count (of all 45, and of the instances each configuration reached);",
+    lines = ["against the reference (or the solver measured in this run): its solved count (of all 45, or of the "
+             "instances it reached when measured, and of the instances each configuration reached);",
              "per configuration the runtime geometric mean mlcbs / reference on the instances both solve (count)",
              f"{'reference':<18}{'solved':>7}" + "".join(_cell(c, width) for c in f.configs)]
-    for s in REFERENCE_SOLVERS:
-        row = f"{s:<18}{len(f.ref_solved(s)):>7}"
+    for s in REFERENCE_SOLVERS + [s for s in f.ref_solvers if s not in REFERENCE_SOLVERS]:
+        solved = (f"{len(f.ref_solved(s))}/{len(f.ref_reached(s))}" if s in f.measured else str(len(f.ref_solved(s))))
+        row = f"{s:<18}{solved:>7}"
         for c in f.configs:
             ratio, n = f.ratio(c, s)
             row += _cell(f"{len(f.ref_solved(s, f.reached(c)))} | {_fmt_ratio(ratio, n)}", width)
-        lines.append(row + ("" if s in f.ref_solvers else "   (no frontier rows in the reference)"))
+        note = "   (measured in this run)" if s in f.measured else "" if s in f.ref_solvers else \
+            "   (no frontier rows in the reference)"
+        lines.append(row + note)
+    lines += ["", "CT nodes expanded: per configuration the geometric mean mlcbs / reference on the instances both "
+                  "solve (count)",
+              f"{'reference':<25}" + "".join(_cell(c, width) for c in f.configs)]
+    for s in f.ref_solvers:
+        lines.append(f"{s:<25}" + "".join(_cell(_fmt_ratio(*f.ratio(c, s, "hl_expanded")), width)
+                                          for c in f.configs))
     return lines
 
 
@@ -195,22 +265,24 @@ def criteria(f: Frontier) -> list[str]:
     runtime geometric mean is at most 0.7x of CBSH2-RTC-full's on the instances both solve, (c) alongside, the
     machine-speed check CBSH2-WDG / CBSH2-RTC-wdg, (d) the learned configuration solves more than CHBP."""
     lines = ["issue 9's criteria"]
-    full_suite = len(f.ref.drop_duplicates(INSTANCE)) or None
+    full_suite = len(f.ref_file.drop_duplicates(INSTANCE)) or len(f.ref.drop_duplicates(INSTANCE)) or None
 
     def partial(c: str) -> str:
         n = len(f.reached(c))
         return f" [partial: {n} of {full_suite} instances reached]" if full_suite and n < full_suite else ""
 
     reasoning = [c for c in f.configs if c in configs.REASONING]
-    if reasoning:
+    if reasoning and REF_FULL not in f.ref_solvers:
+        lines += [f"(a) n/a   no {REF_FULL} rows", f"(b) n/a   no {REF_FULL} rows"]
+    elif reasoning:
         best = max(reasoning, key=lambda c: (len(f.solved(c)), -f.ratio(c, REF_FULL)[0]
                                              if f.ratio(c, REF_FULL)[1] else -math.inf))
         mine, theirs = len(f.solved(best)), len(f.ref_solved(REF_FULL, f.reached(best)))
         lines.append(f"(a) {_verdict(mine >= theirs)}  best reasoning configuration {best} solved {mine} >= "
-                     f"{REF_FULL} {theirs} on the same instances{partial(best)}")
+                     f"{f.label(REF_FULL)} {theirs} on the same instances{partial(best)}")
         ratio, n = f.ratio(best, REF_FULL)
-        lines.append(f"(b) {_verdict(ratio <= RATIO_TARGET if n else None)}  {best} / {REF_FULL} runtime geometric "
-                     f"mean {_fmt_ratio(ratio, n)} commonly solved, target <= {RATIO_TARGET}x")
+        lines.append(f"(b) {_verdict(ratio <= RATIO_TARGET if n else None)}  {best} / {f.label(REF_FULL)} runtime "
+                     f"geometric mean {_fmt_ratio(ratio, n)} commonly solved, target <= {RATIO_TARGET}x")
     else:
         lines += ["(a) n/a   no reasoning configuration in the run", "(b) n/a   no reasoning configuration in the run"]
     ratio, n = f.ratio(BASELINE, REF_WDG)
@@ -218,12 +290,15 @@ def criteria(f: Frontier) -> list[str]:
     if n == 0:  # the reference has no CBSH2-RTC-wdg frontier rows: its suite p1, rerun by the same command
         ratio, n, rerun = f.speed_check()
         where = f"reference suite {SPEED_SUITE} ({rerun} instances rerun)"
-    lines.append(f"(c) info  {BASELINE} rerun / {REF_WDG} runtime geometric mean {_fmt_ratio(ratio, n)} "
+    lines.append(f"(c) info  {BASELINE} rerun / {f.label(REF_WDG)} runtime geometric mean {_fmt_ratio(ratio, n)} "
                  f"solved by both on the {where}; earlier measured {EARLIER_WDG_RATIO:.2f}x (the machine-speed check)")
     learned = [c for c in f.configs if c in configs.ML]
     for c in learned:
+        if REF_CHBP not in f.ref_solvers:
+            lines.append(f"(d) n/a   no {REF_CHBP} rows")
+            continue
         mine, theirs = len(f.solved(c)), len(f.ref_solved(REF_CHBP, f.reached(c)))
-        lines.append(f"(d) {_verdict(mine > theirs)}  {c} solved {mine} > {REF_CHBP} {theirs} on the same "
+        lines.append(f"(d) {_verdict(mine > theirs)}  {c} solved {mine} > {f.label(REF_CHBP)} {theirs} on the same "
                      f"instances{partial(c)}")
     if not learned:
         lines.append("(d) n/a   no learned configuration in the run")
@@ -238,10 +313,17 @@ def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], 
     if models:
         lines.append("models: " + ", ".join(models))
     lines += _solved_table(f, width) + [""] + _common_table(f, width) + [""]
-    if ref is not None:
+    if ref is not None or f.measured:
         lines += _reference_table(f, 2 * width) + [""] + criteria(f) + [""]
     else:  # e.g. validation scenarios the reference did not measure: its counts and the criteria would be zeros
         lines += ["no reference compared, so no criteria", ""]
+    if f.measured:
+        again = f.measured_vs_reference()
+        if again:
+            lines += ["measured solvers against the reference's figures of the same name (the same instances):",
+                      *again, ""]
+        invalid = f.invalid()
+        lines += [f"measured external runs whose solution mlcbs's validator refused: {len(invalid)}", *invalid]
     disagree = f.cost_disagreements()
     lines.append(f"optimal costs disagreeing between configurations or with the reference: {len(disagree)} instances")
     return "\n".join(lines + disagree)
