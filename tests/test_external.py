@@ -7,6 +7,7 @@ when MLCBS_CBSH2RTC / MLCBS_CHBP name the built solvers, one real instance each.
 import os
 import shutil
 import sys
+import tempfile
 import textwrap
 from pathlib import Path
 
@@ -125,7 +126,8 @@ def test_a_hung_run_is_killed_as_a_timeout_and_a_crash_is_crashed(tmp_path):
     assert out.status == "crashed" and out.problem.startswith("killed by signal 9, no stats file: boom")
 
 
-def test_garbage_output_is_an_input_error_naming_the_file(tmp_path):
+def test_garbage_output_is_an_input_error_naming_the_file(tmp_path, monkeypatch):
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # the run's folder is kept: here, not in /tmp
     garbage = tmp_path / "garbage.csv"
     garbage.write_text("a,b\n1,2\n")
     exe = replay(tmp_path, garbage, None)
@@ -180,6 +182,7 @@ def test_frontier_runs_external_solvers_beside_mlcbs_and_resumes(tmp_path, monke
         pytest.fail("the mlcbs executable is not on PATH (pip install .)", pytrace=False)
     monkeypatch.setattr(frontier, "SUITE", [("empty-16-16", [2])])
     monkeypatch.setattr(frontier, "SCENARIOS", range(1, 3))
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # a failed probe's folder is kept: here, not in /tmp
     stand_in = tmp_path / "stand_in.py"
     stand_in.write_text(STAND_IN)
     exe = script(tmp_path / "cbs", f'exec "{sys.executable}" "{stand_in}" "$@"\n')
