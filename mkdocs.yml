@@ -22,13 +22,20 @@ markdown_extensions:
       permalink: true
 nav:
   - Home: index.md
-  - Install: install.md
-  - The executable: executable.md
-  - Python: python.md
-  - Learned conflict selection: learning.md
-  - The solver: solver.md
-  - Experiments: experiments.md
-  - Benchmarks: benchmarks.md
-  - A look at a solution: solutions.md
-  - Python API: api.md
-  - Layout: layout.md
+  - Getting started: getting-started.md
+  - Tutorial: tutorial.md
+  - Use it:
+      - The executable: executable.md
+      - Python: python.md
+      - Experiments: experiments.md
+      - A look at a solution: solutions.md
+  - How it works:
+      - The solver: solver.md
+      - Learned conflict selection: learning.md
+      - Reliability: reliability.md
+  - Results:
+      - Reproducing the paper: reproducing.md
+      - Benchmarks: benchmarks.md
+  - Reference:
+      - Python API: api.md
+      - Layout: layout.md

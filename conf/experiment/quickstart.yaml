@@ -8,7 +8,7 @@
 # 3. compare ML-S (the solver below with the learned model) with that solver (CBSH2) on `instances` evaluation
 #    instances (the protocol's evaluation seeds), appending to `results` (resumable);
 # 4. print the table and write the tables and plots into report.out (mlcbs.experiments.report).
-# The default size takes about two minutes on 2 cores; the CI test runs it tiny (tests/test_experiment_presets.py).
+# The CI test runs it tiny (tests/test_experiment_presets.py).
 defaults:
   - override /map: random-20-20-25-v1
   - override /solver: cbsh2
