@@ -240,11 +240,16 @@ def main(argv: list[str] | None = None) -> int:
 
         with ThreadPoolExecutor(max_workers=max(1, a.workers)) as pool:
             futures = {submit(r): r for r in todo}
-            for f in as_completed(futures):
-                row, r = f.result(), futures[f]
-                append_row(a.csv, row)
-                print(f"{Path(r.map_path).stem} k={r.k} {r.scen_name()} {r.config}: {row['status']} "
-                      f"{row['runtime_s'] or '-'} s", flush=True)
+            try:
+                for f in as_completed(futures):
+                    row, r = f.result(), futures[f]
+                    append_row(a.csv, row)
+                    print(f"{Path(r.map_path).stem} k={r.k} {r.scen_name()} {r.config}: {row['status']} "
+                          f"{row['runtime_s'] or '-'} s", flush=True)
+            except BaseException:
+                for pending in futures:  # a bad run stops the suite now, not after every queued run
+                    pending.cancel()
+                raise
     text = frontier_report.report_file(a.csv, a.configs, a.reference if compared else None)
     print()
     print(text)

@@ -7,7 +7,7 @@
 # Shipped models: ML-S and ML-O of the six maps; a map without its model stops the sweep at once, naming it.
 #
 # The small grid has three k per map, chosen by measurement to take CBSH2's success at 60 s from about 90% down to
-# about 20% (docs/experiments.md says how). On maze and game that is below the paper's range, where nothing solves
+# about 20% (docs/reproducing.md). On maze and game that is below the paper's range, where nothing solves
 # in 60 s.
 defaults:
   - override /solver: cbsh2
