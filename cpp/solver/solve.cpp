@@ -36,7 +36,8 @@ SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObse
   const int k = instance.num_agents();
   const Grid& grid = instance.grid();
   // A lookahead (oracle or recorder) reuses low-level searches, which needs distances from the starts too.
-  const std::unique_ptr<ConflictSelector> selector = make_selector(*options.selector, options.linear_weights);
+  const std::unique_ptr<ConflictSelector> selector =
+      make_selector(*options.selector, options.linear_weights, options.o0_when_cardinals, options.shortlist);
   const bool lookahead = (observer != nullptr && observer->needs().o1_scores) || selector->needs_lookahead();
   const int tables = lookahead ? 2 : 1;
   // Every agent's distance tables are built up front: refuse at once what cannot fit, rather than fail late.
