@@ -95,7 +95,8 @@ def test_the_command_writes_markdown_csv_and_plots(results, tmp_path):
     assert "| m | all | ML-S | CBSH2-WDG | 2 | 0.500 [fewer than 5 instances] | 0.5 |" in (out / "ratios.md").read_text()
     for png in ("success_vs_k.png", "success_vs_time.png", "runtime_scatter.png"):
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", png
-    assert (out / "success_vs_k.pdf").read_bytes().startswith(b"%PDF")  # for a paper, beside the PNG
+    for pdf in ("success_vs_k.pdf", "success_vs_time.pdf", "runtime_scatter.pdf"):  # for a paper, beside the PNG
+        assert (out / pdf).read_bytes().startswith(b"%PDF"), pdf
     assert report.paper_name("room-32-32-4") == "room (room-32-32-4)" and report.paper_name("m") == "m"
 
 

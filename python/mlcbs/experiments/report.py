@@ -16,10 +16,10 @@ writes, in DIR (the files are derived, so they are replaced):
   solve: the geometric means of the runtime and CT-size ratios (solver / baseline; CT sizes below 1 count as 1)
   with 95% bootstrap intervals (10,000 resamples of the instances, seed 0), and the p-value of a two-sided
   Wilcoxon signed-rank test of the log ratios.
-- `success_vs_k.png` (success rate against k, one panel per map), `success_vs_time.png` (the share of runs
-  solved within t seconds, for t up to the limit, from the run times of the runs at the largest limit: one panel
-  per map, a line per solver and k), `runtime_scatter.png` (log-log runtimes of each solver against the
-  baseline's on the same instances; unsolved runs sit at their limit).
+- `success_vs_k.png` (success rate against k, one panel per map), `success_vs_time.png` (the share of a map's
+  runs, all k, solved within t seconds, for t up to the limit, from the runs at the largest limit: one panel per
+  map, a line per solver), `runtime_scatter.png` (log-log runtimes of each solver against the baseline's on the
+  same instances, a panel per solver; unsolved runs sit at their limit), each with a PDF beside it.
 
 Maps that differ only in a `-vN` suffix (random-20-20-25-v1..v5) are one map here, as in the paper. An
 instance is (map, scenario, k, solver seed). A solver is a row's `solver` name; when rows of one name on one map differ in
@@ -404,6 +404,23 @@ def paper_name(fam: str) -> str:
     return fam
 
 
+def _figure_legend(fig, axes) -> None:
+    """One legend for the figure, below the panels: every line of every panel, once."""
+    legend = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            legend.setdefault(label, handle)
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    fig.legend(legend.values(), legend.keys(), loc="lower center", ncol=min(6, len(legend)), fontsize=8, frameon=False)
+
+
+def _save(plt, fig, path: Path) -> None:
+    """PNG at `path`, PDF beside it."""
+    fig.savefig(path, dpi=150)
+    fig.savefig(path.with_suffix(".pdf"))
+    plt.close(fig)
+
+
 def plot_success_vs_k(df: pd.DataFrame, baseline: str, path: Path) -> None:
     """Success rate against k, a panel per map, a marker and line style per solver, the instances per point in the
     title; written as PNG at `path` and as PDF beside it."""
@@ -423,67 +440,62 @@ def plot_success_vs_k(df: pd.DataFrame, baseline: str, path: Path) -> None:
         ax.set_ylabel("success rate (%)")
         ax.set_ylim(-3, 103)
         ax.grid(alpha=0.3)
-    legend = {}  # one legend for the figure: every solver, also those of one panel only
-    for ax in axes:
-        for handle, label in zip(*ax.get_legend_handles_labels()):
-            legend.setdefault(label, handle)
-    fig.tight_layout(rect=(0, 0.06, 1, 1))
-    fig.legend(legend.values(), legend.keys(), loc="lower center", ncol=min(6, len(legend)), fontsize=8, frameon=False)
-    fig.savefig(path, dpi=150)
-    fig.savefig(path.with_suffix(".pdf"))
-    plt.close(fig)
+    _figure_legend(fig, axes)
+    _save(plt, fig, path)
 
 
 def plot_success_vs_time(df: pd.DataFrame, baseline: str, path: Path) -> None:
-    """Per map, the share of runs solved within t, from the runs at the largest limit of each solver name."""
+    """Per map, the share of its runs (all k) solved within t, from the runs at the largest limit of each solver, a
+    marker and line style per solver; PNG at `path`, PDF beside it."""
+    labels = ordered_labels(df, baseline)
     families = sorted(df["family"].unique())
     plt, fig, axes = _panels(len(families))
-    styles = ["-", "--", ":", "-."]
     for ax, fam in zip(axes, families):
         mine = df[df["family"] == fam]
-        largest = mine.groupby("solver")["limit"].transform("max")
-        mine = mine[mine["limit"] == largest]
+        mine = mine[mine["limit"] == mine.groupby("solver")["limit"].transform("max")]
         limit = float(mine["limit"].max())
         t = np.geomspace(max(1e-3, min(limit / 1e4, float(mine["runtime_s"].min()) or 1e-3)), limit, 200)
-        ks = sorted(mine["k"].unique())
-        for c, s in enumerate(ordered_labels(mine, baseline)):
-            for j, k in enumerate(ks):
-                runs = mine[(mine["label"] == s) & (mine["k"] == k)]
-                if not len(runs):
-                    continue
-                times = np.sort(runs[runs["solved"]]["runtime_s"].to_numpy())
-                share = 100 * np.searchsorted(times, t, side="right") / len(runs)
-                ax.plot(t, share, color=f"C{c}", linestyle=styles[j % len(styles)],
-                        label=f"{s} k={k}" if len(ks) > 1 else s)
+        counts = set()
+        for i, s in enumerate(labels):
+            runs = mine[mine["label"] == s]
+            if not len(runs):
+                continue
+            counts.add(len(runs))
+            times = np.sort(runs[runs["solved"]]["runtime_s"].to_numpy())
+            share = 100 * np.searchsorted(times, t, side="right") / len(runs)
+            ax.plot(t, share, label=s, markersize=4, markevery=25, **_style(i))
         ax.set_xscale("log")
-        ax.set_title(f"{fam} (limit {limit:g} s)")
-        ax.set_xlabel("time limit (s)")
-        ax.set_ylabel("solved (%)")
+        ax.set_title(f"{paper_name(fam)}, {'/'.join(map(str, sorted(counts)))} runs, limit {limit:g} s", fontsize=9)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("solved within the time (%)")
         ax.set_ylim(-3, 103)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _figure_legend(fig, axes)
+    _save(plt, fig, path)
 
 
 def plot_runtime_scatter(df: pd.DataFrame, baseline: str, path: Path) -> bool:
+    """Each solver's runtime against the baseline's on the same instances, log-log, a panel per solver and a marker
+    per map (a cross: unsolved by one of the two, at its limit); PNG at `path`, PDF beside it."""
     others = [s for s in ordered_labels(df, baseline) if s != baseline]
     if baseline not in set(df["label"]) or not others:
         return False
     plt, fig, axes = _panels(len(others))
     base = df[df["label"] == baseline].set_index("instance")
+    families = sorted(df["family"].unique())
     for ax, s in zip(axes, others):
         mine = df[df["label"] == s].set_index("instance")
         both = base.index.intersection(mine.index)
         x = base.loc[both, "runtime_s"].where(base.loc[both, "solved"], base.loc[both, "limit"]).clip(lower=1e-4)
         y = mine.loc[both, "runtime_s"].where(mine.loc[both, "solved"], mine.loc[both, "limit"]).clip(lower=1e-4)
         solved_both = base.loc[both, "solved"] & mine.loc[both, "solved"]
-        for c, fam in enumerate(sorted(set(mine.loc[both, "family"]))):
+        for c, fam in enumerate(families):
             sel = mine.loc[both, "family"] == fam
-            ax.scatter(x[sel & solved_both], y[sel & solved_both], s=10, alpha=0.6, color=f"C{c}", label=fam)
-            ax.scatter(x[sel & ~solved_both], y[sel & ~solved_both], s=18, alpha=0.8, color=f"C{c}", marker="x",
-                       label=f"{fam}: unsolved by one (at its limit)" if (sel & ~solved_both).any() else None)
+            if not sel.any():
+                continue
+            ax.scatter(x[sel & solved_both], y[sel & solved_both], s=12, alpha=0.6, color=f"C{c}",
+                       marker=MARKERS[c % len(MARKERS)], label=paper_name(fam))
+            ax.scatter(x[sel & ~solved_both], y[sel & ~solved_both], s=18, alpha=0.8, color=f"C{c}", marker="x")
         if len(both):
             lo, hi = float(min(x.min(), y.min())), float(max(x.max(), y.max()))
             ax.plot([lo, hi], [lo, hi], color="grey", linewidth=0.8)
@@ -491,12 +503,10 @@ def plot_runtime_scatter(df: pd.DataFrame, baseline: str, path: Path) -> bool:
         ax.set_yscale("log")
         ax.set_xlabel(f"{baseline} runtime (s)")
         ax.set_ylabel(f"{s} runtime (s)")
-        ax.set_title(f"{s} vs {baseline} ({len(both)} runs)")
+        ax.set_title(f"{s} against {baseline}, {len(both)} runs (x: unsolved by one)", fontsize=9)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    _figure_legend(fig, axes)
+    _save(plt, fig, path)
     return True
 
 
@@ -521,9 +531,9 @@ def write_report(paths: list[Path], out: Path, baseline: str = "CBSH2-WDG", time
         if plots:
             plot_success_vs_k(df, baseline, staging / "success_vs_k.png")
             plot_success_vs_time(df, baseline, staging / "success_vs_time.png")
-            names += ["success_vs_k.png", "success_vs_k.pdf", "success_vs_time.png"]
+            names += ["success_vs_k.png", "success_vs_k.pdf", "success_vs_time.png", "success_vs_time.pdf"]
             if plot_runtime_scatter(df, baseline, staging / "runtime_scatter.png"):
-                names.append("runtime_scatter.png")
+                names += ["runtime_scatter.png", "runtime_scatter.pdf"]
         return names
 
     return write_replacing(out, make)
