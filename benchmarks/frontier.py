@@ -36,19 +36,17 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
+import pandas as pd
+
 from mlcbs import configs
 from mlcbs.errors import InputError, reports_input_errors
+from mlcbs.experiments.report import plot_success_vs_k
 from mlcbs.files import append_row, read_rows
 from mlcbs.runs import InstanceSpec, Job
 from benchmarks import external, frontier_report
+from benchmarks.suites import FRONTIER, SUITES, Suite
 
-SUITE = [
-    ("random-32-32-20", [45, 50, 55]),
-    ("room-32-32-4", [30, 35]),
-    ("maze-128-128-2", [20, 30]),
-    ("warehouse-10-20-10-2-1", [60, 80]),
-]
-SCENARIOS = range(1, 6)
+SCENARIOS = FRONTIER.scenarios  # the reference measured these
 # In priority order: the baseline rerun first, then the strongest reasoning, then the learned selector.
 DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML",
                    "CBSH2-WDG+T+C+R+ML+o0cardinals"]
@@ -86,10 +84,11 @@ def key_of(job: Job | ExternalJob) -> tuple:
 
 
 def runs(maps: Path, config_names: list[str], maps_only: list[str] | None = None, scenarios=SCENARIOS,
-         model: str | None = None, externals: list[external.Solver] = ()) -> list[Job | ExternalJob]:
+         model: str | None = None, externals: list[external.Solver] = (), suite: Suite = FRONTIER
+         ) -> list[Job | ExternalJob]:
     """Instance by instance: mlcbs's configurations, then the external solvers."""
     out = []
-    for map_name, ks in SUITE:
+    for map_name, ks in suite.maps:
         if maps_only and map_name not in maps_only:
             continue
         for k in ks:
@@ -172,6 +171,17 @@ def run_external(run: ExternalJob, limit: float, clock: str, memory_mb: float, c
     return row
 
 
+def plot_success(csv: Path, suite: Suite, path: Path) -> None:
+    """Success rate against k, a panel per map of the suite and a line per solver (mlcbs's configurations and the
+    external ones): the CBSH2-RTC paper's figure, PNG at `path` and PDF beside it."""
+    rows = pd.read_csv(csv)
+    stems = rows["map"].map(lambda m: Path(m).stem)
+    inside = [(stem, int(k)) in {(m, k) for m, ks in suite.maps for k in ks} for stem, k in zip(stems, rows["k"])]
+    df = rows.assign(family=stems, label=rows["solver"], solved=rows["status"] == "optimal")[inside]
+    if len(df):
+        plot_success_vs_k(df, frontier_report.BASELINE, path)
+
+
 def default_core() -> int:
     """The core external runs are pinned to: the first this process may use (run the command under taskset to
     choose)."""
@@ -183,13 +193,15 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--maps", type=Path, default=Path("maps/movingai"))
     p.add_argument("--csv", type=Path, default=Path("results/frontier/runs.csv"))
-    p.add_argument("--time-limit", type=float, default=30.0)
+    p.add_argument("--suite", choices=list(SUITES), default=FRONTIER.name,
+                   help="frontier (default; beside the reference's figures) or movingai (the 33 MovingAI maps)")
+    p.add_argument("--time-limit", type=float, help="seconds per run (default: the suite's, 30 or 60)")
     p.add_argument("--clock", choices=["cpu", "wall"], default="cpu")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--configs", nargs="+", default=DEFAULT_CONFIGS, choices=list(configs.REGISTRY), metavar="NAME",
                    help=f"names of mlcbs.configs.REGISTRY, in priority order (default: {' '.join(DEFAULT_CONFIGS)})")
-    p.add_argument("--maps-only", nargs="+", metavar="MAP", choices=[m for m, _ in SUITE])
-    p.add_argument("--scenarios", nargs="+", type=int, default=list(SCENARIOS), metavar="N",
+    p.add_argument("--maps-only", nargs="+", metavar="MAP", help="only these maps of the suite")
+    p.add_argument("--scenarios", nargs="+", type=int, metavar="N",
                    help="scenario numbers (default 1-5, the reference's; others, e.g. 6-10, validate a model choice "
                         "away from the suite: the report then compares no reference)")
     p.add_argument("--model", metavar="NAME",
@@ -207,6 +219,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--pin", type=int, metavar="CORE",
                    help="the core external runs are pinned to (default: the first this process may use)")
     a = p.parse_args(argv)
+    suite = SUITES[a.suite]
+    a.time_limit = suite.time_limit if a.time_limit is None else a.time_limit
+    a.scenarios = list(suite.scenarios) if a.scenarios is None else a.scenarios
+    unknown = sorted(set(a.maps_only or []) - {m for m, _ in suite.maps})
+    if unknown:
+        p.error(f"--maps-only: not maps of the {suite.name} suite: {', '.join(unknown)}")
     externals = [] if a.report_only else [external.Solver.parse(spec) for spec in a.external]
     if len({s.name for s in externals}) < len(externals):
         raise InputError(f"--external: a name given twice ({', '.join(s.name for s in externals)})")
@@ -218,13 +236,13 @@ def main(argv: list[str] | None = None) -> int:
         raise InputError(f"--pin {core}: not a core this process may use ({sorted(os.sched_getaffinity(0))})")
     done = check_settings(a.csv, a.clock, a.time_limit, externals)
     # The reference measured scenarios 1-5 only.
-    compared = a.reference.exists() and set(a.scenarios) <= set(SCENARIOS)
+    compared = suite.name == FRONTIER.name and a.reference.exists() and set(a.scenarios) <= set(SCENARIOS)
     if not a.report_only:
         if a.exe is None:
             p.error("the mlcbs executable is not on PATH (pip install .); or give --exe")
         for s in externals:
             s.check(a.maps, core)  # a one-agent probe: the executable runs, speaks the dialect and is right
-        planned = runs(a.maps, a.configs, a.maps_only, a.scenarios, a.model, externals)
+        planned = runs(a.maps, a.configs, a.maps_only, a.scenarios, a.model, externals, suite)
         if frontier_report.BASELINE in a.configs and compared and not a.no_speed_check:
             planned += speed_runs(a.maps, a.reference)  # after the suite: it is short, and only a check
         todo = [r for r in planned if key_of(r) not in done]
@@ -255,7 +273,11 @@ def main(argv: list[str] | None = None) -> int:
     print(text)
     table = a.csv.with_name(f"{a.csv.stem}_table.txt")
     table.write_text(text + "\n", encoding="utf-8")
-    print(f"\n(written to {table})")
+    written = [table]
+    if any(len(ks) > 1 for _, ks in suite.maps):
+        written.append(a.csv.with_name(f"{a.csv.stem}_success_vs_k.png"))
+        plot_success(a.csv, suite, written[-1])
+    print(f"\n(written to {', '.join(map(str, written))})")
     return 0
 
 

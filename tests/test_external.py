@@ -4,6 +4,7 @@ with real executables (mlcbs itself in its own dialect; scripts that pin, cap, h
 command line end to end with a stand-in speaking CBSH2-RTC's command line, the report's use of measured rows, and,
 when MLCBS_CBSH2RTC / MLCBS_CHBP name the built solvers, one real instance each."""
 
+import dataclasses
 import os
 import shutil
 import sys
@@ -180,8 +181,8 @@ if r.status == "optimal":
 def test_frontier_runs_external_solvers_beside_mlcbs_and_resumes(tmp_path, monkeypatch, capsys):
     if EXE is None:
         pytest.fail("the mlcbs executable is not on PATH (pip install .)", pytrace=False)
-    monkeypatch.setattr(frontier, "SUITE", [("empty-16-16", [2])])
-    monkeypatch.setattr(frontier, "SCENARIOS", range(1, 3))
+    monkeypatch.setitem(frontier.SUITES, "frontier", dataclasses.replace(frontier.FRONTIER, maps=(("empty-16-16", (2,)),),
+                                                                              scenarios=(1, 2)))
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # a failed probe's folder is kept: here, not in /tmp
     stand_in = tmp_path / "stand_in.py"
     stand_in.write_text(STAND_IN)

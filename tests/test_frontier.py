@@ -1,6 +1,7 @@
 """The frontier benchmark (benchmarks.frontier): the report's counts, ratios and criteria on hand-made
 CSVs, and a run on a tiny instance that resumes, refuses another clock or limit and survives a crashed run."""
 
+import dataclasses
 import shutil
 from pathlib import Path
 
@@ -105,8 +106,8 @@ def test_report_fails_criteria_and_lists_cost_disagreements(tmp_path):
 
 
 def test_run_resumes_and_refuses_other_settings(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(frontier, "SUITE", [("empty-16-16", [2])])
-    monkeypatch.setattr(frontier, "SCENARIOS", range(1, 3))
+    monkeypatch.setitem(frontier.SUITES, "frontier", dataclasses.replace(frontier.FRONTIER, maps=(("empty-16-16", (2,)),),
+                                                                              scenarios=(1, 2)))
     monkeypatch.setattr(frontier, "ML_MODEL", "room-32-32-4-ml-o")
     csv = tmp_path / "f.csv"
     args = ["--maps", str(MAPS), "--csv", str(csv), "--time-limit", "5", "--exe", EXE,
@@ -150,7 +151,8 @@ def test_speed_check_reruns_the_p1_instances_cbsh2_rtc_wdg_solved(tmp_path):
 
 def test_validation_scenarios_with_one_model_compare_no_reference(tmp_path, monkeypatch, capsys):
     # Scenarios away from the reference's 1-5 validate a model choice: no reference, no speed check.
-    monkeypatch.setattr(frontier, "SUITE", [("empty-16-16", [2])])
+    monkeypatch.setitem(frontier.SUITES, "frontier", dataclasses.replace(frontier.FRONTIER, maps=(("empty-16-16", (2,)),),
+                                                                              scenarios=(1, 2)))
     monkeypatch.setattr(frontier, "ML_MODEL", "room-32-32-4-ml-o")
     ref = write_reference(tmp_path / "ref.csv", REFERENCE)
     csv = tmp_path / "v.csv"
