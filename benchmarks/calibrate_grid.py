@@ -6,7 +6,7 @@ success falls from all to none of a few scenarios, and five k across it.
 
 For each map it solves the scenarios at k = 10, 15, 22, ... (x1.5, at most the scenario's agents) until none is
 solved, then halves the gap to the last k where all were solved twice. The grid runs from 0.8x the largest k where
-all were solved to the first k where none was: the suite's `MOVINGAI` grid (benchmarks/suites.py). Every probe is a
+all were solved to the first k where none was: the suite's `MOVINGAI` grid (mlcbs/experiments/suites.py). Every probe is a
 row of the CSV as it finishes (CPU clock); run again, it skips the probes there and prints the grids.
 """
 from __future__ import annotations

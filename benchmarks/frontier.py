@@ -44,7 +44,7 @@ from mlcbs.experiments.report import plot_success_vs_k
 from mlcbs.files import append_row, read_rows
 from mlcbs.runs import InstanceSpec, Job
 from benchmarks import external, frontier_report
-from benchmarks.suites import FRONTIER, SUITES, Suite
+from mlcbs.experiments.suites import FRONTIER, SUITES, Suite
 
 SCENARIOS = FRONTIER.scenarios  # the reference measured these
 # In priority order: the baseline rerun first, then the strongest reasoning, then the learned selector.

@@ -137,6 +137,19 @@ def test_suite_is_the_cbsh2_suite_of_the_benchmark_script(tmp_path):
         assert (settings.solver.name, options) == (config, cbsh2_suite.CONFIGS[config])
 
 
+def test_movingai_sweeps_the_benchmark_suite_on_all_33_maps(tmp_path):
+    from mlcbs.experiments.suites import MOVINGAI
+    jobs = dry_run("experiment=movingai", "solver=cbsh2-tcr", "scen=1", tmp_path=tmp_path)
+    found = {(j["map"], int(j["k"])) for j in jobs}
+    assert found == {(m, k) for m, ks in MOVINGAI.maps for k in ks} and len(jobs) == len(found)
+    shipped = {p.stem for p in (REPO / "maps" / "movingai").glob("*.map")}
+    assert {m for m, _ in MOVINGAI.maps} == shipped and len(shipped) == 33
+    for stem, ks in MOVINGAI.maps:  # every k fits every shipped scenario of the map
+        for scen in MOVINGAI.scenarios:
+            rows = (REPO / "maps" / "movingai" / f"{stem}-random-{scen}.scen").read_text().splitlines()
+            assert max(ks) <= len(rows) - 1, (stem, scen)
+
+
 def test_accuracy_writes_table_2(tmp_path):
     out = tmp_path / "acc"
     done = run("experiment=accuracy", f"accuracy.data={tmp_path / 'nodata'}", "accuracy.maps=[random,game]",

@@ -340,7 +340,14 @@ def _folder_of(path: str) -> str:
     return str(Path(path).parent)
 
 
-for _name, _resolver in (("protocol", _protocol), ("job_minutes", _job_minutes), ("folder_of", _folder_of)):
+def _suite_grid(name: str) -> list:
+    """${suite_grid:movingai}: a benchmark suite's maps and k as sweep blocks (mlcbs.experiments.suites)."""
+    from mlcbs.experiments.suites import sweep_grid
+    return sweep_grid(name)
+
+
+for _name, _resolver in (("protocol", _protocol), ("job_minutes", _job_minutes), ("folder_of", _folder_of),
+                         ("suite_grid", _suite_grid)):
     if not OmegaConf.has_resolver(_name):
         OmegaConf.register_new_resolver(_name, _resolver)
 

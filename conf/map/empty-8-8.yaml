@@ -1,0 +1,5 @@
+defaults:
+  - base_map   # mlcbs.experiments.experiment.MapConfig: path, scen_pattern, models_of
+  - _self_
+path: maps/movingai/empty-8-8.map
+scen_pattern: maps/movingai/empty-8-8-random-{scen}.scen

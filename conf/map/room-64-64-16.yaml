@@ -1,0 +1,5 @@
+defaults:
+  - base_map   # mlcbs.experiments.experiment.MapConfig: path, scen_pattern, models_of
+  - _self_
+path: maps/movingai/room-64-64-16.map
+scen_pattern: maps/movingai/room-64-64-16-random-{scen}.scen
