@@ -305,6 +305,28 @@ def criteria(f: Frontier) -> list[str]:
     return lines
 
 
+SOLVED_TARGET, CHBP_NODES_TARGET, CHBP_RUNTIME_TARGET = 40, 1.0, 0.4
+
+
+def chbp_targets(f: Frontier) -> list[str]:
+    """The targets past the cluster heuristic, for each reasoning configuration: at least 40 of the 45 solved, and
+    against CBSH2-RTC-CHBP on the instances both solve at most 1.0x its CT nodes and 0.4x its runtime."""
+    reasoning = [c for c in f.configs if c in configs.REASONING or c in configs.ML]
+    if REF_CHBP not in f.ref_solvers or not reasoning:
+        return []
+    lines = [f"targets against {f.label(REF_CHBP)}"]
+    for c in reasoning:
+        solved = len(f.solved(c))
+        nodes, n = f.ratio(c, REF_CHBP, "hl_expanded")
+        runtime, _ = f.ratio(c, REF_CHBP)
+        lines.append(f"  {_verdict(solved >= SOLVED_TARGET)}  {c} solved {solved}, target >= {SOLVED_TARGET}")
+        lines.append(f"  {_verdict(nodes <= CHBP_NODES_TARGET if n else None)}  {c} CT nodes {_fmt_ratio(nodes, n)}"
+                     f" both solve, target <= {CHBP_NODES_TARGET}x")
+        lines.append(f"  {_verdict(runtime <= CHBP_RUNTIME_TARGET if n else None)}  {c} runtime "
+                     f"{_fmt_ratio(runtime, n)} both solve, target <= {CHBP_RUNTIME_TARGET}x")
+    return lines + [""]
+
+
 def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], title: str = "") -> str:
     f = Frontier(df, ref, config_names)
     width = max([16] + [len(c) + 2 for c in f.configs + f.ref_solvers])
@@ -314,7 +336,7 @@ def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], 
         lines.append("models: " + ", ".join(models))
     lines += _solved_table(f, width) + [""] + _common_table(f, width) + [""]
     if ref is not None or f.measured:
-        lines += _reference_table(f, 2 * width) + [""] + criteria(f) + [""]
+        lines += _reference_table(f, 2 * width) + [""] + criteria(f) + [""] + chbp_targets(f)
     else:  # e.g. validation scenarios the reference did not measure: its counts and the criteria would be zeros
         lines += ["no reference compared, so no criteria", ""]
     if f.measured:
