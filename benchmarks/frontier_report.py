@@ -311,7 +311,7 @@ SOLVED_TARGET, CHBP_NODES_TARGET, CHBP_RUNTIME_TARGET = 40, 1.0, 0.4
 def chbp_targets(f: Frontier) -> list[str]:
     """The targets past the cluster heuristic, for each reasoning configuration: at least 40 of the 45 solved, and
     against CBSH2-RTC-CHBP on the instances both solve at most 1.0x its CT nodes and 0.4x its runtime."""
-    reasoning = [c for c in f.configs if c in configs.REASONING or c in configs.ML]
+    reasoning = [c for c in f.configs if c in configs.REASONING or c in configs.ML or c in configs.LOOKAHEAD]
     if REF_CHBP not in f.ref_solvers or not reasoning:
         return []
     lines = [f"targets against {f.label(REF_CHBP)}"]

@@ -239,7 +239,7 @@ def test_model_options_are_checked(tmp_path):
                            (["--selector", "linear"], "needs weights"),
                            (["--o0WhenCardinals", "1"], "it needs --model"),
                            (["--model", SHIPPED, "--o0WhenCardinals", "2"], "--o0WhenCardinals"),
-                           (["--shortlist", "3"], "--shortlist is an option of the learned selector: it needs --model"),
+                           (["--selector", "o2", "--shortlist", "3"], "--shortlist is an option of O0 and of the learned selector, not of o2"),
                            (["--model", SHIPPED, "--shortlist", "-1"], "--shortlist"),
                            (["--model", SHIPPED, "--shortlist", "x"], "--shortlist"),
                            (["--model", "nowhere-ml-s"], "nowhere-ml-s: no shipped model"),

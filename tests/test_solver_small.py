@@ -24,6 +24,8 @@ CONFIGS["CBSH2-WDG+ML"] = dict(heuristic="wdg", selector="linear", linear_weight
 # The shortlist: its lookahead, and the target conflicts' side-0 children it defers (built when first popped).
 CONFIGS["CBSH2-WDG+ML+shortlist"] = dict(heuristic="wdg", selector="linear", linear_weights=PAPER_TOP_WEIGHTS,
                                              shortlist=3)
+# O0's shortlist: f-cardinal conflicts first among O0's top 3 (f-aware prioritization).
+CONFIGS["CBSH2-WDG+shortlist"] = dict(heuristic="wdg", selector="o0", shortlist=3)
 
 
 # The hand-made instances below need at most a few dozen CT nodes with every configuration.
@@ -143,6 +145,7 @@ NODE_LIMITS = {
     "ICBS+o1": 25_000,            # [6,949] spread 89
     "CBSH2-WDG+ML": 7_000,        # [1,705] spread 89
     "CBSH2-WDG+ML+shortlist": 4_000,  # [880] spread 226
+    "CBSH2-WDG+shortlist": 6_000,
 }
 # On the cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100

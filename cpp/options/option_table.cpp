@@ -78,7 +78,7 @@ std::vector<OptionSpec> make_table() {
   t.push_back(flag_option("o0_when_cardinals", "o0WhenCardinals", &SolverOptions::o0_when_cardinals,
                           "with a model: O0's pick at nodes with two or more cardinal conflicts, the model's elsewhere"));
   t.push_back(count_option("shortlist", "shortlist", &SolverOptions::shortlist, 0, 2147483647.0,
-                           "with a model: the first of its top N conflicts (non-cardinal ones skipped) whose two "
+                           "O0's or the model's first of its top N conflicts (non-cardinal ones skipped) whose two "
                            "children both raise the bound g + h (O1's lookahead), else its top pick (0: its top pick)"));
   t.push_back(count_option("pair_node_budget", "pairBudget", &SolverOptions::pair_node_budget, 1, 2147483647.0,
                            "CT expansions per 2-agent WDG sub-search"));

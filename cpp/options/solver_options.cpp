@@ -21,7 +21,7 @@ std::string solver_name(const SolverOptions& o) {
   if (plain && o.bypass) name += "+bypass";
   if (!plain && !o.bypass) name += "-nobypass";
   if (o.selector->takes_weights && o.o0_when_cardinals) name += "+o0cardinals";
-  if (o.selector->takes_weights && o.shortlist > 0) name += "+shortlist" + std::to_string(o.shortlist);
+  if (o.shortlist > 0) name += "+shortlist" + std::to_string(o.shortlist);
   return name;
 }
 
@@ -57,8 +57,9 @@ void validate_options(const SolverOptions& o) {
     throw InputError("", 0, "the " + std::string(o.selector->name) + " selector needs weights: use --model NAME|FILE.json" + python_way);
   if (!o.selector->takes_weights && o.o0_when_cardinals)
     throw InputError("", 0, "--o0WhenCardinals 1 (o0_when_cardinals=True) is an option of the learned selector: it needs --model" + python_way);
-  if (!o.selector->takes_weights && o.shortlist > 0)
-    throw InputError("", 0, "--shortlist is an option of the learned selector: it needs --model" + python_way);
+  if (!o.selector->takes_weights && o.selector != &default_selector() && o.shortlist > 0)
+    throw InputError("", 0, "--shortlist is an option of O0 and of the learned selector, not of " +
+                                std::string(o.selector->name));
   make_selector(*o.selector, o.linear_weights, o.o0_when_cardinals, o.shortlist);  // the weight count
 }
 

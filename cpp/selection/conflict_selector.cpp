@@ -26,13 +26,40 @@ class EarliestSelector : public ConflictSelector {
   }
 };
 
+// A selector's shortlist: its top n conflicts by `key` (ties by index: no randomness needed), less the non-cardinal
+// ones, of which the lookahead takes the first whose children both raise the bound (f-cardinal); else its top pick.
+// A non-cardinal conflict's children keep the node's cost, so only a higher h on both sides could raise the bound:
+// none of 314 did on 4 game validation instances, and building them was a quarter of the lookahead's children there.
+template <typename Key>
+std::size_t shortlist_pick(const std::vector<Conflict>& conflicts, SelectionContext& context, std::size_t n,
+                           const Key& key) {
+  std::vector<std::size_t> order(conflicts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  n = std::min(n, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(),
+                    [&](std::size_t a, std::size_t b) { return std::make_pair(key(a), a) < std::make_pair(key(b), b); });
+  order.resize(n);
+  const std::size_t top = order.front();
+  order.erase(std::remove_if(order.begin(), order.end(),
+                             [&](std::size_t i) { return conflicts[i].cardinality == Cardinality::NonCardinal; }),
+              order.end());
+  return first_rising(order, *context.lookahead).value_or(top);
+}
+
 class O0Selector : public ConflictSelector {
  public:
+  explicit O0Selector(std::size_t shortlist = 0) : shortlist_(shortlist) {}
   std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) override {
     // Cardinal < SemiCardinal < NonCardinal in the enum order; Unknown is never left when this runs.
-    return random_among_smallest(conflicts.size(), context.rng, [&](std::size_t i) { return o0_key(conflicts[i]); });
+    const auto key = [&](std::size_t i) { return o0_key(conflicts[i]); };
+    if (shortlist_ > 0) return shortlist_pick(conflicts, context, shortlist_, key);
+    return random_among_smallest(conflicts.size(), context.rng, key);
   }
   bool needs_cardinality() const override { return true; }
+  bool needs_lookahead() const override { return shortlist_ > 0; }
+
+ private:
+  std::size_t shortlist_;
 };
 
 class LinearSelector : public ConflictSelector {
@@ -49,22 +76,7 @@ class LinearSelector : public ConflictSelector {
     const Eigen::VectorXd scores = context.features->normalized() * weights_;
     const auto key = [&](std::size_t i) { return std::make_pair(-scores[static_cast<Eigen::Index>(i)], o0_key(conflicts[i])); };
     if (shortlist_ == 0) return random_among_smallest(conflicts.size(), context.rng, key);
-    // The model's top `shortlist_` in its order (ties by the O0 key, then by index: no randomness needed), less the
-    // non-cardinal ones, of which the lookahead takes the first whose children both raise the bound; else the
-    // model's top pick. A non-cardinal conflict's children keep the node's cost, so only a higher h on both sides
-    // could raise the bound: none of 314 did on 4 game validation instances, and building them was a quarter of
-    // the lookahead's children there.
-    std::vector<std::size_t> order(conflicts.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const std::size_t n = std::min(shortlist_, order.size());
-    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(),
-                      [&](std::size_t a, std::size_t b) { return std::make_pair(key(a), a) < std::make_pair(key(b), b); });
-    order.resize(n);
-    const std::size_t top = order.front();
-    order.erase(std::remove_if(order.begin(), order.end(),
-                               [&](std::size_t i) { return conflicts[i].cardinality == Cardinality::NonCardinal; }),
-                order.end());
-    return first_rising(order, *context.lookahead).value_or(top);
+    return shortlist_pick(conflicts, context, shortlist_, key);
   }
   bool needs_cardinality() const override { return true; }
   bool needs_features() const override { return true; }
@@ -80,7 +92,7 @@ class LinearSelector : public ConflictSelector {
 
 const std::vector<SelectorType>& selector_types() {
   static const std::vector<SelectorType> types{
-      {"o0", false, [](const std::vector<double>&, bool, std::size_t) -> std::unique_ptr<ConflictSelector> { return std::make_unique<O0Selector>(); }},
+      {"o0", false, [](const std::vector<double>&, bool, std::size_t shortlist) -> std::unique_ptr<ConflictSelector> { return std::make_unique<O0Selector>(shortlist); }},
       {"earliest", false, [](const std::vector<double>&, bool, std::size_t) -> std::unique_ptr<ConflictSelector> { return std::make_unique<EarliestSelector>(); }},
       {"random", false, [](const std::vector<double>&, bool, std::size_t) -> std::unique_ptr<ConflictSelector> { return std::make_unique<RandomSelector>(); }},
       {"o1", false, [](const std::vector<double>&, bool, std::size_t) { return make_oracle_selector(OracleKind::O1); }},

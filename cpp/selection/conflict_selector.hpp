@@ -88,7 +88,9 @@ class ConflictSelector {
 // A selector by name: the option's value and how to make one. The registry (conflict_selector.cpp) has one line per
 // selector; options hold a pointer to its entry, so that the engine compares no names.
 // "o0": cardinal, then semi-cardinal, then non-cardinal (target, then corridor conflicts first within a class); ties
-// to the smallest time step, then uniformly at random (oracle O0 of the paper). "earliest": smallest time step, ties at random. "random": uniformly at random.
+// to the smallest time step, then uniformly at random (oracle O0 of the paper); with a shortlist of N > 0, the first
+// of O0's top N, non-cardinal ones skipped, whose two children both raise the lower bound (an f-cardinal conflict,
+// after Boyarski et al.'s f-aware prioritization, AAAI 2021), else O0's pick. "earliest": smallest time step, ties at random. "random": uniformly at random.
 // "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
 // "linear": the highest score features . weights (a learned ranker; `weights` must have one entry per feature),
 // ties by the O0 key, then at random; with o0_when_cardinals, nodes with two or more cardinal conflicts are
@@ -97,7 +99,7 @@ class ConflictSelector {
 // the model's top pick.
 struct SelectorType {
   const char* name;
-  bool takes_weights;  // a learned ranker: the options' linear_weights, o0_when_cardinals and shortlist apply to it
+  bool takes_weights;  // a learned ranker: the options' linear_weights and o0_when_cardinals apply to it
   std::unique_ptr<ConflictSelector> (*make)(const std::vector<double>& weights, bool o0_when_cardinals,
                                             std::size_t shortlist);
 };

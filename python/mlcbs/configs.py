@@ -26,7 +26,11 @@ ML = {"CBSH2-WDG+T+C+R+ML": {**REASONING["CBSH2-WDG+T+C+R"], "selector": "linear
       "CBSH2-WDG+T+C+R+ML+o0cardinals": {**REASONING["CBSH2-WDG+T+C+R"], "selector": "linear",
                                          "o0_when_cardinals": True}}
 
-REGISTRY = {**CONFIGS, **REASONING, **ML}
+# O0 with a lookahead over its top 5: the first f-cardinal conflict (both children raise the bound), after
+# Boyarski et al.'s f-aware prioritization (AAAI 2021).
+LOOKAHEAD = {"CBSH2-WDG+T+C+R+shortlist5": {**REASONING["CBSH2-WDG+T+C+R"], "shortlist": 5}}
+
+REGISTRY = {**CONFIGS, **REASONING, **ML, **LOOKAHEAD}
 
 
 def needs_model(name: str) -> bool:

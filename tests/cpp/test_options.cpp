@@ -54,5 +54,5 @@ TEST(named_options_are_checked_in_the_order_of_old_and_name_the_configuration) {
   CHECK_THROWS_WITH(set_named_options(o, "wdg", "o0"), InputError, "is an option of the learned selector: it needs --model");
   o.o0_when_cardinals = false;
   o.shortlist = 3;
-  CHECK_THROWS_WITH(set_named_options(o, "wdg", "o1"), InputError, "--shortlist is an option of the learned selector");
+  CHECK_THROWS_WITH(set_named_options(o, "wdg", "o1"), InputError, "--shortlist is an option of O0 and of the learned selector, not of o1");
 }
