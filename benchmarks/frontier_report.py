@@ -305,21 +305,23 @@ def criteria(f: Frontier) -> list[str]:
     return lines
 
 
-SOLVED_TARGET, CHBP_NODES_TARGET, CHBP_RUNTIME_TARGET = 40, 1.0, 0.4
+SOLVED_TARGET, CHBP_NODES_TARGET, CHBP_RUNTIME_TARGET = 40 / 45, 1.0, 0.4
 
 
 def chbp_targets(f: Frontier) -> list[str]:
-    """The targets past the cluster heuristic, for each reasoning configuration: at least 40 of the 45 solved, and
-    against CBSH2-RTC-CHBP on the instances both solve at most 1.0x its CT nodes and 0.4x its runtime."""
+    """The targets past the cluster heuristic, for each reasoning configuration: at least 40 of the frontier suite's 45
+    solved (that share of the instances reached), and against CBSH2-RTC-CHBP on the instances both solve at most 1.0x
+    its CT nodes and 0.4x its runtime."""
     reasoning = [c for c in f.configs if c in configs.REASONING or c in configs.ML or c in configs.LOOKAHEAD]
     if REF_CHBP not in f.ref_solvers or not reasoning:
         return []
     lines = [f"targets against {f.label(REF_CHBP)}"]
     for c in reasoning:
-        solved = len(f.solved(c))
+        solved, reached = len(f.solved(c)), len(f.reached(c))
+        target = math.ceil(SOLVED_TARGET * reached - 1e-9)
         nodes, n = f.ratio(c, REF_CHBP, "hl_expanded")
         runtime, _ = f.ratio(c, REF_CHBP)
-        lines.append(f"  {_verdict(solved >= SOLVED_TARGET)}  {c} solved {solved}, target >= {SOLVED_TARGET}")
+        lines.append(f"  {_verdict(solved >= target)}  {c} solved {solved} of {reached}, target >= {target}")
         lines.append(f"  {_verdict(nodes <= CHBP_NODES_TARGET if n else None)}  {c} CT nodes {_fmt_ratio(nodes, n)}"
                      f" both solve, target <= {CHBP_NODES_TARGET}x")
         lines.append(f"  {_verdict(runtime <= CHBP_RUNTIME_TARGET if n else None)}  {c} runtime "

@@ -86,7 +86,7 @@ def test_report_counts_ratios_and_criteria(tmp_path):
     assert "partial" not in text
     assert line(text, "optimal costs disagreeing").endswith(": 0 instances")
     # the targets against CHBP: 40 solved, CT nodes <= 1.0x and runtime <= 0.4x on the instances both solve
-    assert line(text, "  FAIL  CBSH2-WDG+T+C+R solved").endswith("solved 2, target >= 40")
+    assert line(text, "  FAIL  CBSH2-WDG+T+C+R solved").endswith("solved 2 of 3, target >= 3")  # 40 of 45
     assert f"CT nodes {50 ** 0.5:.2f}x on 2 both solve, target <= 1.0x" in line(text, "  FAIL  CBSH2-WDG+T+C+R CT")
     assert f"runtime {0.5 ** 0.5:.2f}x on 2 both solve" in line(text, "  FAIL  CBSH2-WDG+T+C+R runtime")
 
