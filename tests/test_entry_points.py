@@ -181,7 +181,7 @@ def test_the_ranker_refuses_a_data_set_it_cannot_learn_from(tmp_path, kind):
 # ---------------------------------------------------------------- Python validates solver options as the executable
 
 @pytest.mark.parametrize("python, flags", [({"o0_when_cardinals": True}, ["--o0WhenCardinals", "1"]),
-                                           ({"shortlist": 3}, ["--shortlist", "3"]),
+                                           ({"selector": "o2", "shortlist": 3}, ["--selector", "o2", "--shortlist", "3"]),
                                            ({"selector": "linear"}, ["--selector", "linear"])])
 def test_python_refuses_the_model_options_without_a_model_as_the_executable_does(python, flags):
     inst = mlcbs.Instance.load(str(RANDOM_MAP), str(RANDOM_SCEN), 3)

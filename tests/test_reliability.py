@@ -129,7 +129,7 @@ def test_no_argument_of_any_type_crashes_python(tmp_path):
     {"memory_limit_mb": math.nan}, {"memory_limit_mb": math.inf}, {"time_limit": math.nan}, {"time_limit": 0},
     {"selector": "linear", "linear_weights": [math.nan] * 72}, {"selector": "linear", "linear_weights": [math.inf] * 72},
     {"node_limit": -1}, {"pair_node_budget": 0}, {"o0_when_cardinals": 1}, {"clock": "CPU"}, {"clock": 1},
-    {"shortlist": 3}, {"shortlist": -1}, {"shortlist": True}, {"shortlist": 2.5},
+    {"selector": "o1", "shortlist": 3}, {"shortlist": -1}, {"shortlist": True}, {"shortlist": 2.5},
 ], ids=str)
 def test_bad_option_values_are_input_errors_not_reinterpreted(options):
     inst = mlcbs.Instance.random(mlcbs.Grid.load(MAPS / "empty-16-16.map"), 3, 1)

@@ -469,7 +469,9 @@ int Search::solve_pair(Worker& w, const std::vector<const AgentState*>& view, in
   SolverOptions options = options_;
   static const HeuristicType* const cg = &heuristic_type("cg");  // looked up once, not per pair
   options.heuristic = cg;
-  options.selector = &default_selector();
+  options.selector = &default_selector();  // plain O0: no shortlist, no learned options
+  options.shortlist = 0;
+  options.o0_when_cardinals = false;
   options.bypass = true;
   options.node_limit = static_cast<std::uint64_t>(options_.pair_node_budget);
   options.threads = 1;
