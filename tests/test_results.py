@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from benchmarks.frontier import REFERENCE
 from code_blocks import ROOT, run_blocks, scratch
 
 RESULTS = ROOT / "results"
@@ -34,6 +35,8 @@ def test_the_regenerate_commands_give_the_committed_tables(folder, tmp_path):
     work = scratch(tmp_path)
     readme = RESULTS / folder / "README.md"
     regenerate = readme.read_text().split("## Regenerate", 1)[1]
+    if "benchmarks.frontier" in regenerate and "--suite movingai" not in regenerate and not REFERENCE.exists():
+        pytest.skip(f"the frontier's tables compare with {REFERENCE}, which this machine does not have")
     page = tmp_path / "regenerate.md"
     page.write_text(regenerate)
     for made in (work / "results" / folder).rglob("*"):

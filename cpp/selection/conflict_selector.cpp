@@ -28,8 +28,8 @@ class EarliestSelector : public ConflictSelector {
 
 // A selector's shortlist: its top n conflicts by `key` (ties by index: no randomness needed), less the non-cardinal
 // ones, of which the lookahead takes the first whose children both raise the bound (f-cardinal); else its top pick.
-// A non-cardinal conflict's children keep the node's cost, so only a higher h on both sides could raise the bound:
-// none of 314 did on 4 game validation instances, and building them was a quarter of the lookahead's children there.
+// A non-cardinal conflict's children keep the node's cost, so only a higher h on both sides could raise the bound,
+// which is rare and costs a lookahead.
 template <typename Key>
 std::size_t shortlist_pick(const std::vector<Conflict>& conflicts, SelectionContext& context, std::size_t n,
                            const Key& key) {
