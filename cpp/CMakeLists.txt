@@ -8,7 +8,7 @@ function(mlcbs_layer name)
 endfunction()
 mlcbs_layer(core Eigen3::Eigen)                           # grid, instance, paths, constraints, conflicts, CT node
 mlcbs_layer(low_level mlcbs_core)                         # space-time A*, MDDs
-mlcbs_layer(heuristics mlcbs_low_level)                   # CG, DG, WDG
+mlcbs_layer(heuristics mlcbs_low_level)                   # CG, DG, WDG, the cluster bound
 mlcbs_layer(reasoning mlcbs_low_level)                    # target, corridor, rectangle reasoning
 mlcbs_layer(selection mlcbs_reasoning)                    # conflict selectors and oracles
 mlcbs_layer(options mlcbs_selection mlcbs_heuristics)     # the option table, named configurations

@@ -36,6 +36,7 @@ CONFIGS = [
     ("corridor", ["--corridor", "1"], CHEAP),
     ("rectangle", ["--rectangle", "1"], CHEAP),
     ("tcr", ["--target", "1", "--corridor", "1", "--rectangle", "1"], CHEAP),
+    ("tcr-clusters", ["--target", "1", "--corridor", "1", "--rectangle", "1", "--clusterHeuristic", "1"], CHEAP),
     ("collect-o1", ["--selector", "o1", "--threads", "1"], LOOKAHEAD, "collect"),
     ("collect-o1-threads2", ["--selector", "o1", "--threads", "2"], LOOKAHEAD, "collect"),
     ("collect-o0-dg", ["--heuristic", "dg", "--threads", "1"], LOOKAHEAD, "collect"),

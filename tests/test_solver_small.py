@@ -26,6 +26,10 @@ CONFIGS["CBSH2-WDG+ML+shortlist"] = dict(heuristic="wdg", selector="linear", lin
                                              shortlist=3)
 # O0's shortlist: f-cardinal conflicts first among O0's top 3 (f-aware prioritization).
 CONFIGS["CBSH2-WDG+shortlist"] = dict(heuristic="wdg", selector="o0", shortlist=3)
+# The cluster heuristic: alone, with the reasoning, and under O1's lookahead (children evaluated on threads).
+CONFIGS["CBSH2-WDG+CH"] = dict(heuristic="wdg", clusters=True)
+CONFIGS["CBSH2-WDG+T+C+R+CH"] = mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+R+CH"]
+CONFIGS["CBSH2-WDG+CH+o1"] = dict(heuristic="wdg", selector="o1", clusters=True)
 
 
 # The hand-made instances below need at most a few dozen CT nodes with every configuration.
@@ -146,6 +150,9 @@ NODE_LIMITS = {
     "CBSH2-WDG+ML": 7_000,        # [1,705] spread 89
     "CBSH2-WDG+ML+shortlist": 4_000,  # [880] spread 226
     "CBSH2-WDG+shortlist": 6_000,
+    "CBSH2-WDG+CH": 3_000,        # [721] spread 148 (clusters found on 45 cases)
+    "CBSH2-WDG+T+C+R+CH": 3_000,  # [721] spread 148
+    "CBSH2-WDG+CH+o1": 3_000,     # [676] spread 148
 }
 # On the cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100

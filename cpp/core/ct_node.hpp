@@ -26,6 +26,13 @@ struct PairWeight {
   int weight;
 };
 
+// Agents, no two of them dependent, that cannot all keep their costs (heuristics/cluster_bound.hpp): `extra` is a
+// lower bound on what their costs must rise together. It holds at a descendant while their costs are those here.
+struct AgentCluster {
+  std::vector<int> agents, costs;
+  int extra;
+};
+
 // A child generated without its low-level search: the split it stands for (CTNode::deferred).
 struct DeferredSplit {
   Conflict conflict;
@@ -45,6 +52,7 @@ struct CTNode {
   std::vector<Conflict> conflicts;        // all conflicts of this node's paths; freed once expanded unless a child is deferred
   int num_conflicts = 0;                  // kept after `conflicts` is freed, for tie-breaking
   std::vector<PairWeight> pair_weights;   // dependency weights of this node's conflicting pairs
+  std::vector<std::shared_ptr<const AgentCluster>> clusters;  // the cluster bound's, when it is on
   // Set on a child whose g is a lower bound and whose paths are not planned yet: the search builds it when it is
   // first popped (Search::build_deferred), from its parent, which keeps its conflicts for it (not freed then).
   std::unique_ptr<DeferredSplit> deferred;

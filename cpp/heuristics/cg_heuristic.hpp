@@ -5,9 +5,12 @@
 namespace mlcbs {
 
 class CgHeuristic : public PairwiseHeuristic {
+ public:
+  using PairwiseHeuristic::PairwiseHeuristic;
+
  protected:
   int pair_weight(int, int, bool cardinal, const CTNode&, const std::vector<const AgentState*>&, const MddOf&,
-                  const SolvePair&, const Deadline&) override {
+                  const SolveGroup&, const Deadline&) override {
     return cardinal ? 1 : 0;
   }
 };

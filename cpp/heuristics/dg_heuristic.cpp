@@ -5,7 +5,7 @@
 namespace mlcbs {
 
 int DgHeuristic::pair_weight(int a, int b, bool cardinal, const CTNode& node, const std::vector<const AgentState*>& view,
-                             const MddOf& mdd_of, const SolvePair& solve_pair, const Deadline& deadline) {
+                             const MddOf& mdd_of, const SolveGroup& solve_group, const Deadline& deadline) {
   if (node.parent != nullptr && constraints_inherited(node, a) && constraints_inherited(node, b)) {
     const auto& pw = node.parent->pair_weights;
     auto it = std::find_if(pw.begin(), pw.end(), [&](const PairWeight& p) { return p.a == a && p.b == b; });
@@ -29,7 +29,7 @@ int DgHeuristic::pair_weight(int a, int b, bool cardinal, const CTNode& node, co
         }
   }
   const bool dependent = cardinal || mdds_dependent(*mdd_of(a), *mdd_of(b), &deadline);
-  const int weight = dependent ? dependent_weight(a, b, view, solve_pair) : 0;
+  const int weight = dependent ? dependent_weight(a, b, view, solve_group) : 0;
   const std::lock_guard<std::mutex> lock(mutex_);
   if (!cardinal) ++stats_.merges;
   memo_[key].push_back({a, b, ca, cb, weight});

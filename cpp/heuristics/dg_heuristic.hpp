@@ -11,13 +11,16 @@
 namespace mlcbs {
 
 class DgHeuristic : public PairwiseHeuristic {
+ public:
+  using PairwiseHeuristic::PairwiseHeuristic;
+
  protected:
   int pair_weight(int a, int b, bool cardinal, const CTNode& node, const std::vector<const AgentState*>& view,
-                  const MddOf& mdd_of, const SolvePair& solve_pair, const Deadline& deadline) final;
+                  const MddOf& mdd_of, const SolveGroup& solve_group, const Deadline& deadline) final;
   // The weight of a pair found dependent: 1 here; WDG's is the pair's extra cost (wdg_heuristic.hpp). Runs
   // without the lock.
   virtual int dependent_weight(int /*a*/, int /*b*/, const std::vector<const AgentState*>& /*view*/,
-                               const SolvePair& /*solve_pair*/) {
+                               const SolveGroup& /*solve_group*/) {
     return 1;
   }
 

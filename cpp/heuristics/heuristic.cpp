@@ -10,8 +10,8 @@ namespace mlcbs {
 
 namespace {
 template <class H>
-std::unique_ptr<Heuristic> make() {
-  return std::make_unique<H>();
+std::unique_ptr<Heuristic> make(bool clusters) {
+  return std::make_unique<H>(clusters);
 }
 }  // namespace
 

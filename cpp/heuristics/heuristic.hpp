@@ -20,14 +20,16 @@ struct HeuristicStats {
   std::uint64_t memo_hits = 0;      // pair weights found in the memo (equal constraint sets)
   std::uint64_t parent_reuses = 0;  // pair weights copied from the parent (neither agent replanned)
   std::uint64_t merges = 0;         // MDD merges run to test dependency
+  std::uint64_t clusters = 0;       // clusters found by the cluster bound (cluster_bound.hpp)
+  std::uint64_t clusters_inherited = 0;  // clusters kept from the parent
 };
 
 class Heuristic {
  public:
   // The MDD of an agent at the node being evaluated, at its current cost.
   using MddOf = std::function<std::shared_ptr<const Mdd>(int agent)>;
-  // A lower bound on (ideally, the optimum of) the two agents' joint sum of costs under their constraints.
-  using SolvePair = std::function<int(int a, int b)>;
+  // A lower bound on (ideally, the optimum of) the agents' joint sum of costs under their constraints.
+  using SolveGroup = std::function<int(const std::vector<int>& agents)>;
 
   virtual ~Heuristic() = default;
   // h of `node`, whose conflicts are all classified; stores the pair weights it used in node.pair_weights (the
@@ -35,7 +37,7 @@ class Heuristic {
   // Thread-safe: lookahead children are evaluated on several threads, sharing what the heuristic memoises (which
   // must not depend on which thread computes it first).
   virtual int evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
-                       const SolvePair& solve_pair, const Deadline& deadline) = 0;
+                       const SolveGroup& solve_group, const Deadline& deadline) = 0;
   virtual HeuristicStats stats() const = 0;
 };
 
@@ -44,7 +46,9 @@ class Heuristic {
 struct HeuristicType {
   const char* name;         // "none", "cg", "dg", "wdg"
   const char* solver_name;  // "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"
-  std::unique_ptr<Heuristic> (*make)();  // null for "none": no h beyond the pathmax bound, and no work for it
+  // Null for "none": no h beyond the pathmax bound, and no work for it. With `clusters`, the cluster bound
+  // (cluster_bound.hpp) adds to the pairwise one.
+  std::unique_ptr<Heuristic> (*make)(bool clusters);
   bool bounds() const { return make != nullptr; }
 };
 // Every heuristic, in the order an unknown name's error lists them.

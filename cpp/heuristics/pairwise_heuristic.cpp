@@ -7,8 +7,22 @@
 
 namespace mlcbs {
 
+HeuristicStats PairwiseHeuristic::stats() const {
+  HeuristicStats out;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    out = stats_;
+  }
+  if (clusters_ != nullptr) {
+    const ClusterStats c = clusters_->stats();
+    out.clusters = c.clusters;
+    out.clusters_inherited = c.inherited;
+  }
+  return out;
+}
+
 int PairwiseHeuristic::evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
-                                const SolvePair& solve_pair, const Deadline& deadline) {
+                                const SolveGroup& solve_group, const Deadline& deadline) {
   // One entry per conflicting pair, cardinal if any of its conflicts is; ordered for determinism.
   std::map<std::pair<int, int>, bool> pairs;
   for (const Conflict& c : node.conflicts) {
@@ -19,11 +33,15 @@ int PairwiseHeuristic::evaluate(CTNode& node, const std::vector<const AgentState
   node.pair_weights.clear();
   for (const auto& [pair, cardinal] : pairs) {
     deadline.check();
-    const int w = pair_weight(pair.first, pair.second, cardinal, node, view, mdd_of, solve_pair, deadline);
+    const int w = pair_weight(pair.first, pair.second, cardinal, node, view, mdd_of, solve_group, deadline);
     node.pair_weights.push_back({pair.first, pair.second, w});
     if (w > 0) edges.push_back({pair.first, pair.second, w});
   }
-  return min_weighted_vertex_cover(edges, 1 << 20, &deadline);
+  const int cover = min_weighted_vertex_cover(edges, 1 << 20, &deadline);
+  if (!clusters_) return cover;
+  std::vector<char> covered(view.size(), 0);
+  for (const WeightedEdge& e : edges) covered[e.a] = covered[e.b] = 1;
+  return cover + clusters_->evaluate(node, view, covered, mdd_of, solve_group, deadline);
 }
 
 }  // namespace mlcbs

@@ -9,9 +9,12 @@
 namespace mlcbs {
 
 class WdgHeuristic : public DgHeuristic {
+ public:
+  using DgHeuristic::DgHeuristic;
+
  protected:
-  int dependent_weight(int a, int b, const std::vector<const AgentState*>& view, const SolvePair& solve_pair) override {
-    const int weight = std::max(1, solve_pair(a, b) - view[a]->cost() - view[b]->cost());
+  int dependent_weight(int a, int b, const std::vector<const AgentState*>& view, const SolveGroup& solve_group) override {
+    const int weight = std::max(1, solve_group({a, b}) - view[a]->cost() - view[b]->cost());
     const std::lock_guard<std::mutex> lock(mutex_);
     ++stats_.pair_searches;
     return weight;

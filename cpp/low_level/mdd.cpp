@@ -232,6 +232,67 @@ bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after, const D
   return true;
 }
 
+bool mdd_keep_compatible(const Mdd& a, std::vector<char>& alive, const Mdd& b, std::size_t max_states,
+                         const Deadline* deadline) {
+  if (a.empty() || !alive[a.level_begin(0)]) return false;
+  const int last = std::max(a.cost(), b.cost());
+  // The joint states (node of a, node of b) of time t, dense: rank in a's level times b's width plus rank in b's
+  // (an MDD past its cost stays at its goal node, rank 0). Flags per state: 1 reached without a conflict, 2 also
+  // reaching the last level.
+  std::vector<std::size_t> offset(last + 2, 0);
+  for (int t = 0; t <= last; ++t)
+    offset[t + 1] = offset[t] + static_cast<std::size_t>(a.width(t)) * static_cast<std::size_t>(b.width(t));
+  if (offset[last + 1] > max_states) return false;
+  thread_local std::vector<char> flags;
+  flags.assign(offset[last + 1], 0);
+  auto first = [](const Mdd& m, int t) { return m.level_begin(std::min(t, m.cost())); };
+  auto for_each_child = [&](int t, int x, int y, auto&& visit) {
+    const int* xa = t >= a.cost() ? &x : a.children_begin(x);
+    const int* xe = t >= a.cost() ? &x + 1 : a.children_end(x);
+    const int* ya = t >= b.cost() ? &y : b.children_begin(y);
+    const int* ye = t >= b.cost() ? &y + 1 : b.children_end(y);
+    const int la = a.loc(x), lb = b.loc(y);
+    const int fa = first(a, t + 1), fb = first(b, t + 1), wb = b.width(t + 1);
+    for (const int* cx = xa; cx != xe; ++cx) {
+      if (!alive[*cx]) continue;
+      for (const int* cy = ya; cy != ye; ++cy) {
+        const int lx = a.loc(*cx), ly = b.loc(*cy);
+        if (lx == ly || (lx == lb && ly == la)) continue;  // vertex or swap conflict
+        visit(offset[t + 1] + static_cast<std::size_t>(*cx - fa) * wb + (*cy - fb));
+      }
+    }
+  };
+  if (a.loc(a.level_begin(0)) != b.loc(b.level_begin(0))) flags[0] = 1;
+  for (int t = 0; t < last; ++t) {
+    if (deadline != nullptr) deadline->check();
+    const int fa = first(a, t), fb = first(b, t), wb = b.width(t);
+    for (std::size_t i = offset[t]; i < offset[t + 1]; ++i)
+      if (flags[i]) {
+        const int r = static_cast<int>(i - offset[t]);
+        for_each_child(t, fa + r / wb, fb + r % wb, [&](std::size_t j) { flags[j] = 1; });
+      }
+  }
+  // Backward: the reached states from which the last level is reached (past it both rest at their distinct goals).
+  for (std::size_t i = offset[last]; i < offset[last + 1]; ++i)
+    if (flags[i]) flags[i] = 2;
+  std::vector<char> kept(alive.size(), 0);
+  for (int t = last; t >= 0; --t) {
+    const int fa = first(a, t), fb = first(b, t), wb = b.width(t);
+    for (std::size_t i = offset[t]; i < offset[t + 1]; ++i) {
+      if (!flags[i]) continue;
+      const int r = static_cast<int>(i - offset[t]);
+      const int x = fa + r / wb;
+      if (t < last) for_each_child(t, x, fb + r % wb, [&](std::size_t j) {
+          if (flags[j] == 2) flags[i] = 2;
+        });
+      if (flags[i] == 2) kept[x] = 1;
+    }
+  }
+  const bool pruned = kept != alive;
+  alive.swap(kept);
+  return pruned;
+}
+
 std::shared_ptr<const Mdd> MddCache::find(std::uint64_t key, int agent, int cost, const ConstraintSet& constraints) const {
   const auto bucket = entries_.find(key);
   if (bucket != entries_.end())

@@ -42,6 +42,13 @@ bool mdds_dependent(const Mdd& a, const Mdd& b, const Deadline* deadline = nullp
 // The same, with the search's visited set turning dense after `dense_after` states (tests set it low).
 bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after, const Deadline* deadline = nullptr);
 
+// Prunes `a` to its paths that some path of `b` can follow without a vertex or swap conflict: of the nodes of `a`
+// marked in `alive` (one flag per node, a path's nodes all marked), keeps marked those on such a path through marked
+// nodes. True when it unmarked some; with every node unmarked no path of `a` is compatible with `b`. Gives up, with
+// `alive` unchanged and false, when the product of the two MDDs passes `max_states` states.
+bool mdd_keep_compatible(const Mdd& a, std::vector<char>& alive, const Mdd& b, std::size_t max_states,
+                         const Deadline* deadline = nullptr);
+
 // Whether every path of the MDD is at cell v at some time >= t, counting the rest at the goal after its cost
 // (false for an empty MDD): then a VertexFrom(v, t) constraint raises the agent's cost.
 bool mdd_visits_from(const Mdd& mdd, int v, int t);

@@ -27,6 +27,11 @@ std::vector<Configuration> make_configurations() {
       out.push_back({std::string(kPaperBaseline) + (t ? "+T" : "") + (c ? "+C" : "") + (r ? "+R" : ""), "wdg", "o0",
                      true, reasoning});
     }
+  // The strongest reasoning with the cluster bound on top.
+  Configuration clusters = out.back();
+  clusters.name += "+CH";
+  clusters.clusters = true;
+  out.push_back(clusters);
   return out;
 }
 
@@ -46,6 +51,7 @@ void apply(const Configuration& c, SolverOptions& o) {
   set_named_options(o, c.heuristic, c.selector);
   o.bypass = c.bypass;
   o.reasoning = c.reasoning;
+  o.clusters = c.clusters;
 }
 
 }  // namespace mlcbs

@@ -18,6 +18,7 @@ struct Configuration {
   std::string heuristic, selector;
   bool bypass;
   ReasoningSet reasoning;
+  bool clusters = false;  // the cluster bound (+CH)
 };
 
 inline constexpr const char* kDefaultConfiguration = "CBSH2-WDG+T+C+R";

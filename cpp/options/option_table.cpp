@@ -65,6 +65,9 @@ std::vector<OptionSpec> make_table() {
                "child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2; linear = a learned ranker (a model)",
                [](SolverOptions& o, const OptionValue& v) { o.selector = &selector_type(std::get<std::string>(v)); },
                [](const SolverOptions& o) { return OptionValue(std::string(o.selector->name)); }});
+  t.push_back(flag_option("clusters", "clusterHeuristic", &SolverOptions::clusters,
+                          "the cluster heuristic: groups of pairwise independent agents that cannot all keep their "
+                          "costs add their extra cost to the heuristic's bound"));
   t.push_back(flag_option("bypass", "bypass", &SolverOptions::bypass,
                           "adopt equally cheap child paths with fewer conflicts"));
   for (const ReasoningType& r : reasoning_types())

@@ -14,6 +14,7 @@ std::string solver_name(const SolverOptions& o) {
   std::string name = plain ? "CBS" : o.heuristic->solver_name;
   for (const ReasoningType& reasoning : reasoning_types())
     if (o.reasoning.has(reasoning.mark)) name += reasoning.suffix;
+  if (o.clusters && o.heuristic->bounds()) name += "+CH";
   // The learned selector is "+ML" at every door (the executable and Python add ":<model>" when they know it).
   const std::string selector = o.selector->takes_weights ? "ML" : o.selector->name;
   if (!plain && o.selector != o0) name += "+" + selector;

@@ -27,6 +27,7 @@ struct SolverOptions {
                                        // lookahead), else its top pick; 0: the model's top pick decides, the
                                        // paper's selector
   const HeuristicType* heuristic = &default_heuristic();  // none | cg | dg | wdg
+  bool clusters = false;          // the cluster bound on top of the heuristic (cluster_bound.hpp)
   bool bypass = true;
   // The reasoning modules switched on (each an option of its registry entry's name, reasoning_types()); none: plain
   // splits as in the paper.

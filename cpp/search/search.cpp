@@ -53,7 +53,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       astar_(scratch_.astar),
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
-      heuristic_(options.heuristic->bounds() ? options.heuristic->make() : nullptr),
+      heuristic_(options.heuristic->bounds() ? options.heuristic->make(options.clusters) : nullptr),
       avoid_(scratch_.avoid),
       observer_(observer),
       observer_needs_(observer != nullptr ? observer->needs() : ObserverNeeds{}),
@@ -453,30 +453,33 @@ void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentStat
 int Search::evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
   Profiler::Scope timed(w.profiler, Section::Heuristic);
   return heuristic_->evaluate(
-      node, view, [&](int a) { return mdd_of(*view[a]); }, [&](int a, int b) { return solve_pair(w, view, a, b); },
+      node, view, [&](int a) { return mdd_of(*view[a]); }, [&](const std::vector<int>& agents) { return solve_group(w, view, agents); },
       deadline_);
 }
 
-int Search::solve_pair(Worker& w, const std::vector<const AgentState*>& view, int a, int b) {
-  const SearchProblem pair{problem_.grid,
-                           {problem_.agent_ids[a], problem_.agent_ids[b]},
-                           {problem_.starts[a], problem_.starts[b]},
-                           {problem_.goals[a], problem_.goals[b]},
-                           {problem_.distance_to_goal[a], problem_.distance_to_goal[b]},
-                           {view[a]->constraints, view[b]->constraints},
-                           {&view[a]->path, &view[b]->path},
-                           {}};  // sub-searches have no lookahead: no reuse
+int Search::solve_group(Worker& w, const std::vector<const AgentState*>& view, const std::vector<int>& agents) {
+  SearchProblem group{problem_.grid, {}, {}, {}, {}, {}, {}, {}};  // no distances from the start: no lookahead reuse
+  for (int a : agents) {
+    group.agent_ids.push_back(problem_.agent_ids[a]);
+    group.starts.push_back(problem_.starts[a]);
+    group.goals.push_back(problem_.goals[a]);
+    group.distance_to_goal.push_back(problem_.distance_to_goal[a]);
+    group.constraints.push_back(view[a]->constraints);
+    group.paths.push_back(&view[a]->path);
+  }
   SolverOptions options = options_;
-  static const HeuristicType* const cg = &heuristic_type("cg");  // looked up once, not per pair
+  static const HeuristicType* const cg = &heuristic_type("cg");  // looked up once, not per group
   options.heuristic = cg;
+  options.clusters = false;
   options.selector = &default_selector();  // plain O0: no shortlist, no learned options
   options.shortlist = 0;
   options.o0_when_cardinals = false;
   options.bypass = true;
   options.node_limit = static_cast<std::uint64_t>(options_.pair_node_budget);
   options.threads = 1;
-  if (w.pair_scratch == nullptr) w.pair_scratch = std::make_unique<SearchScratch>(*problem_.grid, 2);
-  const SolveResult r = Search(pair, options, deadline_, mdds_, nullptr, nullptr, w.pair_scratch.get(), &reasoning_)
+  if (w.pair_scratch == nullptr)
+    w.pair_scratch = std::make_unique<SearchScratch>(*problem_.grid, static_cast<int>(problem_.starts.size()));
+  const SolveResult r = Search(group, options, deadline_, mdds_, nullptr, nullptr, w.pair_scratch.get(), &reasoning_)
                             .run(/*propagate_timeout=*/true);
   return r.status == Status::Optimal ? r.cost : r.lower_bound;
 }
@@ -516,6 +519,7 @@ void Search::finish(SolveResult& result) {
     stats_.pair_searches = h.pair_searches;
     stats_.pair_memo_hits = h.memo_hits;
     stats_.pair_parent_reuses = h.parent_reuses;
+    stats_.clusters = h.clusters;
   }
   stats_.mdd_builds = mdds_->builds();
   stats_.mdd_hits = mdds_->hits();

@@ -1,5 +1,6 @@
 #pragma once
-// The CT search engine behind solve(); also runs the 2-agent sub-problems of the WDG heuristic.
+// The CT search engine behind solve(); also runs the sub-problems of agent groups (WDG's pairs, the cluster
+// bound's clusters).
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -119,7 +120,7 @@ class Search {
                                 const std::vector<AgentState>& states, std::vector<Conflict>& out) const;
   void classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
   int evaluate_heuristic(Worker& w, CTNode& node, const std::vector<const AgentState*>& view);
-  int solve_pair(Worker& w, const std::vector<const AgentState*>& view, int a, int b);
+  int solve_group(Worker& w, const std::vector<const AgentState*>& view, const std::vector<int>& agents);
   std::shared_ptr<const Mdd> mdd_of(const AgentState& state);
   Path plan(Worker& w, int agent, const ConstraintSet& constraints, const ConflictAvoidanceTable* avoid,
             const Path* old_path);

@@ -20,11 +20,12 @@ struct SolverStats {
   std::uint64_t ll_calls = 0, ll_expanded = 0, ll_generated = 0;
   std::uint64_t pair_searches = 0, pair_memo_hits = 0, pair_parent_reuses = 0;
   std::uint64_t mdd_builds = 0, mdd_hits = 0, bypasses = 0;
+  std::uint64_t clusters = 0;  // clusters found by the cluster bound (inherited ones not counted)
   double runtime_s = 0;       // total time, on the options' clock (wall unless clock = cpu)
   // The runtime split, in seconds on the options' clock, each exclusive of the others (profiler.hpp): their sum
   // never exceeds runtime_s, and the rest is "other" (node bookkeeping, goal tests, bypass).
   double low_level_s = 0;     // space-time A* of the main search
-  double heuristic_s = 0;     // CG/DG/WDG, including 2-agent sub-searches and the MDDs they need
+  double heuristic_s = 0;     // CG/DG/WDG and the cluster bound, with their sub-searches and the MDDs they need
   double conflicts_s = 0;     // conflict detection, classification (with its MDDs) and selection, features included
   double oracle_s = 0;        // lookahead oracles and recording: building and evaluating the children of every
                               // candidate, with the low-level, heuristic and conflict work that takes

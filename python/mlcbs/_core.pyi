@@ -269,6 +269,7 @@ def solve(instance: Instance, *, config: str | None = None, model: str | os.Path
       seed: int = 0  seed of all tie-breaking [--seed]
       heuristic: str = wdg  CT-node heuristic: none, cg, dg or wdg (CBSH2's) [--heuristic]
       selector: str = o0  conflict selection: o0 = cardinal first, earliest, random, or a lookahead oracle: o1 = tightest child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2; linear = a learned ranker (a model) [--selector]
+      clusters: bool = false  the cluster heuristic: groups of pairwise independent agents that cannot all keep their costs add their extra cost to the heuristic's bound [--clusterHeuristic]
       bypass: bool = true  adopt equally cheap child paths with fewer conflicts [--bypass]
       target: bool = true  target reasoning: split a conflict with an agent resting at its goal by length constraints [--target]
       corridor: bool = true  corridor reasoning: split a conflict of two agents crossing a corridor (a chain of cells with two neighbours) in opposite directions by range constraints, one agent kept off its exit until the other can have passed [--corridor]

@@ -154,6 +154,90 @@ TEST(mdd_dependency_matches_enumeration) {
   CHECK(independent > 20);
 }
 
+namespace {
+
+bool compatible(const std::vector<int>& x, const std::vector<int>& y) {
+  const int last = static_cast<int>(std::max(x.size(), y.size())) - 1;
+  auto at = [](const std::vector<int>& p, int t) { return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))]; };
+  for (int t = 0; t <= last; ++t) {
+    if (at(x, t) == at(y, t)) return false;
+    if (t < last && at(x, t) == at(y, t + 1) && at(x, t + 1) == at(y, t)) return false;
+  }
+  return true;
+}
+
+int node_of(const Mdd& m, int t, int cell) {
+  for (int n = m.level_begin(t); n < m.level_end(t); ++n)
+    if (m.loc(n) == cell) return n;
+  return -1;
+}
+
+// What mdd_keep_compatible must keep, by definition: the nodes of a's paths through `alive` nodes that some path
+// of b is compatible with.
+std::vector<char> kept_by_enumeration(const Mdd& a, const std::vector<char>& alive, const Mdd& b) {
+  std::vector<std::vector<int>> pa, pb;
+  std::vector<int> scratch;
+  all_paths(a, a.level_begin(0), scratch, pa);
+  all_paths(b, b.level_begin(0), scratch, pb);
+  std::vector<char> kept(a.num_nodes(), 0);
+  for (const auto& x : pa) {
+    bool through_alive = true;
+    for (int t = 0; t <= a.cost(); ++t) through_alive = through_alive && alive[node_of(a, t, x[t])];
+    if (!through_alive || std::none_of(pb.begin(), pb.end(), [&](const auto& y) { return compatible(x, y); })) continue;
+    for (int t = 0; t <= a.cost(); ++t) kept[node_of(a, t, x[t])] = 1;
+  }
+  return kept;
+}
+
+}  // namespace
+
+// The cluster bound's pruning against enumeration: of a's MDD, pruned by c and then by b, the nodes on a path
+// compatible with each in turn; and a product past the state budget changes nothing.
+TEST(mdd_pruning_matches_enumeration) {
+  Rng rng(5);
+  int emptied = 0, pruned = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int height = 2 + static_cast<int>(rng.below(3));
+    std::vector<std::string> rows(static_cast<std::size_t>(height), "....");
+    rows[rng.below(static_cast<std::uint64_t>(height))][rng.below(4)] = '@';
+    const Grid g = Grid::from_rows(rows);
+    std::vector<int> free;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < 4; ++x)
+        if (rows[y][x] == '.') free.push_back(y * 4 + x);
+    auto pick = [&] { return free[rng.below(free.size())]; };
+    std::vector<Mdd> mdds;
+    std::vector<int> starts, goals;
+    for (int i = 0; i < 3; ++i) {
+      int s = pick(), e = pick();
+      if (std::find(starts.begin(), starts.end(), s) != starts.end() || std::find(goals.begin(), goals.end(), e) != goals.end()) break;
+      const int d = g.distances_from(e)[s];
+      if (d >= Grid::kUnreachable) break;
+      mdds.push_back(mdd_for(g, s % 4, s / 4, e % 4, e / 4, d + static_cast<int>(rng.below(3))));
+      if (mdds.back().empty()) break;
+      starts.push_back(s);
+      goals.push_back(e);
+    }
+    if (mdds.size() < 3 || mdds[2].empty()) continue;
+    const Mdd &a = mdds[0], &b = mdds[1], &c = mdds[2];
+    std::vector<char> alive(a.num_nodes(), 1);
+    std::vector<char> expected = kept_by_enumeration(a, alive, c);
+    CHECK_EQ(mdd_keep_compatible(a, alive, c, 1 << 20), expected != std::vector<char>(a.num_nodes(), 1));
+    CHECK(alive == expected);
+    expected = kept_by_enumeration(a, alive, b);
+    const std::vector<char> before = alive;
+    CHECK_EQ(mdd_keep_compatible(a, alive, b, 1 << 20), expected != before);
+    CHECK(alive == expected);
+    pruned += alive != std::vector<char>(a.num_nodes(), 1);
+    emptied += std::none_of(alive.begin(), alive.end(), [](char x) { return x; });
+    std::vector<char> untouched(a.num_nodes(), 1);
+    CHECK(!mdd_keep_compatible(a, untouched, b, 1));  // over budget: gives up
+    CHECK(untouched == std::vector<char>(a.num_nodes(), 1));
+  }
+  CHECK(pruned > 20);
+  CHECK(emptied > 5);
+}
+
 TEST(constraint_sets_are_equal_regardless_of_order) {
   const Constraint a{0, ConstraintKind::Vertex, 3, -1, 2}, b{0, ConstraintKind::Edge, 3, 4, 5};
   const auto ab = ConstraintSet::empty()->with(a)->with(b), ba = ConstraintSet::empty()->with(b)->with(a);

@@ -16,7 +16,7 @@ TEST(heuristics_are_found_by_name_and_an_unknown_one_lists_the_known) {
   CHECK(&default_heuristic() == &heuristic_type("wdg"));
   // "none" computes nothing (the search skips the work for it); the others make a heuristic each.
   CHECK(!heuristic_type("none").bounds());
-  for (const char* name : {"cg", "dg", "wdg"}) CHECK(heuristic_type(name).make() != nullptr);
+  for (const char* name : {"cg", "dg", "wdg"}) CHECK(heuristic_type(name).make(false) != nullptr && heuristic_type(name).make(true) != nullptr);
 }
 
 TEST(selectors_are_found_by_name_and_an_unknown_one_lists_the_known) {

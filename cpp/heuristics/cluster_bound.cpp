@@ -1,0 +1,267 @@
+#include "heuristics/cluster_bound.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+
+#include "core/flat_map.hpp"
+
+namespace mlcbs {
+
+namespace {
+
+// Past this many joint states a pruning is skipped (the pair is then taken as compatible: the bound stays
+// admissible, only weaker).
+constexpr std::size_t kMaxProductStates = 1 << 17;
+constexpr std::size_t kMaxMemo = 1 << 16;  // prunings memoised before the memo starts afresh
+
+int sum_of_costs(const std::vector<int>& agents, const std::vector<const AgentState*>& view) {
+  int sum = 0;
+  for (int a : agents) sum += view[a]->cost();
+  return sum;
+}
+
+// The node of level t of `mdd` at `cell`, -1 when there is none (levels are sorted by cell).
+int node_at(const Mdd& mdd, int t, int cell) {
+  int lo = mdd.level_begin(t), hi = mdd.level_end(t);
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (mdd.loc(mid) < cell) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < mdd.level_end(t) && mdd.loc(lo) == cell ? lo : -1;
+}
+
+bool path_alive(const Mdd& mdd, const std::vector<char>& alive, const Path& path) {
+  for (int t = 0; t <= mdd.cost(); ++t) {
+    const int node = node_at(mdd, t, cell_at(path, t));
+    if (node < 0 || !alive[node]) return false;
+  }
+  return true;
+}
+
+// Where the agents' current paths are: who is at a cell at a time (before resting at its goal), and who rests at a
+// cell from when on. Lists threaded through one array, heads in hash maps.
+class Occupancy {
+ public:
+  explicit Occupancy(const std::vector<const AgentState*>& view) {
+    for (const AgentState* s : view) {
+      const Path& p = s->path;
+      for (int t = 0; t + 1 < static_cast<int>(p.size()); ++t) push(at_, key(p[t], t), s->agent, t);
+      push(rests_, static_cast<std::uint64_t>(p.back()), s->agent, static_cast<int>(p.size()) - 1);
+    }
+  }
+  // Calls f(b) for every agent b other than `self` at `cell` at time t.
+  template <class F>
+  void at(int cell, int t, int self, F&& f) const {
+    for (int i = at_.get(key(cell, t), -1); i >= 0; i = entries_[i].next)
+      if (entries_[i].agent != self) f(entries_[i].agent);
+    for (int i = rests_.get(static_cast<std::uint64_t>(cell), -1); i >= 0; i = entries_[i].next)
+      if (entries_[i].agent != self && t >= entries_[i].time) f(entries_[i].agent);
+  }
+
+ private:
+  struct Entry {
+    int agent, time, next;
+  };
+  static std::uint64_t key(int cell, int t) {
+    return (static_cast<std::uint64_t>(t) << 32) | static_cast<std::uint32_t>(cell);
+  }
+  void push(FlatMap& heads, std::uint64_t k, int agent, int time) {
+    entries_.push_back({agent, time, heads.get(k, -1)});
+    heads.set(k, static_cast<int>(entries_.size()) - 1);
+  }
+  FlatMap at_, rests_;
+  std::vector<Entry> entries_;
+};
+
+// The path of `agent` through the alive nodes of its MDD in conflict with the fewest steps of the other agents'
+// current paths, and the agents it is in conflict with (sorted).
+struct Alternative {
+  Path path;
+  std::vector<int> conflicting;
+};
+
+Alternative fewest_conflicts_path(const Mdd& mdd, const std::vector<char>& alive, int agent,
+                                  const std::vector<const AgentState*>& view, const Occupancy& others) {
+  // The agents a step into node `to` at time t (from node `from`, -1 at t = 0) is in conflict with.
+  auto step = [&](int from, int to, int t, auto&& f) {
+    others.at(mdd.loc(to), t, agent, f);
+    if (from >= 0 && mdd.loc(from) != mdd.loc(to))  // swaps: an agent moving to -> from meanwhile
+      others.at(mdd.loc(to), t - 1, agent, [&](int b) {
+        if (cell_at(view[b]->path, t) == mdd.loc(from)) f(b);
+      });
+  };
+  auto count = [&](int from, int to, int t) {
+    int n = 0;
+    step(from, to, t, [&](int) { ++n; });
+    return n;
+  };
+  constexpr int kNone = std::numeric_limits<int>::max();
+  std::vector<int> best(mdd.num_nodes(), kNone), parent(mdd.num_nodes(), -1);
+  const int root = mdd.level_begin(0);
+  best[root] = count(-1, root, 0);
+  for (int t = 0; t < mdd.cost(); ++t)
+    for (int n = mdd.level_begin(t); n < mdd.level_end(t); ++n) {
+      if (best[n] == kNone) continue;
+      for (const int* c = mdd.children_begin(n); c != mdd.children_end(n); ++c) {
+        if (!alive[*c]) continue;
+        const int through = best[n] + count(n, *c, t + 1);
+        if (through < best[*c]) {
+          best[*c] = through;
+          parent[*c] = n;
+        }
+      }
+    }
+  Alternative out;
+  out.path.resize(mdd.cost() + 1);
+  std::vector<char> seen(view.size(), 0);
+  auto note = [&](int b) {
+    if (!seen[b]) out.conflicting.push_back(b);
+    seen[b] = 1;
+  };
+  int n = mdd.level_begin(mdd.cost());
+  for (int t = mdd.cost(); t >= 0; n = parent[n], --t) {
+    out.path[t] = mdd.loc(n);
+    step(t > 0 ? parent[n] : -1, n, t, note);
+  }
+  // Visits of its goal after its arrival: the same for every path of the MDD.
+  for (const AgentState* s : view)
+    if (s->agent != agent)
+      for (int t = mdd.cost() + 1; t < static_cast<int>(s->path.size()); ++t)
+        if (s->path[t] == out.path.back()) {
+          note(s->agent);
+          break;
+        }
+  std::sort(out.conflicting.begin(), out.conflicting.end());
+  return out;
+}
+
+}  // namespace
+
+ClusterStats ClusterBound::stats() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+bool ClusterBound::keep_compatible(const std::shared_ptr<const Mdd>& a, std::vector<char>& alive,
+                                   const std::shared_ptr<const Mdd>& b, const Deadline& deadline) {
+  std::uint64_t key = reinterpret_cast<std::uintptr_t>(a.get()) * 0x9E3779B97F4A7C15ULL ^
+                      reinterpret_cast<std::uintptr_t>(b.get());
+  for (char c : alive) key = key * 31 + static_cast<unsigned char>(c);
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (auto bucket = memo_.find(key); bucket != memo_.end())
+      for (const Pruning& p : bucket->second)
+        if (p.a == a && p.b == b && p.alive == alive) {
+          alive = p.kept;
+          return p.pruned;
+        }
+  }
+  Pruning p{a, b, alive, {}, false};
+  p.pruned = mdd_keep_compatible(*a, alive, *b, kMaxProductStates, &deadline);
+  p.kept = alive;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (memo_size_ >= kMaxMemo) {  // bounded memory: start afresh
+    memo_.clear();
+    memo_size_ = 0;
+  }
+  ++memo_size_;
+  memo_[key].push_back(std::move(p));
+  return memo_[key].back().pruned;
+}
+
+int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& view, std::vector<char>& covered,
+                           const Heuristic::MddOf& mdd_of, const Heuristic::SolveGroup& solve_group,
+                           const Deadline& deadline) {
+  ClusterStats stats;
+  const int k = static_cast<int>(view.size());
+  int bound = 0;
+  node.clusters.clear();
+  // The conflict graph, without repeated edges, and each agent's number of neighbours not covered.
+  std::vector<std::vector<int>> neighbours(k);
+  for (const Conflict& c : node.conflicts) {
+    neighbours[c.a1].push_back(c.a2);
+    neighbours[c.a2].push_back(c.a1);
+  }
+  std::vector<int> open_degree(k, 0);
+  for (auto& n : neighbours) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  for (int a = 0; a < k; ++a)
+    for (int b : neighbours[a]) open_degree[a] += !covered[b];
+  auto take = [&](std::shared_ptr<const AgentCluster> cluster) {
+    for (int a : cluster->agents) {
+      covered[a] = 1;
+      for (int b : neighbours[a]) --open_degree[b];
+    }
+    bound += cluster->extra;
+    node.clusters.push_back(std::move(cluster));
+  };
+  if (node.parent != nullptr)
+    for (const auto& cluster : node.parent->clusters) {
+      bool holds = true;
+      for (std::size_t i = 0; i < cluster->agents.size() && holds; ++i)
+        holds = !covered[cluster->agents[i]] && view[cluster->agents[i]]->cost() == cluster->costs[i];
+      if (!holds) continue;
+      ++stats.inherited;
+      take(cluster);
+    }
+  std::unique_ptr<Occupancy> occupancy;  // made on first need
+  std::vector<char> tried(k, 0);
+  while (true) {
+    // The agent with the most conflicts among those left.
+    int chosen = -1, most = 0;
+    for (int a = 0; a < k; ++a)
+      if (!covered[a] && !tried[a] && open_degree[a] > most) most = open_degree[chosen = a];
+    if (chosen < 0) break;
+    tried[chosen] = 1;
+    // Prune its MDD by the agents it is in conflict with; when its path is pruned away, by those its fewest-
+    // conflicts path left is in conflict with (each agent once).
+    const auto mdd = mdd_of(chosen);
+    std::vector<char> alive(mdd->num_nodes(), 1), pruned_by(k, 0);
+    pruned_by[chosen] = 1;
+    std::vector<int> members{chosen}, to_prune = neighbours[chosen];
+    Path path = view[chosen]->path;
+    bool found = false;
+    while (!to_prune.empty() && !found) {
+      bool path_pruned = false;
+      for (int other : to_prune) {
+        if (covered[other] || pruned_by[other]) continue;
+        pruned_by[other] = 1;
+        if (!keep_compatible(mdd, alive, mdd_of(other), deadline)) continue;
+        members.push_back(other);
+        if (!alive[mdd->level_begin(0)]) {
+          found = true;
+          break;
+        }
+        if (!path_alive(*mdd, alive, path)) {
+          path_pruned = true;
+          break;
+        }
+      }
+      if (found || !path_pruned) break;
+      deadline.check();
+      if (occupancy == nullptr) occupancy = std::make_unique<Occupancy>(view);
+      Alternative alternative = fewest_conflicts_path(*mdd, alive, chosen, view, *occupancy);
+      path = std::move(alternative.path);
+      to_prune = std::move(alternative.conflicting);
+    }
+    if (!found) continue;
+    // No path of `chosen` is compatible with all of `members`: they cannot all keep their costs.
+    std::sort(members.begin(), members.end());
+    auto cluster = std::make_shared<AgentCluster>();
+    cluster->agents = members;
+    for (int a : members) cluster->costs.push_back(view[a]->cost());
+    cluster->extra = std::max(1, solve_group(members) - sum_of_costs(members, view));
+    ++stats.clusters;
+    take(std::move(cluster));
+  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  stats_.clusters += stats.clusters;
+  stats_.inherited += stats.inherited;
+  return bound;
+}
+
+}  // namespace mlcbs

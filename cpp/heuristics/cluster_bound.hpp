@@ -1,0 +1,48 @@
+#pragma once
+// The cluster bound, after the cluster heuristic of Shen et al. (ICAPS 2023): agents whose conflicts are all with
+// agents they are independent of (no pairwise bound covers them) may still be unable to all keep their costs as a
+// group. For an agent in conflict with several such agents, its MDD is pruned to the paths each of them can coexist
+// with (mdd_keep_compatible); when nothing is left, that agent and those that pruned it form a cluster, whose extra
+// cost (at least 1; a budgeted joint search of the group gives more) adds to the pairwise bound, the clusters and the
+// pairwise graph's agents being disjoint. A node inherits its parent's clusters while their agents' costs are the
+// same (constraints only accumulate down the tree, so the bound still holds).
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+#include "heuristics/heuristic.hpp"
+
+namespace mlcbs {
+
+struct ClusterStats {
+  std::uint64_t clusters = 0;     // clusters found (inherited ones not counted)
+  std::uint64_t inherited = 0;    // clusters kept from the parent
+};
+
+class ClusterBound {
+ public:
+  // The bound the clusters add at `node`, over the agents not `covered` (by the pairwise graph's positive edges),
+  // stored in node.clusters. `covered` is extended by the clusters' agents. Thread-safe.
+  int evaluate(CTNode& node, const std::vector<const AgentState*>& view, std::vector<char>& covered,
+               const Heuristic::MddOf& mdd_of, const Heuristic::SolveGroup& solve_group, const Deadline& deadline);
+  ClusterStats stats() const;
+
+ private:
+  // mdd_keep_compatible, memoised: sibling nodes repeat most prunings (their MDDs are shared, from the cache).
+  bool keep_compatible(const std::shared_ptr<const Mdd>& a, std::vector<char>& alive,
+                       const std::shared_ptr<const Mdd>& b, const Deadline& deadline);
+
+  struct Pruning {
+    std::shared_ptr<const Mdd> a, b;  // held, so that their addresses stay theirs
+    std::vector<char> alive, kept;
+    bool pruned;
+  };
+  mutable std::mutex mutex_;
+  std::unordered_map<std::uint64_t, std::vector<Pruning>> memo_;
+  std::size_t memo_size_ = 0;
+  ClusterStats stats_;
+};
+
+}  // namespace mlcbs
