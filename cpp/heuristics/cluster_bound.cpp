@@ -13,7 +13,8 @@ namespace {
 // Past this many joint states a pruning is skipped (the pair is then taken as compatible: the bound stays
 // admissible, only weaker).
 constexpr std::size_t kMaxProductStates = 1 << 17;
-constexpr std::size_t kMaxMemo = 1 << 16;  // prunings memoised before the memo starts afresh
+// Prunings memoised, and bytes of node sets they hold, before the memo starts afresh.
+constexpr std::size_t kMaxMemo = 1 << 16, kMaxMemoBytes = std::size_t(64) << 20;
 
 int sum_of_costs(const std::vector<int>& agents, const std::vector<const AgentState*>& view) {
   int sum = 0;
@@ -45,6 +46,11 @@ bool path_alive(const Mdd& mdd, const std::vector<char>& alive, const Path& path
 class Occupancy {
  public:
   explicit Occupancy(const std::vector<const AgentState*>& view) {
+    std::size_t steps = 0;
+    for (const AgentState* s : view) steps += s->path.size();
+    at_ = FlatMap(steps);  // sized once: growing it was most of the cost
+    rests_ = FlatMap(view.size());
+    entries_.reserve(steps + view.size());
     for (const AgentState* s : view) {
       const Path& p = s->path;
       for (int t = 0; t + 1 < static_cast<int>(p.size()); ++t) push(at_, key(p[t], t), s->agent, t);
@@ -144,31 +150,33 @@ ClusterStats ClusterBound::stats() const {
   return stats_;
 }
 
-bool ClusterBound::keep_compatible(const std::shared_ptr<const Mdd>& a, std::vector<char>& alive,
+bool ClusterBound::keep_compatible(const std::shared_ptr<const Mdd>& a, Alive& alive,
                                    const std::shared_ptr<const Mdd>& b, const Deadline& deadline) {
-  std::uint64_t key = reinterpret_cast<std::uintptr_t>(a.get()) * 0x9E3779B97F4A7C15ULL ^
-                      reinterpret_cast<std::uintptr_t>(b.get());
-  for (char c : alive) key = key * 31 + static_cast<unsigned char>(c);
+  const std::uint64_t key = (reinterpret_cast<std::uintptr_t>(a.get()) * 0x9E3779B97F4A7C15ULL) ^
+                            (reinterpret_cast<std::uintptr_t>(b.get()) * 0xC2B2AE3D27D4EB4FULL) ^ alive.id;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (auto bucket = memo_.find(key); bucket != memo_.end())
       for (const Pruning& p : bucket->second)
-        if (p.a == a && p.b == b && p.alive == alive) {
+        if (p.a == a && p.b == b && p.from == alive.id) {
           alive = p.kept;
           return p.pruned;
         }
   }
-  Pruning p{a, b, alive, {}, false};
-  p.pruned = mdd_keep_compatible(*a, alive, *b, kMaxProductStates, &deadline);
-  p.kept = alive;
+  std::vector<char> nodes = *alive.nodes;
+  const bool pruned = mdd_keep_compatible(*a, nodes, *b, kMaxProductStates, &deadline);
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (memo_size_ >= kMaxMemo) {  // bounded memory: start afresh
+  Pruning p{a, b, alive.id, alive, pruned};
+  if (pruned) p.kept = {std::make_shared<const std::vector<char>>(std::move(nodes)), next_id_++};
+  if (memo_size_ >= kMaxMemo || memo_bytes_ >= kMaxMemoBytes) {  // bounded memory: start afresh
     memo_.clear();
-    memo_size_ = 0;
+    memo_size_ = memo_bytes_ = 0;
   }
   ++memo_size_;
+  if (pruned) memo_bytes_ += p.kept.nodes->size();
+  alive = p.kept;
   memo_[key].push_back(std::move(p));
-  return memo_[key].back().pruned;
+  return pruned;
 }
 
 int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& view, std::vector<char>& covered,
@@ -220,7 +228,11 @@ int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& v
     // Prune its MDD by the agents it is in conflict with; when its path is pruned away, by those its fewest-
     // conflicts path left is in conflict with (each agent once).
     const auto mdd = mdd_of(chosen);
-    std::vector<char> alive(mdd->num_nodes(), 1), pruned_by(k, 0);
+    // A single path is pruned away by one agent only if the two are dependent (with DG's and WDG's weights, then
+    // covered): skipped.
+    if (mdd->num_nodes() == static_cast<std::size_t>(mdd->cost()) + 1) continue;
+    Alive alive{std::make_shared<const std::vector<char>>(mdd->num_nodes(), 1), 0};
+    std::vector<char> pruned_by(k, 0);
     pruned_by[chosen] = 1;
     std::vector<int> members{chosen}, to_prune = neighbours[chosen];
     Path path = view[chosen]->path;
@@ -232,11 +244,11 @@ int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& v
         pruned_by[other] = 1;
         if (!keep_compatible(mdd, alive, mdd_of(other), deadline)) continue;
         members.push_back(other);
-        if (!alive[mdd->level_begin(0)]) {
+        if (!(*alive.nodes)[mdd->level_begin(0)]) {
           found = true;
           break;
         }
-        if (!path_alive(*mdd, alive, path)) {
+        if (!path_alive(*mdd, *alive.nodes, path)) {
           path_pruned = true;
           break;
         }
@@ -244,7 +256,7 @@ int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& v
       if (found || !path_pruned) break;
       deadline.check();
       if (occupancy == nullptr) occupancy = std::make_unique<Occupancy>(view);
-      Alternative alternative = fewest_conflicts_path(*mdd, alive, chosen, view, *occupancy);
+      Alternative alternative = fewest_conflicts_path(*mdd, *alive.nodes, chosen, view, *occupancy);
       path = std::move(alternative.path);
       to_prune = std::move(alternative.conflicting);
     }

@@ -30,18 +30,27 @@ class ClusterBound {
   ClusterStats stats() const;
 
  private:
+  // A pruned MDD's surviving nodes, named by the pruning that left them (0: all of them, none pruned yet), so
+  // that a memo lookup compares numbers, not node sets.
+  struct Alive {
+    std::shared_ptr<const std::vector<char>> nodes;
+    std::uint64_t id = 0;
+  };
   // mdd_keep_compatible, memoised: sibling nodes repeat most prunings (their MDDs are shared, from the cache).
-  bool keep_compatible(const std::shared_ptr<const Mdd>& a, std::vector<char>& alive,
-                       const std::shared_ptr<const Mdd>& b, const Deadline& deadline);
+  // True when it pruned some node.
+  bool keep_compatible(const std::shared_ptr<const Mdd>& a, Alive& alive, const std::shared_ptr<const Mdd>& b,
+                       const Deadline& deadline);
 
   struct Pruning {
     std::shared_ptr<const Mdd> a, b;  // held, so that their addresses stay theirs
-    std::vector<char> alive, kept;
+    std::uint64_t from;               // the Alive::id pruned
+    Alive kept;
     bool pruned;
   };
   mutable std::mutex mutex_;
   std::unordered_map<std::uint64_t, std::vector<Pruning>> memo_;
-  std::size_t memo_size_ = 0;
+  std::size_t memo_size_ = 0, memo_bytes_ = 0;
+  std::uint64_t next_id_ = 1;  // never reused, across the memo's fresh starts
   ClusterStats stats_;
 };
 
