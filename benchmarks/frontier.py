@@ -47,8 +47,9 @@ from benchmarks import external, frontier_report
 from mlcbs.experiments.suites import FRONTIER, SUITES, Suite
 
 SCENARIOS = FRONTIER.scenarios  # the reference measured these
-# In priority order: the baseline rerun first, then the strongest reasoning, then the learned selector.
-DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML",
+# In priority order: the baseline rerun first, then the default (reasoning and the cluster heuristic), reasoning
+# alone, then the learned selector.
+DEFAULT_CONFIGS = ["CBSH2-WDG", "CBSH2-WDG+T+C+R+CH", "CBSH2-WDG+T+C+R", "CBSH2-WDG+T+C", "CBSH2-WDG+T+C+R+ML",
                    "CBSH2-WDG+T+C+R+ML+o0cardinals"]
 # The learned configuration's model on every map: trained with target, corridor and rectangle reasoning on (schema 2)
 # on a map outside the suite (31x79-w5, the paper's warehouse). Chosen by validation on scenarios 6-10 of the suite's

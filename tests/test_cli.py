@@ -74,10 +74,10 @@ def test_help_exits_zero():
 
 def test_the_default_is_the_strongest_configuration_and_config_names_the_others(tmp_path, maps):
     # Named configurations (one registry, cpp/options/configurations.hpp): each name is the engine's name
-    # of its options; the executable's default is CBSH2-WDG+T+C+R, the paper's baseline CBSH2-WDG.
+    # of its options; the executable's default is CBSH2-WDG+T+C+R+CH, the paper's baseline CBSH2-WDG.
     configs = mlcbs.configurations()
     assert list(configs)[:5] == ["CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"] and len(configs) == 13
-    assert mlcbs.DEFAULT_CONFIGURATION == "CBSH2-WDG+T+C+R" and mlcbs.PAPER_BASELINE == "CBSH2-WDG"
+    assert mlcbs.DEFAULT_CONFIGURATION == "CBSH2-WDG+T+C+R+CH" and mlcbs.PAPER_BASELINE == "CBSH2-WDG"
     inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / "random-32-32-20-random-1.scen"), 30)
     for name, options in configs.items():
         assert mlcbs.solve(inst, node_limit=1, **options).solver == name
@@ -88,9 +88,9 @@ def test_the_default_is_the_strongest_configuration_and_config_names_the_others(
         done = subprocess.run(base + extra, capture_output=True, text=True)
         assert done.returncode == 0, done.stderr
         runs[name] = dict(kv.split("=") for kv in done.stdout.split()[1:])
-    assert runs["default"]["solver"] == "CBSH2-WDG+T+C+R" and runs["baseline"]["solver"] == "CBSH2-WDG"
+    assert runs["default"]["solver"] == "CBSH2-WDG+T+C+R+CH" and runs["baseline"]["solver"] == "CBSH2-WDG"
     assert runs["override"]["solver"] == "CBSH2-WDG+C"
-    for name, config in [("default", "CBSH2-WDG+T+C+R"), ("baseline", "CBSH2-WDG")]:
+    for name, config in [("default", "CBSH2-WDG+T+C+R+CH"), ("baseline", "CBSH2-WDG")]:
         res = mlcbs.solve(inst, **configs[config])
         assert int(runs[name]["hl_expanded"]) == res.stats["hl_expanded"] and int(runs[name]["cost"]) == res.cost
     bad = subprocess.run(base + ["--config", "CBSH3"], capture_output=True, text=True)

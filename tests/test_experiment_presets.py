@@ -133,13 +133,13 @@ def test_suite_is_the_cbsh2_suite_of_the_benchmark_script(tmp_path):
     for name, config in names.items():
         settings = job_config(f"solver={name}")
         resolved = app.solve_options(settings)
-        options = {k: resolved[k] for k in ("heuristic", "selector", "bypass", "target", "corridor", "rectangle")}
+        options = {k: resolved[k] for k in ("heuristic", "selector", "bypass", "target", "corridor", "rectangle", "clusters")}
         assert (settings.solver.name, options) == (config, cbsh2_suite.CONFIGS[config])
 
 
 def test_movingai_sweeps_the_benchmark_suite_on_all_33_maps(tmp_path):
     from mlcbs.experiments.suites import MOVINGAI
-    jobs = dry_run("experiment=movingai", "solver=cbsh2-tcr", "scen=1", tmp_path=tmp_path)
+    jobs = dry_run("experiment=movingai", "solver=cbsh2-tcr-ch", "scen=1", tmp_path=tmp_path)
     found = {(j["map"], int(j["k"])) for j in jobs}
     assert found == {(m, k) for m, ks in MOVINGAI.maps for k in ks} and len(jobs) == len(found)
     shipped = {p.stem for p in (REPO / "maps" / "movingai").glob("*.map")}

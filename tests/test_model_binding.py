@@ -72,6 +72,13 @@ def test_a_mix_the_user_forces_runs_and_warns(forced, python_options):
     assert len(said) == 1 and said[0].startswith(f"model {PLAIN} was trained for CBSH2-WDG")
 
 
+def test_the_cluster_heuristic_forced_on_a_model_trained_without_it_warns():
+    done = cli("--model", TCR, "--clusterHeuristic", "1")
+    result, said = python(model=TCR, clusters=True)
+    assert solver_of(done) == result.solver == f"CBSH2-WDG+T+C+R+CH+ML:{TCR}"
+    assert "clusters off in training, on here" in done.stderr and "clusters off in training, on here" in said[0]
+
+
 def test_a_models_configuration_key_is_read_and_checked(tmp_path):
     text = (REPO / "python/mlcbs/shipped_models" / f"{PLAIN}.json").read_text()
     mine = tmp_path / "mine.json"

@@ -1,10 +1,11 @@
 # @package _global_
 # The whole MovingAI benchmark: its 33 maps, five k each over which CBSH2-WDG+T+C+R's success falls from all to none
-# (mlcbs.experiments.suites.MOVINGAI), random scenarios 1-5, against the paper's CBSH2-WDG.
+# (mlcbs.experiments.suites.MOVINGAI), random scenarios 1-5: the default (with the cluster heuristic) against the
+# paper's CBSH2-WDG.
 #   mlcbs-experiment -m experiment=movingai [hydra/launcher=joblib|slurm]
 # Scenarios 6-25 (from the MovingAI site) are found beside the maps under `root` (root/maps/movingai).
 defaults:
-  - override /solver: cbsh2-tcr
+  - override /solver: cbsh2-tcr-ch
 
 time_limit: 60
 clock: cpu
@@ -14,6 +15,6 @@ report:
 hydra:
   sweeper:
     params:
-      solver: cbsh2-tcr,cbsh2
+      solver: cbsh2-tcr-ch,cbsh2
       scen: range(1,6)
     grid: ${suite_grid:movingai}

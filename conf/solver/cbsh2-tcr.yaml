@@ -1,5 +1,5 @@
-# CBSH2-WDG with O0 and target, corridor and rectangle reasoning: the executable's default configuration
-# (mlcbs.DEFAULT_CONFIGURATION), the baseline of ml-s-tcr / ml-o-tcr.
+# CBSH2-WDG with O0 and target, corridor and rectangle reasoning: the baseline of ml-s-tcr / ml-o-tcr (the default,
+# cbsh2-tcr-ch, adds the cluster heuristic).
 defaults:
   - base_solver   # mlcbs.experiments.experiment.SolverConfig: a configuration and every option of mlcbs.solve
   - _self_

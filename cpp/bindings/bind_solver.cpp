@@ -251,7 +251,7 @@ void bind_solver(py::module_& m) {
             py::dict options(py::arg("heuristic") = c.heuristic, py::arg("selector") = c.selector,
                              py::arg("bypass") = c.bypass);
             for (const ReasoningType& r : reasoning_types()) options[py::str(r.name)] = c.reasoning.has(r.mark);
-            if (c.clusters) options["clusters"] = true;  // only where it is on: the other entries keep their keys
+            options["clusters"] = c.clusters;
             out[py::str(c.name)] = options;
           }
           return out;

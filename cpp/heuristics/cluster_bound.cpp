@@ -145,11 +145,6 @@ Alternative fewest_conflicts_path(const Mdd& mdd, const std::vector<char>& alive
 
 }  // namespace
 
-ClusterStats ClusterBound::stats() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  return stats_;
-}
-
 bool ClusterBound::keep_compatible(const std::shared_ptr<const Mdd>& a, Alive& alive,
                                    const std::shared_ptr<const Mdd>& b, const Deadline& deadline) {
   const std::uint64_t key = (reinterpret_cast<std::uintptr_t>(a.get()) * 0x9E3779B97F4A7C15ULL) ^
@@ -182,7 +177,6 @@ bool ClusterBound::keep_compatible(const std::shared_ptr<const Mdd>& a, Alive& a
 int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& view, std::vector<char>& covered,
                            const Heuristic::MddOf& mdd_of, const Heuristic::SolveGroup& solve_group,
                            const Deadline& deadline) {
-  ClusterStats stats;
   const int k = static_cast<int>(view.size());
   int bound = 0;
   node.clusters.clear();
@@ -213,7 +207,6 @@ int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& v
       for (std::size_t i = 0; i < cluster->agents.size() && holds; ++i)
         holds = !covered[cluster->agents[i]] && view[cluster->agents[i]]->cost() == cluster->costs[i];
       if (!holds) continue;
-      ++stats.inherited;
       take(cluster);
     }
   std::unique_ptr<Occupancy> occupancy;  // made on first need
@@ -267,12 +260,8 @@ int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& v
     cluster->agents = members;
     for (int a : members) cluster->costs.push_back(view[a]->cost());
     cluster->extra = std::max(1, solve_group(members) - sum_of_costs(members, view));
-    ++stats.clusters;
     take(std::move(cluster));
   }
-  const std::lock_guard<std::mutex> lock(mutex_);
-  stats_.clusters += stats.clusters;
-  stats_.inherited += stats.inherited;
   return bound;
 }
 

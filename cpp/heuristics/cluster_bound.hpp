@@ -16,18 +16,12 @@
 
 namespace mlcbs {
 
-struct ClusterStats {
-  std::uint64_t clusters = 0;     // clusters found (inherited ones not counted)
-  std::uint64_t inherited = 0;    // clusters kept from the parent
-};
-
 class ClusterBound {
  public:
   // The bound the clusters add at `node`, over the agents not `covered` (by the pairwise graph's positive edges),
   // stored in node.clusters. `covered` is extended by the clusters' agents. Thread-safe.
   int evaluate(CTNode& node, const std::vector<const AgentState*>& view, std::vector<char>& covered,
                const Heuristic::MddOf& mdd_of, const Heuristic::SolveGroup& solve_group, const Deadline& deadline);
-  ClusterStats stats() const;
 
  private:
   // A pruned MDD's surviving nodes, named by the pruning that left them (0: all of them, none pruned yet), so
@@ -51,7 +45,6 @@ class ClusterBound {
   std::unordered_map<std::uint64_t, std::vector<Pruning>> memo_;
   std::size_t memo_size_ = 0, memo_bytes_ = 0;
   std::uint64_t next_id_ = 1;  // never reused, across the memo's fresh starts
-  ClusterStats stats_;
 };
 
 }  // namespace mlcbs

@@ -20,8 +20,6 @@ struct HeuristicStats {
   std::uint64_t memo_hits = 0;      // pair weights found in the memo (equal constraint sets)
   std::uint64_t parent_reuses = 0;  // pair weights copied from the parent (neither agent replanned)
   std::uint64_t merges = 0;         // MDD merges run to test dependency
-  std::uint64_t clusters = 0;       // clusters found by the cluster bound (cluster_bound.hpp)
-  std::uint64_t clusters_inherited = 0;  // clusters kept from the parent
 };
 
 class Heuristic {

@@ -7,20 +7,6 @@
 
 namespace mlcbs {
 
-HeuristicStats PairwiseHeuristic::stats() const {
-  HeuristicStats out;
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    out = stats_;
-  }
-  if (clusters_ != nullptr) {
-    const ClusterStats c = clusters_->stats();
-    out.clusters = c.clusters;
-    out.clusters_inherited = c.inherited;
-  }
-  return out;
-}
-
 int PairwiseHeuristic::evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
                                 const SolveGroup& solve_group, const Deadline& deadline) {
   // One entry per conflicting pair, cardinal if any of its conflicts is; ordered for determinism.

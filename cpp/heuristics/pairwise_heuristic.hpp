@@ -17,7 +17,10 @@ class PairwiseHeuristic : public Heuristic {
   explicit PairwiseHeuristic(bool clusters) : clusters_(clusters ? std::make_unique<ClusterBound>() : nullptr) {}
   int evaluate(CTNode& node, const std::vector<const AgentState*>& view, const MddOf& mdd_of,
                const SolveGroup& solve_group, const Deadline& deadline) final;
-  HeuristicStats stats() const final;
+  HeuristicStats stats() const final {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return stats_;
+  }
 
  protected:
   // The weight of pair a < b at `node`, cardinal if any of its conflicts is; may run on several threads at once.

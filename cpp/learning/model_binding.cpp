@@ -62,6 +62,7 @@ std::string configuration_mismatch(const ModelFile& model, const SolverOptions& 
   auto on_off = [](bool on) { return std::string(on ? "on" : "off"); };
   compare("heuristic", trained.heuristic->name, options.heuristic->name);
   compare("bypass", on_off(trained.bypass), on_off(options.bypass));
+  compare("clusters", on_off(trained.clusters), on_off(options.clusters));
   for (const ReasoningType& type : reasoning_types())
     compare(type.name, on_off(trained.reasoning.has(type.mark)), on_off(options.reasoning.has(type.mark)));
   if (differ.empty()) return "";

@@ -26,7 +26,7 @@ struct BoundModel {
 // `dirs`: the folders of shipped models (read_model_file).
 BoundModel bind_model(const std::string& ref, const std::string& asked, const std::vector<std::string>* dirs = nullptr);
 
-// "" when the options' search (heuristic, bypass, reasoning) is the one the model was trained in; else a warning
+// "" when the options' search (heuristic, cluster bound, bypass, reasoning) is the one the model was trained in; else a warning
 // naming the options that differ.
 std::string configuration_mismatch(const ModelFile& model, const SolverOptions& options);
 

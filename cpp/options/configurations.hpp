@@ -4,8 +4,9 @@
 // engine gives its options (solver_name()), checked by a test.
 //
 // CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG are the paper's (CBSH2-WDG is its baseline, no symmetry reasoning);
-// CBSH2-WDG+T, +C, +R, +T+C, +T+R, +C+R, +T+C+R add target, corridor and rectangle reasoning. The executable's
-// default is kDefaultConfiguration, the strongest measured on the frontier suite (README, Benchmarks).
+// CBSH2-WDG+T, +C, +R, +T+C, +T+R, +C+R, +T+C+R add target, corridor and rectangle reasoning; CBSH2-WDG+T+C+R+CH
+// the cluster heuristic on top. Every door's default is kDefaultConfiguration, the strongest measured on the frontier
+// suite (README, Benchmarks).
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ struct Configuration {
   bool clusters = false;  // the cluster bound (+CH)
 };
 
-inline constexpr const char* kDefaultConfiguration = "CBSH2-WDG+T+C+R";
+inline constexpr const char* kDefaultConfiguration = "CBSH2-WDG+T+C+R+CH";
 inline constexpr const char* kPaperBaseline = "CBSH2-WDG";
 
 // Every named configuration, the paper's first.

@@ -519,7 +519,6 @@ void Search::finish(SolveResult& result) {
     stats_.pair_searches = h.pair_searches;
     stats_.pair_memo_hits = h.memo_hits;
     stats_.pair_parent_reuses = h.parent_reuses;
-    stats_.clusters = h.clusters;
   }
   stats_.mdd_builds = mdds_->builds();
   stats_.mdd_hits = mdds_->hits();

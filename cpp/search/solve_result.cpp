@@ -37,8 +37,7 @@ std::vector<std::pair<std::string, double>> SolverStats::named() const {
           {"time_heuristic_s", heuristic_s},
           {"time_conflicts_s", conflicts_s},
           {"time_oracle_s", oracle_s},
-          {"time_other_s", other},
-          {"clusters", n(clusters)}};
+          {"time_other_s", other}};
 }
 
 }  // namespace mlcbs

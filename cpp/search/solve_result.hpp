@@ -20,7 +20,6 @@ struct SolverStats {
   std::uint64_t ll_calls = 0, ll_expanded = 0, ll_generated = 0;
   std::uint64_t pair_searches = 0, pair_memo_hits = 0, pair_parent_reuses = 0;
   std::uint64_t mdd_builds = 0, mdd_hits = 0, bypasses = 0;
-  std::uint64_t clusters = 0;  // clusters found by the cluster bound (inherited ones not counted)
   double runtime_s = 0;       // total time, on the options' clock (wall unless clock = cpu)
   // The runtime split, in seconds on the options' clock, each exclusive of the others (profiler.hpp): their sum
   // never exceeds runtime_s, and the rest is "other" (node bookkeeping, goal tests, bypass).

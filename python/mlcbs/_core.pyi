@@ -260,7 +260,7 @@ def read_svmrank(path: str | os.PathLike[str], n_features: int) -> tuple[numpy.t
     """
 def solve(instance: Instance, *, config: str | None = None, model: str | os.PathLike[str] | None = None, models_dir: str | os.PathLike[str] | None = None, recorder: DatasetWriter | None = None, **kwargs) -> SolveResult:
     """
-    Solve optimally (sum of costs) within the limits. The defaults are CBSH2-WDG+T+C+R, the strongest configuration, as for the executable; config names another (configurations(), applied first, the keywords override it): config='CBSH2-WDG' is the paper's baseline. model (a shipped name or a model file) selects conflicts by that learned ranker, under the configuration it was trained for unless config asks for another (then the map's model trained for that one, or a warning). With a recorder (DatasetWriter), every conflict selection is written as training data; a recorder with max_nodes stops the solve once full (status 'node_limit'). Arguments are checked strictly: a wrong type or value raises InputError.
+    Solve optimally (sum of costs) within the limits. The defaults are CBSH2-WDG+T+C+R+CH, the strongest configuration, as for the executable; config names another (configurations(), applied first, the keywords override it): config='CBSH2-WDG' is the paper's baseline. model (a shipped name or a model file) selects conflicts by that learned ranker, under the configuration it was trained for unless config asks for another (then the map's model trained for that one, or a warning). With a recorder (DatasetWriter), every conflict selection is written as training data; a recorder with max_nodes stops the solve once full (status 'node_limit'). Arguments are checked strictly: a wrong type or value raises InputError.
     
     Keyword arguments (the executable's flag in brackets):
       time_limit: float = 60  time limit in seconds, on the clock [--cutoffTime]
@@ -269,7 +269,7 @@ def solve(instance: Instance, *, config: str | None = None, model: str | os.Path
       seed: int = 0  seed of all tie-breaking [--seed]
       heuristic: str = wdg  CT-node heuristic: none, cg, dg or wdg (CBSH2's) [--heuristic]
       selector: str = o0  conflict selection: o0 = cardinal first, earliest, random, or a lookahead oracle: o1 = tightest child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2; linear = a learned ranker (a model) [--selector]
-      clusters: bool = false  the cluster heuristic: groups of pairwise independent agents that cannot all keep their costs add their extra cost to the heuristic's bound [--clusterHeuristic]
+      clusters: bool = true  the cluster heuristic: groups of pairwise independent agents that cannot all keep their costs add their extra cost to the heuristic's bound [--clusterHeuristic]
       bypass: bool = true  adopt equally cheap child paths with fewer conflicts [--bypass]
       target: bool = true  target reasoning: split a conflict with an agent resting at its goal by length constraints [--target]
       corridor: bool = true  corridor reasoning: split a conflict of two agents crossing a corridor (a chain of cells with two neighbours) in opposite directions by range constraints, one agent kept off its exit until the other can have passed [--corridor]
@@ -288,6 +288,6 @@ def solver_name(*, config: str | None = None, **kwargs) -> str:
     """
 def sum_of_costs(instance: Instance, paths: collections.abc.Sequence[collections.abc.Sequence[tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex]]]) -> int:
     ...
-DEFAULT_CONFIGURATION: str = 'CBSH2-WDG+T+C+R'
+DEFAULT_CONFIGURATION: str = 'CBSH2-WDG+T+C+R+CH'
 FEATURE_SCHEMA_VERSION: int = 2
 PAPER_BASELINE: str = 'CBSH2-WDG'

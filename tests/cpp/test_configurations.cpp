@@ -13,7 +13,8 @@ TEST(each_configuration_is_named_as_the_engine_names_its_options) {
     CHECK_EQ(solver_name(o), c.name);
     validate_options(o);
   }
-  CHECK_EQ(configuration(kDefaultConfiguration).name, std::string("CBSH2-WDG+T+C+R"));
+  CHECK_EQ(configuration(kDefaultConfiguration).name, std::string("CBSH2-WDG+T+C+R+CH"));
+  CHECK(configuration(kDefaultConfiguration).clusters);
   CHECK(configuration(kPaperBaseline).reasoning.empty());
 }
 

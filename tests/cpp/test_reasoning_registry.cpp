@@ -56,7 +56,7 @@ TEST(reasoning_registry_lists_target_corridor_rectangle_in_order) {
   CHECK(make_reasoning(SolverOptions{}, grid).empty());
   CHECK_EQ(o0_rank(Reasoning::None), kPlainRank);
   CHECK(reasoning_type(Reasoning::None) == nullptr);
-  CHECK_EQ(solver_name(all), std::string(kDefaultConfiguration));
+  CHECK_EQ(solver_name(all), std::string("CBSH2-WDG+T+C+R"));
 }
 
 TEST(each_reasoning_module_alone_names_the_solver_and_changes_the_search) {
