@@ -22,20 +22,9 @@ int sum_of_costs(const std::vector<int>& agents, const std::vector<const AgentSt
   return sum;
 }
 
-// The node of level t of `mdd` at `cell`, -1 when there is none (levels are sorted by cell).
-int node_at(const Mdd& mdd, int t, int cell) {
-  int lo = mdd.level_begin(t), hi = mdd.level_end(t);
-  while (lo < hi) {
-    const int mid = (lo + hi) / 2;
-    if (mdd.loc(mid) < cell) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo < mdd.level_end(t) && mdd.loc(lo) == cell ? lo : -1;
-}
-
 bool path_alive(const Mdd& mdd, const std::vector<char>& alive, const Path& path) {
   for (int t = 0; t <= mdd.cost(); ++t) {
-    const int node = node_at(mdd, t, cell_at(path, t));
+    const int node = mdd.node_at(t, cell_at(path, t));
     if (node < 0 || !alive[node]) return false;
   }
   return true;

@@ -8,6 +8,17 @@
 
 namespace mlcbs {
 
+int Mdd::node_at(int t, int cell) const {
+  if (t < 0 || t > cost()) return -1;
+  int lo = level_begin(t), hi = level_end(t);
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (loc(mid) < cell) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < level_end(t) && loc(lo) == cell ? lo : -1;
+}
+
 int Mdd::width(int t) const {
   if (t < 0 || t > cost()) return 1;
   return level_end(t) - level_begin(t);

@@ -25,6 +25,9 @@ class Mdd {
   const int* children_begin(int node) const { return &child_[child_offset_[node]]; }
   const int* children_end(int node) const { return &child_[0] + child_offset_[node + 1]; }
   std::size_t num_nodes() const { return loc_.size(); }
+  // The node of level t at `cell` (a binary search: levels are sorted by cell); -1 when absent or t is not in
+  // 0..cost.
+  int node_at(int t, int cell) const;
   bool empty() const { return loc_.empty(); }
 
  private:

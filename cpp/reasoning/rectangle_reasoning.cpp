@@ -56,17 +56,6 @@ Anchors anchors_of(const Grid& g, const Path& p, const Mdd& m, int t, Frame f) {
   return out;
 }
 
-// The node index of `cell` at MDD level `level` (levels are sorted by cell), -1 when absent.
-int mdd_node(const Mdd& m, int level, int cell) {
-  if (level < 0 || level > m.cost()) return -1;
-  int lo = m.level_begin(level), hi = m.level_end(level);
-  while (lo < hi) {
-    const int mid = (lo + hi) / 2;
-    if (m.loc(mid) < cell) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo < m.level_end(level) && m.loc(lo) == cell ? lo : -1;
-}
 
 bool cut(const Mdd& m, const std::vector<char>& forbidden) {
   std::vector<char> reached(m.num_nodes(), 0);
@@ -108,7 +97,7 @@ ConstraintList barrier(const Grid& g, int agent, const Mdd& m, int tau, int from
     const int x = f.sx * xn, y = f.sy * yn;
     const int time = tau + xn + yn;
     const int cell = g.in_bounds(x, y) ? g.id(x, y) : -1;
-    const int node = cell >= 0 && g.passable(cell) && time >= from ? mdd_node(m, time, cell) : -1;
+    const int node = cell >= 0 && g.passable(cell) && time >= from ? m.node_at(time, cell) : -1;
     if (node < 0) {
       close();
       continue;
@@ -135,7 +124,7 @@ bool mdd_cut_by(const Mdd& m, const ConstraintList& barriers, int width) {
   for (const Constraint& b : barriers)
     for_each_barrier_state(b, width, [&](int cell, int time) {
       if (time > m.cost()) at_rest = at_rest || cell == goal;
-      const int node = mdd_node(m, time, cell);
+      const int node = m.node_at(time, cell);
       if (node >= 0) forbidden[node] = 1;
     });
   return at_rest || cut(m, forbidden);

@@ -99,23 +99,26 @@ void all_paths(const Mdd& m, int node, std::vector<int>& path, std::vector<std::
   path.pop_back();
 }
 
+// Two paths (cells by time step, resting at their last cell) free of vertex and swap conflicts.
+bool compatible(const std::vector<int>& x, const std::vector<int>& y) {
+  const int last = static_cast<int>(std::max(x.size(), y.size())) - 1;
+  auto at = [](const std::vector<int>& p, int t) { return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))]; };
+  for (int t = 0; t <= last; ++t) {
+    if (at(x, t) == at(y, t)) return false;
+    if (t < last && at(x, t) == at(y, t + 1) && at(x, t + 1) == at(y, t)) return false;
+  }
+  return true;
+}
+
 // Dependent by definition: no pair of the MDDs' paths is free of vertex and swap conflicts, resting at the goals.
 bool dependent_by_enumeration(const Mdd& a, const Mdd& b) {
   std::vector<std::vector<int>> pa, pb;
   std::vector<int> scratch;
   all_paths(a, a.level_begin(0), scratch, pa);
   all_paths(b, b.level_begin(0), scratch, pb);
-  const int last = std::max(a.cost(), b.cost());
-  auto at = [](const std::vector<int>& p, int t) { return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))]; };
   for (const auto& x : pa)
-    for (const auto& y : pb) {
-      bool free = true;
-      for (int t = 0; t <= last && free; ++t) {
-        if (at(x, t) == at(y, t)) free = false;
-        if (t < last && at(x, t) == at(y, t + 1) && at(x, t + 1) == at(y, t)) free = false;
-      }
-      if (free) return false;
-    }
+    for (const auto& y : pb)
+      if (compatible(x, y)) return false;
   return true;
 }
 
@@ -156,21 +159,6 @@ TEST(mdd_dependency_matches_enumeration) {
 
 namespace {
 
-bool compatible(const std::vector<int>& x, const std::vector<int>& y) {
-  const int last = static_cast<int>(std::max(x.size(), y.size())) - 1;
-  auto at = [](const std::vector<int>& p, int t) { return p[static_cast<std::size_t>(std::min<int>(t, static_cast<int>(p.size()) - 1))]; };
-  for (int t = 0; t <= last; ++t) {
-    if (at(x, t) == at(y, t)) return false;
-    if (t < last && at(x, t) == at(y, t + 1) && at(x, t + 1) == at(y, t)) return false;
-  }
-  return true;
-}
-
-int node_of(const Mdd& m, int t, int cell) {
-  for (int n = m.level_begin(t); n < m.level_end(t); ++n)
-    if (m.loc(n) == cell) return n;
-  return -1;
-}
 
 // What mdd_keep_compatible must keep, by definition: the nodes of a's paths through `alive` nodes that some path
 // of b is compatible with.
@@ -182,9 +170,9 @@ std::vector<char> kept_by_enumeration(const Mdd& a, const std::vector<char>& ali
   std::vector<char> kept(a.num_nodes(), 0);
   for (const auto& x : pa) {
     bool through_alive = true;
-    for (int t = 0; t <= a.cost(); ++t) through_alive = through_alive && alive[node_of(a, t, x[t])];
+    for (int t = 0; t <= a.cost(); ++t) through_alive = through_alive && alive[a.node_at(t, x[t])];
     if (!through_alive || std::none_of(pb.begin(), pb.end(), [&](const auto& y) { return compatible(x, y); })) continue;
-    for (int t = 0; t <= a.cost(); ++t) kept[node_of(a, t, x[t])] = 1;
+    for (int t = 0; t <= a.cost(); ++t) kept[a.node_at(t, x[t])] = 1;
   }
   return kept;
 }
