@@ -91,6 +91,23 @@ TEST(mdd_merge_detects_dependency) {
 
 namespace {
 
+// A grid of 2 to 4 rows of 4 cells (narrow grids make dependent pairs) with `walls` random walls, and its free cells.
+struct SmallGrid {
+  Grid grid;
+  std::vector<int> free;
+};
+
+SmallGrid random_small_grid(Rng& rng, int walls) {
+  const int height = 2 + static_cast<int>(rng.below(3));
+  std::vector<std::string> rows(static_cast<std::size_t>(height), "....");
+  for (int i = 0; i < walls; ++i) rows[rng.below(static_cast<std::uint64_t>(height))][rng.below(4)] = '@';
+  SmallGrid out{Grid::from_rows(rows), {}};
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < 4; ++x)
+      if (rows[y][x] == '.') out.free.push_back(y * 4 + x);
+  return out;
+}
+
 // Every path of the MDD, as cells by time step.
 void all_paths(const Mdd& m, int node, std::vector<int>& path, std::vector<std::vector<int>>& out) {
   path.push_back(m.loc(node));
@@ -130,14 +147,9 @@ TEST(mdd_dependency_matches_enumeration) {
   Rng rng(11);
   int dependent = 0, independent = 0;
   for (int trial = 0; trial < 1000; ++trial) {
-    const int height = 2 + static_cast<int>(rng.below(3));  // 2 to 4 rows: narrow grids make dependent pairs
-    std::vector<std::string> rows(static_cast<std::size_t>(height), "....");
-    for (int i = 0; i < 2; ++i) rows[rng.below(static_cast<std::uint64_t>(height))][rng.below(4)] = '@';
-    const Grid g = Grid::from_rows(rows);
-    std::vector<int> free;
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < 4; ++x)
-        if (rows[y][x] == '.') free.push_back(y * 4 + x);
+    const SmallGrid small = random_small_grid(rng, 2);
+    const Grid& g = small.grid;
+    const std::vector<int>& free = small.free;
     auto pick = [&] { return free[rng.below(free.size())]; };
     const int s1 = pick(), g1 = pick(), s2 = pick(), g2 = pick();
     if (s1 == s2 || g1 == g2) continue;
@@ -185,14 +197,9 @@ TEST(mdd_pruning_matches_enumeration) {
   Rng rng(5);
   int emptied = 0, pruned = 0;
   for (int trial = 0; trial < 600; ++trial) {
-    const int height = 2 + static_cast<int>(rng.below(3));
-    std::vector<std::string> rows(static_cast<std::size_t>(height), "....");
-    rows[rng.below(static_cast<std::uint64_t>(height))][rng.below(4)] = '@';
-    const Grid g = Grid::from_rows(rows);
-    std::vector<int> free;
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < 4; ++x)
-        if (rows[y][x] == '.') free.push_back(y * 4 + x);
+    const SmallGrid small = random_small_grid(rng, 1);
+    const Grid& g = small.grid;
+    const std::vector<int>& free = small.free;
     auto pick = [&] { return free[rng.below(free.size())]; };
     std::vector<Mdd> mdds;
     std::vector<int> starts, goals;
