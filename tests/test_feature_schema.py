@@ -34,12 +34,14 @@ def test_schema_2_extends_schema_1():
 # CT nodes and low-level expansions of the room ML-S model (a schema-1 file) with the build before schema 2
 # (measured with it: the model's 67 weights, the search with and without target reasoning). With target reasoning,
 # the low level's bound for cells closed by VertexFrom constraints (closing_cells.hpp, later) saves expansions and
-# changes ties between equally good paths: (604, 16, 2801) and (919, 43, 11818) before it.
+# changes ties between equally good paths: (604, 16, 2801) and (919, 43, 11818) before it. Root paths that avoid the
+# ones planned before them (Search::make_root, later) changed all four: (604, 27, 4346), (604, 16, 2607),
+# (919, 52, 13319) and (919, 37, 8082) before them.
 BEFORE_SCHEMA_2 = [
-    (("room-32-32-4", 22, 1), {}, (604, 27, 4346)),
-    (("room-32-32-4", 22, 1), {"target": True}, (604, 16, 2607)),
-    (("random-32-32-20", 40, 2), {}, (919, 52, 13319)),
-    (("random-32-32-20", 40, 2), {"target": True}, (919, 37, 8082)),
+    (("room-32-32-4", 22, 1), {}, (604, 26, 4271)),
+    (("room-32-32-4", 22, 1), {"target": True}, (604, 15, 2532)),
+    (("random-32-32-20", 40, 2), {}, (919, 64, 13488)),
+    (("random-32-32-20", 40, 2), {"target": True}, (919, 39, 6609)),
 ]
 
 

@@ -116,7 +116,8 @@ TOO_HARD = {("spread", 29), ("spread", 125), ("crowded", 47), ("crowded", 53), (
 
 
 def branches(instance: mlcbs.Instance) -> bool:
-    """Whether the search must branch: the agents' individually shortest paths conflict (the root is not a goal)."""
+    """Whether the search must branch: the root's paths (each a shortest path that avoids those planned before it)
+    conflict, i.e. the root is not a goal."""
     return mlcbs.solve(instance, config="CBS", node_limit=1).stats["hl_expanded"] >= 1
 
 
@@ -135,24 +136,24 @@ def valid_seeds(kind: str, count: int) -> list[int]:
 # Chosen at collection time, so that no case is ever skipped: every one is a valid instance.
 CASES = [("spread", s) for s in valid_seeds("spread", 120)] + [("crowded", s) for s in valid_seeds("crowded", 60)]
 # CT nodes each configuration may expand on a solvable case; every solvable case must finish within it.
-# Measured over CASES: the most any case needs (in brackets); each limit is 3.2x to 4.6x that.
+# Measured over CASES: the most any case needs (in brackets); each limit is about 3.5x that.
 NODE_LIMITS = {
-    "CBS": 600_000,               # [180,885] spread 12
-    "ICBS": 25_000,               # [6,949] spread 89
-    "CBSH-CG": 15_000,            # [3,573] spread 89
-    "CBSH-DG": 10_000,            # [2,511] spread 89
-    "CBSH2-WDG": 6_000,           # [1,783] spread 148
-    "CBSH2-WDG+random": 10_000,   # [3,122] spread 148
-    "CBSH2-WDG+o1": 5_000,        # [1,266] spread 148
-    "CBSH2-WDG+o2": 5_000,        # [1,309] spread 89
-    "CBSH2-WDG+o1o2": 4_000,      # [879] spread 89
-    "ICBS+o1": 25_000,            # [6,949] spread 89
-    "CBSH2-WDG+ML": 7_000,        # [1,705] spread 89
-    "CBSH2-WDG+ML+shortlist": 4_000,  # [880] spread 226
-    "CBSH2-WDG+shortlist": 6_000,
-    "CBSH2-WDG+CH": 3_000,        # [721] spread 148 (clusters found on 45 cases)
-    "CBSH2-WDG+T+C+R+CH": 3_000,  # [721] spread 148
-    "CBSH2-WDG+CH+o1": 3_000,     # [676] spread 148
+    "CBS": 3_500_000,             # [1,011,368] spread 266
+    "ICBS": 50_000,               # [14,117] spread 255
+    "CBSH-CG": 45_000,            # [13,194] spread 255
+    "CBSH-DG": 25_000,            # [7,329] spread 255
+    "CBSH2-WDG": 20_000,          # [5,767] spread 255
+    "CBSH2-WDG+random": 40_000,   # [11,105] spread 255
+    "CBSH2-WDG+o1": 25_000,       # [6,996] spread 255
+    "CBSH2-WDG+o2": 50_000,       # [14,108] spread 255
+    "CBSH2-WDG+o1o2": 25_000,     # [6,754] spread 255
+    "ICBS+o1": 50_000,            # [14,127] spread 255
+    "CBSH2-WDG+ML": 21_000,       # [6,068] spread 255
+    "CBSH2-WDG+ML+shortlist": 26_000,  # [7,383] spread 255
+    "CBSH2-WDG+shortlist": 21_000,     # [5,938] spread 255
+    "CBSH2-WDG+CH": 14_000,       # [3,898] spread 255
+    "CBSH2-WDG+T+C+R+CH": 3_200,  # [905] spread 266
+    "CBSH2-WDG+CH+o1": 12_000,    # [3,331] spread 255
 }
 # On the cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100

@@ -147,12 +147,15 @@ CTNode* Search::make_root() {
   auto root = std::make_unique<CTNode>();
   root->id = stats_.hl_generated++;
   const int k = static_cast<int>(problem_.starts.size());
+  root->changed.reserve(static_cast<std::size_t>(k));  // the avoidance table points into it
   for (int a = 0; a < k; ++a) {
     ConstraintSetPtr constraints = problem_.constraints.empty() ? ConstraintSet::empty() : problem_.constraints[a];
-    Path path = problem_.paths.empty() ? plan(main_worker_, a, *constraints, nullptr, nullptr) : *problem_.paths[a];
+    // Each path avoids those planned before it, as a child's replanning avoids the others' paths.
+    Path path = problem_.paths.empty() ? plan(main_worker_, a, *constraints, &avoid_, nullptr) : *problem_.paths[a];
     if (path.empty()) return nullptr;
     root->g += path_cost(path);
     root->changed.push_back({a, std::move(path), std::move(constraints), next_version_++});
+    avoid_.set_path(a, &root->changed.back().path);
   }
   {
     Profiler::Scope timed(profiler_, Section::Conflicts);
