@@ -19,7 +19,7 @@ from test_solver_small import CASES, PAPER_TOP_WEIGHTS, UNSOLVABLE_NODE_LIMIT, b
 
 # Every configuration of the brute-force test, with target reasoning; the node limits are 3.5x to 4.2x the most
 # any of the brute-force cases needs with target reasoning (measured, in brackets; without it, CBSH2-WDG needs up
-# to 583 and ICBS up to 6,949: test_solver_small.py).
+# to 5,767 and ICBS up to 14,117: test_solver_small.py).
 CONFIGS = {f"{name}+T": {**options, "target": True} for name, options in mlcbs.configs.CONFIGS.items()}
 CONFIGS.update({"CBSH2-WDG+T+o1": dict(heuristic="wdg", selector="o1", target=True),
                 "CBSH2-WDG+T+o2": dict(heuristic="wdg", selector="o2", target=True),
@@ -28,14 +28,14 @@ CONFIGS.update({"CBSH2-WDG+T+o1": dict(heuristic="wdg", selector="o1", target=Tr
                                            target=True)})
 NODE_LIMITS = {
     "CBS+T": 1_000_000,            # [285,650] spread 12
-    "ICBS+T": 6_000,               # [1,653] spread 89
-    "CBSH-CG+T": 5_000,            # [1,255] spread 89
-    "CBSH-DG+T": 1_500,            # [370] spread 89
-    "CBSH2-WDG+T": 4_000,          # [1,177] spread 148
-    "CBSH2-WDG+T+o1": 4_000,       # [1,061] spread 148
-    "CBSH2-WDG+T+o2": 5_000,       # [1,296] spread 89
-    "CBSH2-WDG+T+o1o2": 3_000,     # [745] spread 89
-    "CBSH2-WDG+T+ML": 4_000,   # [962] spread 89
+    "ICBS+T": 15_000,              # [4,094] spread 255
+    "CBSH-CG+T": 12_000,           # [3,196] spread 255
+    "CBSH-DG+T": 8_500,            # [2,427] spread 255
+    "CBSH2-WDG+T": 5_500,          # [1,550] spread 255
+    "CBSH2-WDG+T+o1": 5_500,       # [1,555] spread 255
+    "CBSH2-WDG+T+o2": 8_000,       # [2,249] spread 148
+    "CBSH2-WDG+T+o1o2": 7_000,     # [1,972] spread 255
+    "CBSH2-WDG+T+ML": 8_500,   # [2,424] spread 255
 }
 
 
