@@ -19,9 +19,10 @@ struct Frame {
 };
 
 // The anchors of one agent in a frame: the MDD singletons of the stretch of its path around the conflict time t
-// that lies in the conflict's layer (phi = tau), split at t into the earlier (starts) and the later (goals).
+// that lies in the conflict's layer (phi = tau), split at t into the earlier (starts) and the later (goals); and
+// every position of the stretch up to t (entries), singleton or not, for rectangles whose entry the MDDs verify.
 struct Anchors {
-  std::vector<Anchor> starts, goals;
+  std::vector<Anchor> starts, goals, entries;
 };
 
 // At most this many anchors of each list are tried (evenly spread, keeping both ends): a long straight stretch of
@@ -47,13 +48,32 @@ Anchors anchors_of(const Grid& g, const Path& p, const Mdd& m, int t, Frame f) {
   int lo = t, hi = t;
   while (lo > 0 && phi(lo - 1) == tau) --lo;
   while (hi < cost && phi(hi + 1) == tau) ++hi;
-  for (int time = lo; time <= t; ++time)
+  for (int time = lo; time <= t; ++time) {
     if (m.width(time) == 1) out.starts.push_back(at(time));
+    out.entries.push_back(at(time));
+  }
   for (int time = t; time <= hi; ++time)
-    if (m.width(time) == 1) out.goals.push_back(at(time));
+    if (m.width(time) == 1 || time == t) out.goals.push_back(at(time));  // the conflict's cell may be Rg itself
   thin(out.starts);
   thin(out.goals);
+  thin(out.entries);
   return out;
+}
+
+// Whether every path of the MDD from its root to a `target` node passes a node `inside` (a target node that is
+// inside passes it itself). `inside(cell, time)`.
+template <class Inside>
+bool every_path_passes(const Mdd& m, const std::vector<char>& target, const Inside& inside) {
+  std::vector<char> reached(m.num_nodes(), 0);
+  for (int level = 0; level <= m.cost(); ++level)
+    for (int node = m.level_begin(level); node < m.level_end(level); ++node) {
+      if (level == 0) reached[node] = 1;
+      if (!reached[node] || inside(m.loc(node), level)) continue;
+      if (target[node]) return false;
+      if (level < m.cost())
+        for (const int* c = m.children_begin(node); c != m.children_end(node); ++c) reached[*c] = 1;
+    }
+  return true;
 }
 
 
@@ -79,6 +99,7 @@ struct Candidate {
   int x1, y1;  // Rg, normalised
   int geometric_class;  // 2: both later anchors beyond the barriers (cardinal), 1: one, 0: none
   int area;
+  bool verify_entry;  // the starts are path positions, not MDD singletons: the MDDs must confirm the entry
 };
 
 // The barrier of agent `agent` along the cells (x', y') of `cells` (in increasing time), at their layer times,
@@ -141,85 +162,113 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
   static constexpr Frame kFrames[4] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
   const int vx = g.x(c.loc1), vy = g.y(c.loc1);
 
-  // The best few distinct candidates (frame, h, Rg), best first by class then area; among equals the first found
-  // (the enumeration order below), so the choice is deterministic.
+  // The best few distinct candidates of each kind (singleton starts, verified starts), best first by class then
+  // area; among equals the first found (the enumeration order below), so the choice is deterministic.
   constexpr std::size_t kKept = 8;
-  std::vector<Candidate> best_candidates;
+  std::vector<Candidate> kept[2];
   auto offer = [&](const Candidate& k) {
-    for (const Candidate& o : best_candidates)
-      if (o.frame == k.frame && o.h == k.h && o.x1 == k.x1 && o.y1 == k.y1) return;
+    std::vector<Candidate>& list = kept[k.verify_entry];
+    for (const Candidate& o : list)
+      if (o.frame == k.frame && o.h == k.h && o.x1 == k.x1 && o.y1 == k.y1 && o.start_h.t == k.start_h.t &&
+          o.start_v.t == k.start_v.t)
+        return;
     auto worse = [&](const Candidate& o) {
       return std::make_pair(o.geometric_class, o.area) < std::make_pair(k.geometric_class, k.area);
     };
-    const auto at = std::find_if(best_candidates.begin(), best_candidates.end(), worse);
-    if (at == best_candidates.end() && best_candidates.size() >= kKept) return;
-    best_candidates.insert(at, k);
-    if (best_candidates.size() > kKept) best_candidates.pop_back();
+    const auto at = std::find_if(list.begin(), list.end(), worse);
+    if (at == list.end() && list.size() >= kKept) return;
+    list.insert(at, k);
+    if (list.size() > kKept) list.pop_back();
   };
+  // Starts s_h, s_v with s_h.x' <= s_v.x' and s_v.y' <= s_h.y', each s_h with its earliest s_v (the farthest back
+  // Rs, so the longest barriers): of singletons, the earliest s_h that has one; of path positions, `count` of them
+  // spread from the earliest s_h to the latest (far back the MDDs are wide, and the MDDs may not confirm the entry).
+  auto start_pairs = [](const std::vector<Anchor>& hs, const std::vector<Anchor>& vs, std::size_t count) {
+    std::vector<std::pair<Anchor, Anchor>> all;
+    for (const Anchor& s : hs) {
+      if (count == 1 && !all.empty()) break;
+      for (const Anchor& u : vs)
+        if (s.x <= u.x && u.y <= s.y) {
+          all.emplace_back(s, u);
+          break;
+        }
+    }
+    if (all.size() <= count) return all;
+    std::vector<std::pair<Anchor, Anchor>> spread;
+    for (std::size_t i = 0; i < count; ++i) spread.push_back(all[count == 1 ? 0 : i * (all.size() - 1) / (count - 1)]);
+    return spread;
+  };
+  constexpr std::size_t kVerifiedStarts = 6;
   for (int fi = 0; fi < 4; ++fi) {
     const Frame f = kFrames[fi];
     const Anchors a[2] = {anchors_of(g, p1, m1, c.t, f), anchors_of(g, p2, m2, c.t, f)};
     for (int h = 0; h < 2; ++h) {
       const Anchors& ah = a[h];
       const Anchors& av = a[1 - h];
-      // Anchors before t with s_h.x' <= s_v.x' and s_v.y' <= s_h.y': the earliest s_h that has one, and its
-      // earliest s_v (both make Rs the farthest back, so the barriers the longest).
-      const Anchor* sh = nullptr;
-      const Anchor* sv = nullptr;
-      for (const Anchor& s : ah.starts) {
-        for (const Anchor& u : av.starts)
-          if (s.x <= u.x && u.y <= s.y) {
-            sv = &u;
-            break;
+      auto offer_goals = [&](const Anchor& sh, const Anchor& sv, bool verify) {
+        const int x0 = sv.x, y0 = sh.y;
+        for (const Anchor& gh : ah.goals)
+          for (const Anchor& gv : av.goals) {
+            const int x1 = std::min(gh.x, gv.x), y1 = std::min(gh.y, gv.y);
+            const int area = (x1 - x0 + 1) * (y1 - y0 + 1);
+            if (x1 < x0 || y1 < y0 || area < 2) continue;
+            offer({fi, h, sh, sv, x1, y1, (gh.y <= gv.y) + (gv.x <= gh.x), area, verify});
           }
-        if (sv != nullptr) {
-          sh = &s;
-          break;
-        }
-      }
-      if (sh == nullptr) continue;
-      const int x0 = sv->x, y0 = sh->y;
-      for (const Anchor& gh : ah.goals)
-        for (const Anchor& gv : av.goals) {
-          const int x1 = std::min(gh.x, gv.x), y1 = std::min(gh.y, gv.y);
-          const int area = (x1 - x0 + 1) * (y1 - y0 + 1);
-          if (x1 < x0 || y1 < y0 || area < 2) continue;
-          offer({fi, h, *sh, *sv, x1, y1, (gh.y <= gv.y) + (gv.x <= gh.x), area});
-        }
+      };
+      for (const auto& [sh, sv] : start_pairs(ah.starts, av.starts, 1)) offer_goals(sh, sv, false);
+      for (const auto& [sh, sv] : start_pairs(ah.entries, av.entries, kVerifiedStarts)) offer_goals(sh, sv, true);
     }
   }
-  // Each kept candidate is checked on the MDDs; the best by exact class, then area, is kept.
+  // Each kept candidate is checked on the MDDs; the best by exact class, then area, is kept (singleton starts first).
   std::shared_ptr<RectangleConflict> best;
   std::vector<char> forbidden;
-  for (const Candidate& k : best_candidates) {
-    const Frame f = kFrames[k.frame];
-    const int h = k.h, v = 1 - h;
-    const int tau = c.t - f.sx * vx - f.sy * vy;
-    const int x0 = k.start_v.x, y0 = k.start_h.y;
-    std::vector<std::pair<int, int>> column, row;  // h's barrier: column x1, rows y0..y1; v's: row y1, x0..x1
-    for (int y = y0; y <= k.y1; ++y) column.emplace_back(k.x1, y);
-    for (int x = x0; x <= k.x1; ++x) row.emplace_back(x, k.y1);
-    auto rect = std::make_shared<RectangleConflict>();
-    bool cuts[2];
-    rect->barriers[h] = barrier(g, agents[h], *mdds[h], tau, k.start_h.t, f, column, forbidden);
-    cuts[h] = cut(*mdds[h], forbidden);
-    rect->barriers[v] = barrier(g, agents[v], *mdds[v], tau, k.start_v.t, f, row, forbidden);
-    cuts[v] = cut(*mdds[v], forbidden);
-    // Both children must exclude the node's paths.
-    bool blocked = true;
-    for (int i = 0; i < 2; ++i)
-      blocked = blocked && std::any_of(rect->barriers[i].begin(), rect->barriers[i].end(), [&](const Constraint& b) {
-                  return !satisfies(*paths[i], b, g.width());
-                });
-    if (!blocked) continue;
-    rect->cardinality = class_of(cuts[0], cuts[1]);
-    rect->rs_x = f.sx * x0, rect->rs_y = f.sy * y0, rect->rg_x = f.sx * k.x1, rect->rg_y = f.sy * k.y1;
-    if (best == nullptr ||
-        std::make_pair(-static_cast<int>(rect->cardinality), rect->area()) >
-            std::make_pair(-static_cast<int>(best->cardinality), best->area()))
-      best = rect;
-    if (best->cardinality == Cardinality::Cardinal) break;
-  }
+  for (const std::vector<Candidate>& list : kept)
+    for (const Candidate& k : list) {
+      if (best != nullptr && best->cardinality == Cardinality::Cardinal) break;
+      const Frame f = kFrames[k.frame];
+      const int h = k.h, v = 1 - h;
+      const int tau = c.t - f.sx * vx - f.sy * vy;
+      const int x0 = k.start_v.x, y0 = k.start_h.y;
+      std::vector<std::pair<int, int>> column, row;  // h's barrier: column x1, rows y0..y1; v's: row y1, x0..x1
+      for (int y = y0; y <= k.y1; ++y) column.emplace_back(k.x1, y);
+      for (int x = x0; x <= k.x1; ++x) row.emplace_back(x, k.y1);
+      // A verified entry: every MDD path of h to its barrier passes the rectangle's entry side (in the layer, left of
+      // x0 in its rows), and every one of v to its barrier passes v's (above y0 in its columns); see the header.
+      auto in_layer = [&](int cell, int time, int& xn, int& yn) {
+        xn = f.sx * g.x(cell), yn = f.sy * g.y(cell);
+        return time - xn - yn == tau;
+      };
+      auto entry_h = [&](int cell, int time) {
+        int xn, yn;
+        return in_layer(cell, time, xn, yn) && xn <= x0 && y0 <= yn && yn <= k.y1;
+      };
+      auto entry_v = [&](int cell, int time) {
+        int xn, yn;
+        return in_layer(cell, time, xn, yn) && yn <= y0 && x0 <= xn && xn <= k.x1;
+      };
+      auto rect = std::make_shared<RectangleConflict>();
+      bool cuts[2];
+      rect->barriers[h] = barrier(g, agents[h], *mdds[h], tau, k.start_h.t, f, column, forbidden);
+      if (k.verify_entry && !every_path_passes(*mdds[h], forbidden, entry_h)) continue;
+      cuts[h] = cut(*mdds[h], forbidden);
+      rect->barriers[v] = barrier(g, agents[v], *mdds[v], tau, k.start_v.t, f, row, forbidden);
+      if (k.verify_entry && !every_path_passes(*mdds[v], forbidden, entry_v)) continue;
+      cuts[v] = cut(*mdds[v], forbidden);
+      // Both children must exclude the node's paths.
+      bool blocked = true;
+      for (int i = 0; i < 2; ++i)
+        blocked = blocked && std::any_of(rect->barriers[i].begin(), rect->barriers[i].end(), [&](const Constraint& b) {
+                    return !satisfies(*paths[i], b, g.width());
+                  });
+      if (!blocked) continue;
+      rect->cardinality = class_of(cuts[0], cuts[1]);
+      rect->verified_entry = k.verify_entry;
+      rect->rs_x = f.sx * x0, rect->rs_y = f.sy * y0, rect->rg_x = f.sx * k.x1, rect->rg_y = f.sy * k.y1;
+      if (best == nullptr ||
+          std::make_pair(-static_cast<int>(rect->cardinality), rect->area()) >
+              std::make_pair(-static_cast<int>(best->cardinality), best->area()))
+        best = rect;
+    }
   // Only when at least as good as the vertex split (Cardinal < SemiCardinal < NonCardinal in the enum).
   if (best == nullptr || static_cast<int>(best->cardinality) > static_cast<int>(plain)) return nullptr;
   return best;

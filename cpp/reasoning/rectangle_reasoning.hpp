@@ -31,7 +31,13 @@
 //  - Nothing in that argument needs the agents to start or end at the rectangle's corners, to be Manhattan-optimal
 //    outside it, or the rectangle to be free of obstacles (a blocked cell is no MDD node): the generalised rectangle.
 //    Rg only decides which states the barriers hold: it is chosen, among the agents' later anchors (MDD singletons in
-//    the layer after t) g1, g2, as (min(g1.x', g2.x'), min(g1.y', g2.y')), the largest first by class and area.
+//    the layer after t, and v itself) g1, g2, as (min(g1.x', g2.x'), min(g1.y', g2.y')), the largest first by class
+//    and area.
+//  - Verified entries. The anchors serve one purpose: every path of a1 that breaks B1 is, up to B1, an MDD path,
+//    and passes a state of the layer on the rectangle's left (x' <= X0, y' in [Y0, Y1]); of a2 likewise above it
+//    (y' <= Y0, x' in [X0, X1]). When the MDDs have no singleton there, positions of the agents' paths in the layer
+//    can stand for s1 and s2, and that property is checked on the MDDs instead: no MDD path of a1 reaches B1 without
+//    such a state (every_path_passes), nor of a2 B2. The crossing argument is then the same.
 //  - A rectangle is used only when both barriers exclude the node's paths (the children make progress) and its class
 //    is at least the vertex conflict's: cardinal when each barrier cuts every path of its agent's MDD (its cost must
 //    rise), semi-cardinal when one does, non-cardinal otherwise. Computed exactly on the MDDs.
@@ -70,6 +76,7 @@ struct RectangleConflict : ReasoningPayload {
   // Barrier constraints (a barrier with holes where a cell is no MDD node is several).
   std::array<ConstraintList, 2> barriers;
   Cardinality cardinality;  // of the rectangle split (see above)
+  bool verified_entry = false;  // its starts are path positions whose entry the MDDs confirmed (see above)
 };
 
 // The rectangle conflict behind vertex conflict `c` (kind Vertex, t before both agents' costs), given the agents'

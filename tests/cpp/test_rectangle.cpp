@@ -309,7 +309,7 @@ TEST(rectangle_split_is_sound_against_every_pair_of_conflict_free_paths) {
   // the agents' constraints and do not collide must obey one child's barriers; the class must match the costs
   // under the barriers; both children must exclude the node's paths.
   Rng rng(77);
-  int found = 0, classes[4] = {0, 0, 0, 0}, pairs_checked = 0, delayed = 0, inner_corners = 0;
+  int found = 0, classes[4] = {0, 0, 0, 0}, pairs_checked = 0, delayed = 0, inner_corners = 0, verified = 0;
   for (int trial = 0; trial < 60000 && found < 300; ++trial) {
     const int w = 4 + static_cast<int>(rng.below(3)), hgt = 4 + static_cast<int>(rng.below(3));
     std::vector<std::string> rows(hgt, std::string(w, '.'));
@@ -347,6 +347,7 @@ TEST(rectangle_split_is_sound_against_every_pair_of_conflict_free_paths) {
     ++classes[static_cast<int>(rect->cardinality)];
     delayed += path_cost(x.p1) > g.distances_from(g1)[s1] || path_cost(x.p2) > g.distances_from(g2)[s2];
     inner_corners += g.id(rect->rs_x, rect->rs_y) != s1 && g.id(rect->rs_x, rect->rs_y) != s2;
+    verified += rect->verified_entry;
     CHECK(!satisfies_all(x.p1, b1, g.width()) && !satisfies_all(x.p2, b2, g.width()));
     // Classification: a side is cut iff its agent's cost rises under its barriers.
     std::vector<Constraint> with1 = c1, with2 = c2;
@@ -374,7 +375,7 @@ TEST(rectangle_split_is_sound_against_every_pair_of_conflict_free_paths) {
   }
   std::cout << "  rectangles " << found << " (cardinal " << classes[1] << ", semi " << classes[2] << ", non "
             << classes[3] << "), with a delayed agent " << delayed << ", Rs at neither start " << inner_corners
-            << ", pairs of walks checked " << pairs_checked << "\n";
+            << ", entry verified on the MDDs " << verified << ", pairs of walks checked " << pairs_checked << "\n";
   CHECK(found >= 300 && classes[1] >= 100 && classes[2] >= 20 && delayed >= 12 && inner_corners >= 100 &&
         pairs_checked > 100000);
 }
