@@ -377,7 +377,7 @@ TEST(rectangle_split_is_sound_against_every_pair_of_conflict_free_paths) {
             << classes[3] << "), with a delayed agent " << delayed << ", Rs at neither start " << inner_corners
             << ", entry verified on the MDDs " << verified << ", pairs of walks checked " << pairs_checked << "\n";
   CHECK(found >= 300 && classes[1] >= 100 && classes[2] >= 20 && delayed >= 12 && inner_corners >= 100 &&
-        pairs_checked > 100000);
+        verified >= 30 && pairs_checked > 100000);
 }
 
 TEST(o0_places_rectangle_conflicts_by_their_class_after_target_ones) {
