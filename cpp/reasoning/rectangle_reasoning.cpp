@@ -60,12 +60,15 @@ Anchors anchors_of(const Grid& g, const Path& p, const Mdd& m, int t, Frame f) {
   return out;
 }
 
+// MDD nodes (up to the barrier's last level) a verified entry may pass over: beyond, its candidates are skipped.
+constexpr int kMaxVerifiedNodes = 20000;
+
 // Whether every path of the MDD from its root to a `target` node passes a node `inside` (a target node that is
-// inside passes it itself). `inside(cell, time)`.
+// inside passes it itself). `inside(cell, time)`; the targets are at levels up to `last`.
 template <class Inside>
-bool every_path_passes(const Mdd& m, const std::vector<char>& target, const Inside& inside) {
+bool every_path_passes(const Mdd& m, const std::vector<char>& target, int last, const Inside& inside) {
   std::vector<char> reached(m.num_nodes(), 0);
-  for (int level = 0; level <= m.cost(); ++level)
+  for (int level = 0; level <= std::min(last, m.cost()); ++level)
     for (int node = m.level_begin(level); node < m.level_end(level); ++node) {
       if (level == 0) reached[node] = 1;
       if (!reached[node] || inside(m.loc(node), level)) continue;
@@ -164,7 +167,7 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
 
   // The best few distinct candidates of each kind (singleton starts, verified starts), best first by class then
   // area; among equals the first found (the enumeration order below), so the choice is deterministic.
-  constexpr std::size_t kKept = 8;
+  constexpr std::size_t kKept[2] = {8, 2};  // each verified one costs two more passes over the MDDs
   std::vector<Candidate> kept[2];
   auto offer = [&](const Candidate& k) {
     std::vector<Candidate>& list = kept[k.verify_entry];
@@ -176,9 +179,9 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
       return std::make_pair(o.geometric_class, o.area) < std::make_pair(k.geometric_class, k.area);
     };
     const auto at = std::find_if(list.begin(), list.end(), worse);
-    if (at == list.end() && list.size() >= kKept) return;
+    if (at == list.end() && list.size() >= kKept[k.verify_entry]) return;
     list.insert(at, k);
-    if (list.size() > kKept) list.pop_back();
+    if (list.size() > kKept[k.verify_entry]) list.pop_back();
   };
   // Starts s_h, s_v with s_h.x' <= s_v.x' and s_v.y' <= s_h.y', each s_h with its earliest s_v (the farthest back
   // Rs, so the longest barriers): of singletons, the earliest s_h that has one; of path positions, `count` of them
@@ -205,26 +208,36 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
     for (int h = 0; h < 2; ++h) {
       const Anchors& ah = a[h];
       const Anchors& av = a[1 - h];
+      // The distinct Rg of the later anchors' pairs, each with the class of its first pair (in that order).
+      struct Rg {
+        int x1, y1, geometric_class;
+      };
+      std::vector<Rg> rgs;
+      for (const Anchor& gh : ah.goals)
+        for (const Anchor& gv : av.goals) {
+          const int x1 = std::min(gh.x, gv.x), y1 = std::min(gh.y, gv.y);
+          if (std::none_of(rgs.begin(), rgs.end(), [&](const Rg& r) { return r.x1 == x1 && r.y1 == y1; }))
+            rgs.push_back({x1, y1, (gh.y <= gv.y) + (gv.x <= gh.x)});
+        }
       auto offer_goals = [&](const Anchor& sh, const Anchor& sv, bool verify) {
         const int x0 = sv.x, y0 = sh.y;
-        for (const Anchor& gh : ah.goals)
-          for (const Anchor& gv : av.goals) {
-            const int x1 = std::min(gh.x, gv.x), y1 = std::min(gh.y, gv.y);
-            const int area = (x1 - x0 + 1) * (y1 - y0 + 1);
-            if (x1 < x0 || y1 < y0 || area < 2) continue;
-            offer({fi, h, sh, sv, x1, y1, (gh.y <= gv.y) + (gv.x <= gh.x), area, verify});
-          }
+        for (const Rg& r : rgs) {
+          const int area = (r.x1 - x0 + 1) * (r.y1 - y0 + 1);
+          if (r.x1 < x0 || r.y1 < y0 || area < 2) continue;
+          offer({fi, h, sh, sv, r.x1, r.y1, r.geometric_class, area, verify});
+        }
       };
       for (const auto& [sh, sv] : start_pairs(ah.starts, av.starts, 1)) offer_goals(sh, sv, false);
       for (const auto& [sh, sv] : start_pairs(ah.entries, av.entries, kVerifiedStarts)) offer_goals(sh, sv, true);
     }
   }
-  // Each kept candidate is checked on the MDDs; the best by exact class, then area, is kept (singleton starts first).
+  // Each kept candidate is checked on the MDDs; the best by exact class, then area, is kept. Verified starts only when
+  // the singletons give no rectangle.
   std::shared_ptr<RectangleConflict> best;
   std::vector<char> forbidden;
   for (const std::vector<Candidate>& list : kept)
     for (const Candidate& k : list) {
-      if (best != nullptr && best->cardinality == Cardinality::Cardinal) break;
+      if (best != nullptr && (best->cardinality == Cardinality::Cardinal || k.verify_entry)) break;
       const Frame f = kFrames[k.frame];
       const int h = k.h, v = 1 - h;
       const int tau = c.t - f.sx * vx - f.sy * vy;
@@ -246,13 +259,17 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
         int xn, yn;
         return in_layer(cell, time, xn, yn) && yn <= y0 && x0 <= xn && xn <= k.x1;
       };
+      // The barriers' last layer times: h's at (x1, y1), v's too.
+      const int last = tau + k.x1 + k.y1;
+      auto affordable = [&](const Mdd& m) { return m.level_end(std::min(last, m.cost())) <= kMaxVerifiedNodes; };
+      if (k.verify_entry && !(affordable(*mdds[h]) && affordable(*mdds[v]))) continue;
       auto rect = std::make_shared<RectangleConflict>();
       bool cuts[2];
       rect->barriers[h] = barrier(g, agents[h], *mdds[h], tau, k.start_h.t, f, column, forbidden);
-      if (k.verify_entry && !every_path_passes(*mdds[h], forbidden, entry_h)) continue;
+      if (k.verify_entry && !every_path_passes(*mdds[h], forbidden, last, entry_h)) continue;
       cuts[h] = cut(*mdds[h], forbidden);
       rect->barriers[v] = barrier(g, agents[v], *mdds[v], tau, k.start_v.t, f, row, forbidden);
-      if (k.verify_entry && !every_path_passes(*mdds[v], forbidden, entry_v)) continue;
+      if (k.verify_entry && !every_path_passes(*mdds[v], forbidden, last, entry_v)) continue;
       cuts[v] = cut(*mdds[v], forbidden);
       // Both children must exclude the node's paths.
       bool blocked = true;

@@ -441,8 +441,10 @@ void Search::find_replanned_conflicts(const std::vector<char>& changed, const st
 void Search::classify(Worker& w, CTNode& node, const std::vector<const AgentState*>& view) {
   Profiler::Scope timed(w.profiler, Section::Conflicts);
   const ReasoningModule::MddOf module_mdd_of = [this, &view](int a) { return mdd_of(*view[a]); };
+  std::size_t classified = 0;
   for (Conflict& c : node.conflicts) {
     if (c.cardinality != Cardinality::Unknown) continue;
+    if ((++classified & 15) == 0) deadline_.check();  // a node's conflicts may be thousands, each with its MDDs
     ReasoningModule* m = owner(c.reasoning);
     if (m != nullptr && m->classify(c, view, module_mdd_of, deadline_)) continue;
     // A plain conflict, or one its module gave up here.
