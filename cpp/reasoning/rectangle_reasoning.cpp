@@ -63,35 +63,27 @@ Anchors anchors_of(const Grid& g, const Path& p, const Mdd& m, int t, Frame f) {
 // MDD nodes (up to the barrier's last level) a verified entry may pass over: beyond, its candidates are skipped.
 constexpr int kMaxVerifiedNodes = 20000;
 
-// Whether every path of the MDD from its root to a `target` node passes a node `inside` (a target node that is
-// inside passes it itself). `inside(cell, time)`; the targets are at levels up to `last`.
-template <class Inside>
-bool every_path_passes(const Mdd& m, const std::vector<char>& target, int last, const Inside& inside) {
+// Whether every path of the MDD from its root to a target node passes a node inside (a target node that is inside
+// passes it itself). `is_target(node)`, `inside(node, level)`; the targets are at levels up to `last`.
+template <class IsTarget, class Inside>
+bool every_path_passes(const Mdd& m, const IsTarget& is_target, int last, const Inside& inside) {
   std::vector<char> reached(m.num_nodes(), 0);
   for (int level = 0; level <= std::min(last, m.cost()); ++level)
     for (int node = m.level_begin(level); node < m.level_end(level); ++node) {
       if (level == 0) reached[node] = 1;
-      if (!reached[node] || inside(m.loc(node), level)) continue;
-      if (target[node]) return false;
+      if (!reached[node] || inside(node, level)) continue;
+      if (is_target(node)) return false;
       if (level < m.cost())
         for (const int* c = m.children_begin(node); c != m.children_end(node); ++c) reached[*c] = 1;
     }
   return true;
 }
 
-
+// Whether the `forbidden` nodes cut every path of the MDD: its cost must rise.
 bool cut(const Mdd& m, const std::vector<char>& forbidden) {
-  std::vector<char> reached(m.num_nodes(), 0);
-  const int root = m.level_begin(0);
-  if (forbidden[root]) return true;
-  reached[root] = 1;
-  for (int level = 0; level < m.cost(); ++level)
-    for (int node = m.level_begin(level); node < m.level_end(level); ++node) {
-      if (!reached[node]) continue;
-      for (const int* c = m.children_begin(node); c != m.children_end(node); ++c)
-        if (!forbidden[*c]) reached[*c] = 1;
-    }
-  return !reached[m.level_begin(m.cost())];
+  const int goal = m.level_begin(m.cost());
+  return every_path_passes(
+      m, [goal](int node) { return node == goal; }, m.cost(), [&](int node, int) { return forbidden[node] != 0; });
 }
 
 // One candidate rectangle: a frame, which agent crosses horizontally (h: 0 for a1, 1 for a2), the anchors that
@@ -247,18 +239,14 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
       for (int x = x0; x <= k.x1; ++x) row.emplace_back(x, k.y1);
       // A verified entry: every MDD path of h to its barrier passes the rectangle's entry side (in the layer, left of
       // x0 in its rows), and every one of v to its barrier passes v's (above y0 in its columns); see the header.
-      auto in_layer = [&](int cell, int time, int& xn, int& yn) {
-        xn = f.sx * g.x(cell), yn = f.sy * g.y(cell);
-        return time - xn - yn == tau;
+      auto entry = [&](const Mdd& m, bool of_h) {
+        return [&m, &f, &g, &k, tau, x0, y0, of_h](int node, int time) {
+          const int xn = f.sx * g.x(m.loc(node)), yn = f.sy * g.y(m.loc(node));
+          if (time - xn - yn != tau) return false;  // not in the layer
+          return of_h ? xn <= x0 && y0 <= yn && yn <= k.y1 : yn <= y0 && x0 <= xn && xn <= k.x1;
+        };
       };
-      auto entry_h = [&](int cell, int time) {
-        int xn, yn;
-        return in_layer(cell, time, xn, yn) && xn <= x0 && y0 <= yn && yn <= k.y1;
-      };
-      auto entry_v = [&](int cell, int time) {
-        int xn, yn;
-        return in_layer(cell, time, xn, yn) && yn <= y0 && x0 <= xn && xn <= k.x1;
-      };
+      auto is_barrier = [&forbidden](int node) { return forbidden[node] != 0; };
       // The barriers' last layer times: h's at (x1, y1), v's too.
       const int last = tau + k.x1 + k.y1;
       auto affordable = [&](const Mdd& m) { return m.level_end(std::min(last, m.cost())) <= kMaxVerifiedNodes; };
@@ -266,10 +254,10 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
       auto rect = std::make_shared<RectangleConflict>();
       bool cuts[2];
       rect->barriers[h] = barrier(g, agents[h], *mdds[h], tau, k.start_h.t, f, column, forbidden);
-      if (k.verify_entry && !every_path_passes(*mdds[h], forbidden, last, entry_h)) continue;
+      if (k.verify_entry && !every_path_passes(*mdds[h], is_barrier, last, entry(*mdds[h], true))) continue;
       cuts[h] = cut(*mdds[h], forbidden);
       rect->barriers[v] = barrier(g, agents[v], *mdds[v], tau, k.start_v.t, f, row, forbidden);
-      if (k.verify_entry && !every_path_passes(*mdds[v], forbidden, last, entry_v)) continue;
+      if (k.verify_entry && !every_path_passes(*mdds[v], is_barrier, last, entry(*mdds[v], false))) continue;
       cuts[v] = cut(*mdds[v], forbidden);
       // Both children must exclude the node's paths.
       bool blocked = true;
