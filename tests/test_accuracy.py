@@ -6,6 +6,7 @@ import shutil
 
 from conftest import REPO
 from mlcbs.runs import InstanceSpec
+from mlcbs import protocol
 from mlcbs.learning import accuracy
 from mlcbs.learning.collect import collect, merge
 from mlcbs.model_files import model_path
@@ -28,7 +29,7 @@ def test_table2_reports_node_and_instance_means_and_names_what_is_missing(tmp_pa
     assert "| random | ML-S |" in text and "10.89" in text
     # With reasoning, the -tcr models and test sets: no test set here, and in a models folder holding only the
     # ML-S one, no ML-O model; each named as missing.
-    tcr = accuracy.table(tmp_path, ["random"], None, reasoning=True)
+    tcr = accuracy.table(tmp_path, ["random"], None, protocol.REASONING_CONFIGURATION)
     assert [r["missing"].split(" /")[0] for r in tcr] == ["no test set", "no test set"]
     assert tcr[0]["missing"].endswith("random-20-20-25-v1-test-tcr.svmrank")
     models = tmp_path / "models"
@@ -36,7 +37,7 @@ def test_table2_reports_node_and_instance_means_and_names_what_is_missing(tmp_pa
     shutil.copy(model_path("random-20-20-25-v1-ml-s-tcr"), models)
     for suffix in (".svmrank", ".csv"):  # the plain test set standing in for one collected with reasoning
         shutil.copy(tmp_path / f"random-20-20-25-v1-test{suffix}", tmp_path / f"random-20-20-25-v1-test-tcr{suffix}")
-    tcr = accuracy.table(tmp_path, ["random"], models, reasoning=True)
+    tcr = accuracy.table(tmp_path, ["random"], models, protocol.REASONING_CONFIGURATION)
     assert tcr[0]["queries"] == ml_s["queries"] and tcr[1]["missing"] == "no model random-20-20-25-v1-ml-o-tcr"
 
 

@@ -203,8 +203,10 @@ def test_every_solver_config_is_named_as_the_engine_names_its_options():
                 engine = mlcbs.solve(inst, **{**options, "linear_weights": [0.0] * 72}).solver
                 reasoning = "".join(f"+{c}" for c, o in (("T", "target"), ("C", "corridor"), ("R", "rectangle"))
                                     if options[o])
-                assert engine == f"CBSH2-WDG{reasoning}+ML", name
-                assert settings.solver.name.endswith("+TCR") == (reasoning == "+T+C+R"), name
+                searched = reasoning + ("+CH" if options["clusters"] else "")
+                assert engine == f"CBSH2-WDG{searched}+ML", name
+                named = {"": [], "+T+C+R": ["TCR"], "+T+C+R+CH": ["TCR+CH"]}[searched]
+                assert settings.solver.name.split("+", 1)[1:] == named, name
         # A variant of the paper's learned selector is named as one, never ML-S.
         for override, variant in (("solver.o0_when_cardinals=true", "+o0cardinals"), ("solver.shortlist=5", "+shortlist5")):
             job = app.job_from(app.settings_of(compose("config", overrides=["solver=ml-s", "map=random-20-20-25-v1",

@@ -55,7 +55,7 @@ def test_the_six_maps_with_their_k_and_model_names():
     # With symmetry reasoning, the top of the paper's range (its Table 3), above the collection k (maze: its paper k; game: its evaluation k).
     assert {m.short: m.reasoning_k for m in protocol.MAPS} == {"game": 65, "random": 29, "maze": 30, "room": 34,
                                                                "warehouse": 54, "city": 290}
-    assert {j.k for j in protocol_jobs("room", "train", REPO, reasoning=True)} == {34}
+    assert {j.k for j in protocol_jobs("room", "train", REPO, config=protocol.REASONING_CONFIGURATION)} == {34}
     with pytest.raises(mlcbs.InputError, match="not collected"):
         protocol_jobs("room", "evaluation", REPO)
 
@@ -230,12 +230,16 @@ def test_ml_s_and_ml_o_are_built_from_the_protocol(tmp_path, monkeypatch):
 
 def test_the_sets_with_reasoning_are_their_own_folders_and_names(tmp_path):
     m = protocol.get("random")
-    assert m.folder("train", tmp_path, reasoning=True) == tmp_path / "random-train-tcr"
-    assert [m.model(k, True) for k in ("ml-s", "ml-o", "test")] == [
+    assert m.folder("train", tmp_path, protocol.REASONING_CONFIGURATION) == tmp_path / "random-train-tcr"
+    assert m.folder("test", tmp_path, "CBSH2-WDG+T+C+R+CH", follow=True) == tmp_path / "random-test-tcrch-follow"
+    assert [m.model(k, protocol.REASONING_CONFIGURATION) for k in ("ml-s", "ml-o", "test")] == [
         "random-20-20-25-v1-ml-s-tcr", "random-20-20-25-v1-ml-o-tcr", "random-20-20-25-v1-test-tcr"]
-    assert m.model("ml-s") == m.ml_s and protocol.REASONING == {"target": True, "corridor": True, "rectangle": True}
+    assert m.model("ml-s", protocol.DEFAULT_CONFIGURATION) == "random-20-20-25-v1-ml-s-tcrch"
+    assert m.model("ml-s") == m.ml_s and m.collected_k(protocol.DEFAULT_CONFIGURATION) == m.reasoning_k
+    with pytest.raises(mlcbs.InputError, match="'CBSH2-WDG\\+T': the protocol collects and trains under CBSH2-WDG"):
+        m.model("ml-s", "CBSH2-WDG+T")
     fake_folder(tmp_path / "random-train-tcr", {"r1": 4, "r2": 5})
-    into, n = build_training_set("random", "ml-s", tmp_path, reasoning=True, log=io.StringIO())
+    into, n = build_training_set("random", "ml-s", tmp_path, config=protocol.REASONING_CONFIGURATION, log=io.StringIO())
     assert into == tmp_path / "random-20-20-25-v1-ml-s-tcr" and n == 9
     with pytest.raises(mlcbs.InputError, match="random-train"):  # the plain folder is not there
         build_training_set("random", "ml-s", tmp_path, log=io.StringIO())
@@ -243,22 +247,28 @@ def test_the_sets_with_reasoning_are_their_own_folders_and_names(tmp_path):
 
 def test_collection_with_reasoning_records_it_and_is_not_mixed_with_plain(tmp_path):
     job = InstanceSpec.random(ROOM_MAP, 22, 1)
-    rows = list(collect([job], tmp_path, workers=1, time_limit=30, max_nodes_per_instance=20, reasoning=True))
-    assert rows[0]["reasoning"] is True and pd.read_csv(tmp_path / "manifest.csv").loc[0, "reasoning"]
+    rows = list(collect([job], tmp_path, workers=1, time_limit=30, max_nodes_per_instance=20,
+                        config=protocol.REASONING_CONFIGURATION))
+    assert rows[0]["config"] == pd.read_csv(tmp_path / "manifest.csv").loc[0, "config"] == "CBSH2-WDG+T+C+R"
     lines = (tmp_path / f"{job.name}.svmrank").read_text().splitlines()
     reasoned = [l for l in lines if any(t.startswith(("68:", "69:", "70:")) and float(t.split(":")[1]) != 0
                                         for t in l.split())]
     assert len(lines) > 0 and reasoned, "no target, corridor or rectangle conflict recorded"
-    with pytest.raises(mlcbs.InputError, match="reasoning=True"):
+    with pytest.raises(mlcbs.InputError, match="config=CBSH2-WDG\\+T\\+C\\+R, not CBSH2-WDG;"):
         list(collect([InstanceSpec.random(ROOM_MAP, 22, 2)], tmp_path, workers=1, time_limit=30, max_nodes_per_instance=20))
-    # A manifest written before the setting existed was collected without reasoning.
+    # A manifest written before the setting existed was collected under CBSH2-WDG, or under CBSH2-WDG+T+C+R where
+    # its `reasoning` column says True.
     old = tmp_path / "old"
     list(collect([job], old, workers=1, time_limit=30, max_nodes_per_instance=3))
-    manifest = pd.read_csv(old / "manifest.csv").drop(columns=["reasoning"])
+    manifest = pd.read_csv(old / "manifest.csv").drop(columns=["config"])
     manifest.to_csv(old / "manifest.csv", index=False)
-    with pytest.raises(mlcbs.InputError, match="reasoning=False"):
-        list(collect([InstanceSpec.random(ROOM_MAP, 22, 2)], old, workers=1, time_limit=30, reasoning=True,
-                     max_nodes_per_instance=3))
+    with pytest.raises(mlcbs.InputError, match="config=CBSH2-WDG, not CBSH2-WDG\\+T\\+C\\+R"):
+        list(collect([InstanceSpec.random(ROOM_MAP, 22, 2)], old, workers=1, time_limit=30,
+                     config=protocol.REASONING_CONFIGURATION, max_nodes_per_instance=3))
+    manifest.assign(reasoning=True).to_csv(old / "manifest.csv", index=False)
+    with pytest.raises(mlcbs.InputError, match="config=CBSH2-WDG\\+T\\+C\\+R, not CBSH2-WDG\\+T\\+C\\+R\\+CH"):
+        list(collect([InstanceSpec.random(ROOM_MAP, 22, 2)], old, workers=1, time_limit=30,
+                     config=protocol.DEFAULT_CONFIGURATION, max_nodes_per_instance=3))
     # The time limit's clock is a setting too: a CPU-clock folder is not resumed on the wall clock.
     cpu = tmp_path / "cpu"
     row = next(collect([job], cpu, workers=1, time_limit=30, max_nodes_per_instance=3, clock="cpu"))

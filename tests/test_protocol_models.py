@@ -11,6 +11,7 @@ from mlcbs.runs import InstanceSpec
 from mlcbs import protocol
 from mlcbs.learning.collect import collect
 from mlcbs.learning.protocol_models import main
+from mlcbs.model_files import model_path
 
 MAP = str(REPO / "maps" / "paper" / "random-20-20-25-v1.map")
 
@@ -64,19 +65,46 @@ def test_folders_collected_with_other_settings_are_refused(tmp_path, capsys):
 def test_ml_s_with_reasoning_from_the_tcr_folders(tmp_path, capsys):
     data, out = tmp_path / "data", tmp_path / "models"
     out.mkdir()
-    collect_into(data / "random-train-tcr", [1, 5], reasoning=True)
-    collect_into(data / "random-test-tcr", [29], reasoning=True)
-    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out), "--reasoning"]) == 0
+    collect_into(data / "random-train-tcr", [1, 5], config=protocol.REASONING_CONFIGURATION)
+    collect_into(data / "random-test-tcr", [29], config=protocol.REASONING_CONFIGURATION)
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out),
+                 "--config", "CBSH2-WDG+T+C+R"]) == 0
     model = mlcbs.read_model(out / "random-20-20-25-v1-ml-s-tcr.json")
     assert model.schema_version == mlcbs.FEATURE_SCHEMA_VERSION == 2
-    assert model.provenance.reasoning == protocol.REASONING and model.provenance.train.instances == 2
+    assert model.configuration == "CBSH2-WDG+T+C+R"
+    assert model.provenance.reasoning == {"target": True, "corridor": True, "rectangle": True}
+    assert model.provenance.train.instances == 2
     assert (data / "random-20-20-25-v1-ml-s-tcr.svmrank").is_file() and (data / "random-20-20-25-v1-test-tcr.svmrank").is_file()
     # Folders collected without reasoning do not make a -tcr model.
     collect_into(data / "random-train", [1])
     (data / "random-train-tcr" / "manifest.csv").write_bytes((data / "random-train" / "manifest.csv").read_bytes())
     assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(tmp_path),
-                 "--reasoning"]) == 2
-    assert "reasoning=False" in capsys.readouterr().err
+                 "--config", "CBSH2-WDG+T+C+R"]) == 2
+    assert "collected under CBSH2-WDG, not CBSH2-WDG+T+C+R" in capsys.readouterr().err
+
+
+def test_ml_s_under_the_default_configuration_runs_under_it(tmp_path, monkeypatch):
+    """The default's collections (`-tcrch`) make a model whose file names its configuration, the cluster heuristic
+    included (the provenance's reasoning alone would say CBSH2-WDG+T+C+R), and every door runs it under it."""
+    data, out = tmp_path / "data", tmp_path / "models"
+    out.mkdir()
+    collect_into(data / "random-train-tcrch", [1, 5], config=protocol.DEFAULT_CONFIGURATION)
+    collect_into(data / "random-test-tcrch", [29], config=protocol.DEFAULT_CONFIGURATION)
+    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out),
+                 "--config", "CBSH2-WDG+T+C+R+CH"]) == 0
+    path = out / "random-20-20-25-v1-ml-s-tcrch.json"
+    assert mlcbs.read_model(path).configuration == "CBSH2-WDG+T+C+R+CH"
+    instance = mlcbs.Instance.random(mlcbs.Grid.load(str(MAP)), 18, 3)
+    assert mlcbs.solve(instance, model=str(path), time_limit=SAFETY_TIME_LIMIT).solver == \
+        f"CBSH2-WDG+T+C+R+CH+ML:{path.stem}"
+    # Asked for the default, the paper's ML-S finds its sibling trained for it in the models folder.
+    for name in ("random-20-20-25-v1-ml-s", "random-20-20-25-v1-ml-s-tcr"):
+        (out / f"{name}.json").write_bytes(model_path(name).read_bytes())
+    monkeypatch.setenv("MLCBS_MODELS_DIR", str(out))
+    with pytest.warns(UserWarning, match="trained for CBSH2-WDG; using random-20-20-25-v1-ml-s-tcrch"):
+        result = mlcbs.solve(instance, model="random-20-20-25-v1-ml-s", config="CBSH2-WDG+T+C+R+CH",
+                             time_limit=SAFETY_TIME_LIMIT)
+    assert result.solver == "CBSH2-WDG+T+C+R+CH+ML:random-20-20-25-v1-ml-s-tcrch"
 
 
 def test_ml_s_with_the_states_its_model_reaches(tmp_path, capsys):

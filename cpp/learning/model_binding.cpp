@@ -17,9 +17,14 @@ bool ends_with(const std::string& text, const std::string& end) {
 // The shipped model of the same map and kind as `name` trained for `config`, or none.
 std::optional<ModelFile> sibling_for(const std::string& name, const std::string& config,
                                      const std::vector<std::string>* dirs) {
-  const std::string suffix = kReasoningModelSuffix;
-  const std::string family = ends_with(name, suffix) ? name.substr(0, name.size() - suffix.size()) : name;
-  for (const std::string& candidate : {family, family + suffix}) {
+  std::string family = name;
+  for (const std::string suffix : kModelSuffixes)
+    if (ends_with(name, suffix)) {
+      family = name.substr(0, name.size() - suffix.size());
+      break;
+    }
+  for (const std::string suffix : kModelSuffixes) {
+    const std::string candidate = family + suffix;
     if (candidate == name) continue;
     try {
       ModelFile found = read_model_file(candidate, dirs);

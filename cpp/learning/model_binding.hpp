@@ -9,9 +9,9 @@
 
 namespace mlcbs {
 
-// The protocol's suffix of a shipped model trained with symmetry reasoning (mlcbs.protocol.REASONING_SUFFIX):
-// `<map>-ml-s` and `<map>-ml-s-tcr` are one map's ML-S models for the two configurations.
-inline constexpr const char* kReasoningModelSuffix = "-tcr";
+// The protocol's suffixes of the shipped models of one map and kind, one per configuration trained under
+// (mlcbs.protocol.CONFIGURATIONS): `<map>-ml-s`, `<map>-ml-s-tcr` and `<map>-ml-s-tcrch` are siblings.
+inline constexpr const char* kModelSuffixes[] = {"-tcrch", "-tcr", ""};  // "" last: every name ends in it
 
 struct BoundModel {
   ModelFile model;

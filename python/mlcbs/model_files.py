@@ -222,9 +222,11 @@ def load_model(ref: ModelRef) -> list:
 
 
 def save_model(path: os.PathLike, weights, settings: Optional[dict] = None, metrics_by_set: Optional[dict] = None,
-               *, provenance: Union[Provenance, dict, None] = None) -> None:
+               *, provenance: Union[Provenance, dict, None] = None, configuration: Optional[str] = None) -> None:
     """Writes a new model file (never over an existing one). `provenance` (a Provenance, or a dict of its fields)
-    says where the model came from; it is checked by reading it back as a Provenance."""
+    says where the model came from; it is checked by reading it back as a Provenance. `configuration` names the
+    configuration the model was trained for (without it, the one its provenance's reasoning names: CBSH2-WDG with
+    that reasoning)."""
     path = Path(path)
     if path.exists():
         raise ValueError(f"{path}: already exists; refusing to overwrite it")
@@ -237,5 +239,7 @@ def save_model(path: os.PathLike, weights, settings: Optional[dict] = None, metr
         if isinstance(provenance, dict):
             provenance = Provenance.from_dict(provenance, str(path))
         model["provenance"] = provenance.to_dict()
+    if configuration is not None:
+        model["configuration"] = configuration
     text = json.dumps(model, indent=1)  # a NaN metric (no query with pairs) is written as NaN, as json does
     write_new(path, text + "\n")

@@ -23,17 +23,19 @@ most ML_O_MAX_PER_INSTANCE from any one instance; both sampled with MERGE_SEED. 
 `<data>/<short>-<set>` (e.g. data/random-train) and merged sets at `<data>/<map stem>-ml-s` / `-ml-o`
 (the model names, mlcbs.model_files) and `<data>/<map stem>-test`.
 
-With symmetry reasoning (issue 9, feature schema 2): the same seeds collected, merged and trained with target,
-corridor and rectangle reasoning on (REASONING), everything named with REASONING_SUFFIX: folders
-`<data>/<short>-<set>-tcr`, sets and models `<map stem>-ml-s-tcr`, `-ml-o-tcr`, `<map stem>-test-tcr`. Such a
-model is for solving with the same reasoning on. These collections use `reasoning_k`, the largest k of the paper's
-range for the map (its Table 3): at the collection k, reasoning leaves almost nothing to search (measured: 1,077
-recorded nodes on room's 30 training instances against 17,322 without reasoning, 104 against 6,465 on
-warehouse, 2,888 against 13,941 on random). Maze's is its paper k, 30, not the range's top, 46: at 46 the O1
-lookahead records a handful of nodes per instance in 60 s (165, 3, 52 and 0 on training seeds 1, 2 and test seeds
-1001, 1002), while at 30 no solver finishes the frontier suite's maze instances in 30 s either. Game's is 65 (its
-larger evaluation k), not 130: at 130 the root under O1 does not finish in 60 s (0 nodes on training seeds 1, 2 and
-test seeds 1001, 1002); at 65 O1 records 466 nodes on seed 1 in 60 s and O0 does not solve it in 30 s.
+Configurations (CONFIGURATIONS): the protocol collects and trains under the paper's CBSH2-WDG, under symmetry
+reasoning (CBSH2-WDG+T+C+R, feature schema 2) and under the default, reasoning with the cluster heuristic
+(CBSH2-WDG+T+C+R+CH): the same seeds, everything named with the configuration's suffix (`-tcr`, `-tcrch`):
+folders `<data>/<short>-<set>-tcr`, sets and models `<map stem>-ml-s-tcr`, `-ml-o-tcr`, `<map stem>-test-tcr`. A
+model is for solving under its configuration. The collections with reasoning use `reasoning_k`, the largest k of
+the paper's range for the map (its Table 3): at the collection k, reasoning leaves almost nothing to search
+(measured: 1,077 recorded nodes on room's 30 training instances against 17,322 without reasoning, 104 against
+6,465 on warehouse, 2,888 against 13,941 on random). Maze's is its paper k, 30, not the range's top, 46: at 46
+the O1 lookahead records a handful of nodes per instance in 60 s (165, 3, 52 and 0 on training seeds 1, 2 and
+test seeds 1001, 1002), while at 30 no solver finishes the frontier suite's maze instances in 30 s either.
+Game's is 65 (its larger evaluation k), not 130: at 130 the root under O1 does not finish in 60 s (0 nodes on
+training seeds 1, 2 and test seeds 1001, 1002); at 65 O1 records 466 nodes on seed 1 in 60 s and O0 does not
+solve it in 30 s.
 """
 
 from __future__ import annotations
@@ -60,16 +62,31 @@ ML_O_NODES_PER_MAP = 1000
 ML_O_MAX_PER_INSTANCE = 100      # 10% of a map's share, 2% of the ML-O set
 MERGE_SEED = 0
 
-REASONING = {"target": True, "corridor": True, "rectangle": True}  # mlcbs.solve options
-# The named configurations of the collections without and with REASONING (mlcbs.configurations()).
-CONFIGURATION, REASONING_CONFIGURATION = "CBSH2-WDG", "CBSH2-WDG+T+C+R"
-REASONING_SUFFIX = "-tcr"
+CONFIGURATION = "CBSH2-WDG"                       # the paper's
+REASONING_CONFIGURATION = "CBSH2-WDG+T+C+R"        # symmetry reasoning
+DEFAULT_CONFIGURATION = "CBSH2-WDG+T+C+R+CH"       # the engine's default: reasoning and the cluster heuristic
+# The configurations the protocol collects and trains under, with the suffix of their folders, sets and models.
+CONFIGURATIONS = {CONFIGURATION: "", REASONING_CONFIGURATION: "-tcr", DEFAULT_CONFIGURATION: "-tcrch"}
 FOLLOW_SUFFIX = "-follow"
 
 
-def suffix(reasoning: bool) -> str:
-    """The name suffix of the collections, sets and models with symmetry reasoning on."""
-    return REASONING_SUFFIX if reasoning else ""
+def suffix(config: str) -> str:
+    """The name suffix of the collections, sets and models of a protocol configuration."""
+    check_configuration(config)
+    return CONFIGURATIONS[config]
+
+
+def check_configuration(config: str) -> str:
+    """`config` if the protocol trains under it, else an InputError naming those it does."""
+    if config not in CONFIGURATIONS:
+        raise InputError(f"configuration '{config}': the protocol collects and trains under "
+                         f"{', '.join(CONFIGURATIONS)}")
+    return config
+
+
+def has_reasoning(config: str) -> bool:
+    """Whether a protocol configuration searches with symmetry reasoning (and so collects at `reasoning_k`)."""
+    return check_configuration(config) != CONFIGURATION
 
 _SOURCE_ROOT = Path(__file__).resolve().parents[2]  # the repository when running from a source tree
 _PACKAGE_ROOT = Path(__file__).resolve().parent     # an installed wheel carries maps/ here (pyproject.toml)
@@ -103,15 +120,15 @@ class ProtocolMap:
     def ml_o(self) -> str:
         return self.model("ml-o")
 
-    def collected_k(self, reasoning: bool = False) -> int:
+    def collected_k(self, config: str = CONFIGURATION) -> int:
         """Agents in the collected (training and test) instances: k, or reasoning_k with symmetry reasoning."""
-        return self.reasoning_k if reasoning else self.k
+        return self.reasoning_k if has_reasoning(config) else self.k
 
-    def model(self, kind: str, reasoning: bool = False) -> str:
-        """The model (and merged set) name of kind 'ml-s', 'ml-o' or 'test': `<stem>-<kind>[-tcr]`."""
+    def model(self, kind: str, config: str = CONFIGURATION) -> str:
+        """The model (and merged set) name of kind 'ml-s', 'ml-o' or 'test': `<stem>-<kind>[-tcr|-tcrch]`."""
         if kind not in ("ml-s", "ml-o", "test"):
             raise InputError(f"unknown training set '{kind}': ml-s, ml-o or test")
-        return f"{self.stem}-{kind}{suffix(reasoning)}"
+        return f"{self.stem}-{kind}{suffix(config)}"
 
     def seeds(self, which: str) -> list[int]:
         return seeds(which)
@@ -126,12 +143,12 @@ class ProtocolMap:
         raise InputError(f"{self.path}: the {self.short} map is not under {' or '.join(str(r) for r in roots)} "
                          "(run from the repository root or pass its path)")
 
-    def folder(self, which: str, data: os.PathLike | str = "data", reasoning: bool = False,
+    def folder(self, which: str, data: os.PathLike | str = "data", config: str = CONFIGURATION,
                follow: bool = False) -> Path:
-        """Where the collection of set `which` lives: `<data>/<short>-<which>[-tcr]`; `follow`: the one collected
-        following a learned model (`<data>/<short>-<which>[-tcr]-follow`, DAgger's data)."""
+        """Where the collection of set `which` under `config` lives: `<data>/<short>-<which><suffix>`; `follow`: the
+        one collected following a learned model (`<data>/<short>-<which><suffix>-follow`, DAgger's data)."""
         seeds(which)
-        return Path(data) / f"{self.short}-{which}{suffix(reasoning)}{FOLLOW_SUFFIX if follow else ''}"
+        return Path(data) / f"{self.short}-{which}{suffix(config)}{FOLLOW_SUFFIX if follow else ''}"
 
 
 # In the paper's order (Section 6): warehouse, room, maze, random, city, game.

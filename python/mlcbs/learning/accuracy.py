@@ -1,7 +1,7 @@
 """The paper's Table 2: how well ML-S and ML-O rank the conflicts of each map's test set, beside the paper.
 
     python -m mlcbs.learning.accuracy [--data data] [--maps random room ...] [--models DIR] [--out results/table2/table2.md]
-                             [--reasoning]
+                             [--config CBSH2-WDG+T+C+R]
 
 For every protocol map (mlcbs.protocol) whose test set has been collected and merged
 (`python -m mlcbs.learning.collect --protocol MAP --set test`, then `--training-set test`: the CT nodes that O1
@@ -11,8 +11,8 @@ the paper and SVMrank) and the top-pick accuracy, each as the mean over test nod
 over instances (each instance's node mean counted once), with the paper's values beside them. Two references
 come from the test set alone: the mean share of a node's conflicts labelled 1 (what a random pick's top-pick
 accuracy would be) and the top-pick accuracy of O0's order (cardinal first, then semi-cardinal, then the
-earliest). A map without a test set or a model is listed as such. With --reasoning, the models and test sets
-collected with symmetry reasoning (`<map>-ml-s-tcr`, `<map>-test-tcr`; mlcbs.protocol).
+earliest). A map without a test set or a model is listed as such. With --config, the models and test sets
+of the collections under that configuration (`<map>-ml-s-tcr`, `<map>-test-tcr` for CBSH2-WDG+T+C+R; mlcbs.protocol).
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ from mlcbs.errors import reports_input_errors
 from mlcbs.files import InputError, read_csv_table, write_new
 from mlcbs.model_files import load_model, model_path
 from mlcbs.learning.o0_order import SIDECAR_COLUMNS, o0_keys
+from mlcbs.learning.collect import add_config_argument
 from mlcbs.learning.ranker import instance_of_qid, load_svmrank, metrics
 
 # Table 2 of the paper (percent), per model (trained on the same map, ML-S; on the other maps, ML-O) and map.
@@ -55,14 +56,14 @@ def references(test: Path, data=None) -> dict:
             "o0_top_pick": float(o0_pick["label"].mean())}
 
 
-def table(data: Path, maps: list[str], models_dir: Path | None, reasoning: bool = False) -> list[dict]:
+def table(data: Path, maps: list[str], models_dir: Path | None, config: str = protocol.CONFIGURATION) -> list[dict]:
     rows = []
     for short in maps:
         m = protocol.get(short)
-        test = data / f"{m.model('test', reasoning)}.svmrank"
+        test = data / f"{m.model('test', config)}.svmrank"
         test_data = load_svmrank(test) if test.is_file() else None  # once, for the references and both models
         refs = references(test, test_data) if test_data is not None else {}
-        for kind, name in (("ML-S", m.model("ml-s", reasoning)), ("ML-O", m.model("ml-o", reasoning))):
+        for kind, name in (("ML-S", m.model("ml-s", config)), ("ML-O", m.model("ml-o", config))):
             row = {"map": short, "model": kind, "paper_swapped": PAPER_SWAPPED[kind][short],
                    "paper_top_pick": PAPER_TOP_PICK[kind][short], **refs}
             ref = models_dir / f"{name}.json" if models_dir is not None else name
@@ -105,11 +106,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--maps", nargs="+", default=list(protocol.SHORT_NAMES), choices=list(protocol.SHORT_NAMES))
     p.add_argument("--models", type=Path, help="a folder of <map>-ml-s.json / -ml-o.json (default: the shipped)")
     p.add_argument("--out", type=Path, help="also write the table (Markdown) here; refuses an existing file")
-    p.add_argument("--reasoning", action="store_true", help="the models and test sets with symmetry reasoning (-tcr)")
+    add_config_argument(p, "the models and test sets of the collections under this configuration")
     a = p.parse_args(argv)
     if a.out is not None and a.out.exists():   # before the work, not after it
         raise InputError(f"{a.out}: already exists; refusing to overwrite it (move it or give another --out)")
-    text = markdown(table(a.data, a.maps, a.models, a.reasoning))
+    text = markdown(table(a.data, a.maps, a.models, a.config))
     print(text)
     if a.out is not None:
         write_new(a.out, text + "\n")

@@ -14,7 +14,7 @@ The paper's protocol (mlcbs.protocol: maps, k, seeds, caps and quotas in one pla
     python -m mlcbs.learning.collect --protocol random --training-set ml-s [--data data]   # data/<stem>-ml-s
     python -m mlcbs.learning.collect --protocol random --training-set ml-o                 # the five other maps
     python -m mlcbs.learning.collect --protocol random --training-set test                 # data/<stem>-test
-    python -m mlcbs.learning.collect --protocol random --set train --reasoning             # data/random-train-tcr
+    python -m mlcbs.learning.collect --protocol random --set train --config CBSH2-WDG+T+C+R   # data/random-train-tcr
     python -m mlcbs.learning.collect --protocol random --set train --follow random-20-20-25-v1-ml-s
                                                                        # data/random-train-follow (DAgger)
 
@@ -64,12 +64,22 @@ from mlcbs.files import InputError, publish, read_bytes, read_rows, read_text
 
 
 # The settings a manifest row records; a folder is resumed only with the same ones.
-SETTINGS = ("selector", "label_rule", "label_fraction", "time_limit", "max_nodes_per_instance", "reasoning", "clock",
+SETTINGS = ("selector", "label_rule", "label_fraction", "time_limit", "max_nodes_per_instance", "config", "clock",
             "follow")
 # Their values when not given, and in rows written before the setting existed.
 DEFAULTS = {"selector": "o1", "label_rule": "paper", "label_fraction": 0.2, "time_limit": 60.0,
-            "max_nodes_per_instance": 0, "reasoning": False, "clock": "wall", "follow": ""}
-LATER_SETTINGS = ("reasoning", "clock", "follow")  # rows written before these existed had their defaults
+            "max_nodes_per_instance": 0, "config": protocol.CONFIGURATION, "clock": "wall", "follow": ""}
+LATER_SETTINGS = ("config", "clock", "follow")  # rows written before these existed had their defaults
+
+
+def row_setting(row: dict, key: str) -> str:
+    """A manifest row's setting (LATER_SETTINGS: its default in rows written before it existed; `config` in rows
+    written before it, from their `reasoning` column: symmetry reasoning on or off)."""
+    if key in row:
+        return row[key]
+    if key == "config" and "reasoning" in row:
+        return protocol.REASONING_CONFIGURATION if row["reasoning"] == "True" else protocol.CONFIGURATION
+    return str(DEFAULTS[key])
 
 
 def followed_name(model: str) -> str:
@@ -80,14 +90,15 @@ def followed_name(model: str) -> str:
 
 def collect_instance(job: InstanceSpec, out_dir: Path, time_limit: float = 60.0, selector: str = "o1",
                      label_fraction: float = 0.2, label_rule: str = "paper", max_nodes_per_instance: int = 0,
-                     threads: int = 0, reasoning: bool = False, clock: str = "wall", follow: str = "") -> dict:
+                     threads: int = 0, config: str = protocol.CONFIGURATION, clock: str = "wall",
+                     follow: str = "") -> dict:
     """Solves one random instance (InstanceSpec.random) following `selector`, recording it, and returns its manifest row. `follow` (a model's
     name or file) follows that linear ranker instead (selector 'linear'): the data of the states the learned
     selector reaches, still labelled by O1's scores (DAgger's data; mlcbs.learning.protocol_models --followed). With
     max_nodes_per_instance > 0, at most that many nodes are written and the solve stops once they are
     (status node_limit). `threads` score each node's children (0: all cores); the data do not depend on it.
-    With `reasoning`, the search (and the lookahead that scores the conflicts) uses target, corridor and rectangle
-    reasoning (protocol.REASONING). `clock` is the time limit's ("cpu": the process's CPU seconds, all threads, so
+    `config` is the configuration of the search and of the lookahead that scores the conflicts, one the protocol
+    trains under (protocol.CONFIGURATIONS). `clock` is the time limit's ("cpu": the process's CPU seconds, all threads, so
     that what an instance records does not depend on the machine's load; best with threads=1)."""
     if job.seed is None:
         raise InputError(f"{job.scen_path}: collection draws random instances (InstanceSpec.random), one per seed")
@@ -97,7 +108,7 @@ def collect_instance(job: InstanceSpec, out_dir: Path, time_limit: float = 60.0,
     # A followed model runs under the collection's configuration: the same model or the map's model trained for it
     # (a model trained for another warns: mlcbs.solve's binding).
     choice = {"model": follow} if follow else {"selector": selector}
-    config = protocol.REASONING_CONFIGURATION if reasoning else protocol.CONFIGURATION
+    protocol.check_configuration(config)
     final = {ext: out_dir / f"{job.name}.{ext}" for ext in ("svmrank", "csv")}
     for p in final.values():  # a job not in the manifest: its files are left by a run killed before its row
         p.unlink(missing_ok=True)
@@ -117,7 +128,7 @@ def collect_instance(job: InstanceSpec, out_dir: Path, time_limit: float = 60.0,
             "hl_expanded": result.stats["hl_expanded"], "runtime_s": result.stats["runtime_s"],
             "time_oracle_s": result.stats["time_oracle_s"], "selector": selector, "label_rule": label_rule,
             "label_fraction": label_fraction, "time_limit": time_limit,
-            "max_nodes_per_instance": max_nodes_per_instance, "reasoning": reasoning, "clock": clock,
+            "max_nodes_per_instance": max_nodes_per_instance, "config": config, "clock": clock,
             "follow": followed_name(follow) if follow else ""}
 
 
@@ -139,8 +150,8 @@ def check_settings(out_dir: Path, options: dict) -> None:
         wanted["follow"] = followed_name(options["follow"])
     for row in read_rows(manifest):
         for key, value in wanted.items():
-            if key in LATER_SETTINGS and key not in row:  # written before the setting existed: its default
-                row[key] = str(DEFAULTS[key])
+            if key in LATER_SETTINGS:
+                row[key] = row_setting(row, key)
             if key in row and not _same_setting(row[key], value):
                 raise InputError(f"{manifest}: {row['name']} was collected with {key}={row[key]}, not {value}; "
                                  "collect into a new folder")
@@ -234,7 +245,8 @@ def _with_reasoning_column(instances: list, header: list[str], rows: list[dict])
     within a node). Training does not read the column."""
     if REASONING_COLUMN in header:
         return instances, header, rows
-    split = UNKNOWN_REASONING if any(row.get("reasoning") == "True" for row in rows) else "none"
+    reasoned = any(row_setting(row, "config") != protocol.CONFIGURATION for row in rows)
+    split = UNKNOWN_REASONING if reasoned else "none"
     upgraded = [(name, [(lines, [[*r, split] for r in sidecar]) for lines, sidecar in nodes])
                 for name, nodes in instances]
     return upgraded, [*header, REASONING_COLUMN], rows
@@ -370,24 +382,24 @@ def print_shares(shares: list[Share], out: TextIO, quota: int | None = None) -> 
 DAGGER_SUFFIX = "-dagger"  # the merged ML-S set with the followed model's states
 
 
-def set_name(name: str, kind: str, reasoning: bool = False, followed: bool = False) -> str:
+def set_name(name: str, kind: str, config: str = protocol.CONFIGURATION, followed: bool = False) -> str:
     """A merged protocol set's name under the data folder: the model's (`<stem>-ml-s[-tcr]`, ...), `-dagger` added
     for ML-S with the followed model's states."""
     if followed and kind != "ml-s":
         raise InputError(f"{kind}: only ML-S is trained on the states its own model reaches (followed)")
-    return protocol.get(name).model(kind, reasoning) + (DAGGER_SUFFIX if followed else "")
+    return protocol.get(name).model(kind, config) + (DAGGER_SUFFIX if followed else "")
 
 
 def protocol_jobs(name: str, which: str, root: os.PathLike | str | None = None,
-                  reasoning: bool = False) -> list[InstanceSpec]:
+                  config: str = protocol.CONFIGURATION) -> list[InstanceSpec]:
     """The collection jobs of a protocol map's training or test set (mlcbs.protocol), at the k of the collections
-    with or without symmetry reasoning."""
+    under `config` (with or without symmetry reasoning)."""
     if which not in protocol.COLLECTED_SETS:
         raise InputError(f"set '{which}' is not collected: one of {', '.join(protocol.COLLECTED_SETS)} "
                          "(validation and evaluation instances are for solving runs)")
     m = protocol.get(name)
     map_file = str(m.map_file(root))
-    return [InstanceSpec.random(map_file, m.collected_k(reasoning), s) for s in m.seeds(which)]
+    return [InstanceSpec.random(map_file, m.collected_k(config), s) for s in m.seeds(which)]
 
 
 def protocol_options() -> dict:
@@ -399,41 +411,41 @@ def protocol_options() -> dict:
 def build_training_set(name: str, kind: str, data: os.PathLike | str = "data", into: Path | None = None,
                        seed: int = protocol.MERGE_SEED, max_per_instance: int | None = None,
                        log: TextIO | None = None, shares: list[Share] | None = None,
-                       reasoning: bool = False, followed: bool = False) -> tuple[Path, int]:
+                       config: str = protocol.CONFIGURATION, followed: bool = False) -> tuple[Path, int]:
     """Merges a protocol data set from the collected folders under `data` (`<data>/<short>-train`, ...):
     kind 'ml-s': ML_S_NODES nodes from the map's own training set; 'ml-o': ML_O_NODES_PER_MAP from each of the
     five other maps' training sets; 'test': the map's whole test set. Each with the protocol's per-instance
     cap unless `max_per_instance` is given. Written to `into` (default `<data>/<model name>` or
-    `<data>/<stem>-test`); returns (into, nodes). With `reasoning`, the folders and the set of the collections with
-    symmetry reasoning (`-tcr`, mlcbs.protocol). `followed` (ML-S only): also ML_S_NODES nodes of the training
+    `<data>/<stem>-test`); returns (into, nodes). The folders and the set are those of the collections under
+    `config` (named with its suffix, mlcbs.protocol). `followed` (ML-S only): also ML_S_NODES nodes of the training
     instances collected following the learned model (`<short>-train-follow`, DAgger's aggregated set), into
     `<data>/<model name>-dagger`."""
     m = protocol.get(name)
-    default = set_name(name, kind, reasoning, followed)
+    default = set_name(name, kind, config, followed)
     if kind == "ml-s":
-        sources, quota = [m.folder("train", data, reasoning)], protocol.ML_S_NODES
+        sources, quota = [m.folder("train", data, config)], protocol.ML_S_NODES
         if followed:
-            sources.append(m.folder("train", data, reasoning, follow=True))
+            sources.append(m.folder("train", data, config, follow=True))
         cap = max_per_instance or protocol.ML_S_MAX_PER_INSTANCE
     elif kind == "ml-o":
-        sources = [o.folder("train", data, reasoning) for o in protocol.others(name)]
+        sources = [o.folder("train", data, config) for o in protocol.others(name)]
         quota, cap = protocol.ML_O_NODES_PER_MAP, max_per_instance or protocol.ML_O_MAX_PER_INSTANCE
     else:
-        sources, quota, cap = [m.folder("test", data, reasoning)], None, max_per_instance
+        sources, quota, cap = [m.folder("test", data, config)], None, max_per_instance
     into = Path(into) if into is not None else Path(data) / default
     n = merge(sources, into, seed=seed, max_per_instance=cap, quota=quota, log=log, shares=shares)
     return into, n
 
 
-def training_set(name: str, kind: str, data: os.PathLike | str = "data", reasoning: bool = False,
+def training_set(name: str, kind: str, data: os.PathLike | str = "data", config: str = protocol.CONFIGURATION,
                  followed: bool = False) -> Path:
     """The merged protocol set's .svmrank (build_training_set's default place), merged first if it is not there. A
     merge is deterministic, so one published meanwhile by another process (two model searches started at once)
     is the same set and is taken."""
-    path = Path(data) / f"{set_name(name, kind, reasoning, followed)}.svmrank"
+    path = Path(data) / f"{set_name(name, kind, config, followed)}.svmrank"
     if not path.is_file():
         try:
-            build_training_set(name, kind, data, reasoning=reasoning, followed=followed)
+            build_training_set(name, kind, data, config=config, followed=followed)
         except InputError:
             if not path.is_file():
                 raise
@@ -454,6 +466,14 @@ def _positive(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be a positive integer, got {text}")
     return value
+
+
+def add_config_argument(parser: argparse.ArgumentParser, what: str) -> None:
+    """--config: one of the protocol's configurations (with --protocol, the folders, sets and models named with
+    its suffix)."""
+    names = ", ".join(f"{c} ({s or 'no suffix'})" for c, s in protocol.CONFIGURATIONS.items())
+    parser.add_argument("--config", choices=list(protocol.CONFIGURATIONS), default=protocol.CONFIGURATION,
+                        metavar="NAME", help=f"{what}: {names}; default {protocol.CONFIGURATION}")
 
 
 def _count(text: str) -> int:
@@ -501,13 +521,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--sample-seed", type=int, default=protocol.MERGE_SEED, help="merge: the sampling seed")
     p.add_argument("--clock", choices=["wall", "cpu"], default="wall",
                    help="the time limit's clock (cpu: the process's CPU seconds, independent of the machine's load)")
-    p.add_argument("--reasoning", action="store_true",
-                   help="collect with target, corridor and rectangle reasoning on (feature schema 2's reasoning "
-                        "features); with --protocol, the folders and sets named with -tcr")
+    add_config_argument(p, "collect under this configuration")
     a = p.parse_args(argv)
     if a.protocol is not None and a.training_set is not None:
         into, n = build_training_set(a.protocol, a.training_set, a.data, a.into, a.sample_seed, a.max_per_instance,
-                                     log=sys.stdout, reasoning=a.reasoning)
+                                     log=sys.stdout, config=a.config)
         print(f"{into}.svmrank, {into}.csv: {n} nodes")
         return 0
     if a.merge:
@@ -520,14 +538,14 @@ def main(argv: list[str] | None = None) -> int:
         p.error("--follow follows a model: it needs no --selector")
     selector = "linear" if a.follow else a.selector or "o1"
     options = {"selector": selector, "label_fraction": a.label_fraction, "label_rule": a.label_rule,
-               "reasoning": a.reasoning, "clock": a.clock, "follow": a.follow}
+               "config": a.config, "clock": a.clock, "follow": a.follow}
     if a.protocol is not None:
         if a.set is None:
             p.error("--protocol needs --set (to collect) or --training-set (to merge)")
         if a.map is not None or a.k is not None or a.seeds is not None:
             p.error("--protocol sets the map, --k and --seeds itself")
-        jobs = protocol_jobs(a.protocol, a.set, reasoning=a.reasoning)[:a.instances]
-        out = a.out or protocol.get(a.protocol).folder(a.set, a.data, a.reasoning, follow=bool(a.follow))
+        jobs = protocol_jobs(a.protocol, a.set, config=a.config)[:a.instances]
+        out = a.out or protocol.get(a.protocol).folder(a.set, a.data, a.config, follow=bool(a.follow))
         options.update(protocol_options())
     else:
         if a.map is None or a.k is None or a.out is None:

@@ -3,7 +3,7 @@
     python -m mlcbs.learning.protocol_models --protocol random [--kinds ml-s ml-o] [--data data]
                                     [--out python/mlcbs/shipped_models] [--C 0.01] [--label-fraction 0.2]
                                     [--label-ties equal|o0]
-                                    [--reasoning] [--followed]
+                                    [--config CBSH2-WDG+T+C+R+CH] [--followed]
 
 For each kind it merges the training set (`<data>/<map>-ml-s` from the map's own `<data>/<map>-train`, or
 `-ml-o` from the five other maps' training folders, with the protocol's quotas and caps) and the map's test
@@ -12,9 +12,9 @@ labels recomputed for `--label-fraction` when it is not the collected one, or wi
 of equal O1 score ranked by O0's order, as the O1 oracle picks; mlcbs.learning.ranker.relabel); and writes
 `<out>/<model name>.json`. The provenance is read, not typed: maps, k and seeds from the protocol, and the
 collection's oracle, time limit, node cap and label fraction from the manifests of the folders the set was
-merged from (which must agree). An existing model file is never overwritten. With --reasoning, from the
-collections with target, corridor and rectangle reasoning (`<data>/<map>-train-tcr`, ...), into
-`<model name>-tcr.json` (mlcbs.protocol), for solving with that reasoning on.
+merged from (which must agree). An existing model file is never overwritten. With --config, from the collections
+under that configuration (`<data>/<map>-train-tcr` for CBSH2-WDG+T+C+R, ...: mlcbs.protocol.CONFIGURATIONS), into
+`<model name><suffix>.json`, a model that runs under that configuration.
 
 DAgger (--followed, ML-S): a model imitates O1 on the states O1 visits, but searches through the states it
 reaches itself, where its mistakes compound. Collecting the training instances again following the model
@@ -31,8 +31,9 @@ from pathlib import Path
 
 import numpy as np
 
+from mlcbs._core import configurations
 from mlcbs import protocol
-from mlcbs.learning.collect import DEFAULTS, LATER_SETTINGS, SETTINGS, training_set
+from mlcbs.learning.collect import SETTINGS, add_config_argument, row_setting, training_set
 from mlcbs.errors import reports_input_errors
 from mlcbs.files import InputError, read_rows
 from mlcbs.model_files import Provenance, save_model
@@ -69,7 +70,7 @@ def _one_setting_each(folders: list[Path]) -> dict:
         for row in read_rows(manifest):
             for key, values in seen.items():
                 # A row written before a later setting existed was collected at its default.
-                values.add(row[key] if key in row or key not in LATER_SETTINGS else str(DEFAULTS[key]))
+                values.add(row_setting(row, key))
     mixed = {key: sorted(values) for key, values in seen.items() if len(values) > 1}
     if mixed:
         raise InputError(f"{', '.join(map(str, folders))}: collected with different settings {mixed}")
@@ -79,20 +80,27 @@ def _one_setting_each(folders: list[Path]) -> dict:
     return one
 
 
+def reasoning_of(config: str) -> dict | None:
+    """The symmetry reasoning a configuration searches with, as the provenance records it (None: none)."""
+    options = configurations()[config]
+    on = {name: options[name] for name in ("target", "corridor", "rectangle")}
+    return on if any(on.values()) else None
+
+
 def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fraction: float | None,
-                reasoning: bool = False, followed: bool = False, label_ties: str = "equal") -> Path:
+                config: str = protocol.CONFIGURATION, followed: bool = False, label_ties: str = "equal") -> Path:
     m = protocol.get(name)
-    model_name = m.model(kind, reasoning)
+    model_name = m.model(kind, config)
     target = out / f"{model_name}.json"
     if target.exists():
         raise InputError(f"{target}: already exists; refusing to overwrite it")
     sources = [m] if kind == "ml-s" else protocol.others(name)
-    settings = collection_settings([s.folder("train", data, reasoning) for s in sources],
-                                   [m.folder("train", data, reasoning, follow=True)] if followed else [])
-    if settings.get("reasoning", "False") != str(reasoning):
-        raise InputError(f"{m.folder('train', data, reasoning)}: collected with reasoning={settings['reasoning']}")
+    settings = collection_settings([s.folder("train", data, config) for s in sources],
+                                   [m.folder("train", data, config, follow=True)] if followed else [])
+    if settings["config"] != config:
+        raise InputError(f"{m.folder('train', data, config)}: collected under {settings['config']}, not {config}")
     collected_fraction = float(settings["label_fraction"])
-    paths = {which: training_set(name, which, data, reasoning, followed=followed and which == kind)
+    paths = {which: training_set(name, which, data, config, followed=followed and which == kind)
              for which in (kind, "test")}
     fraction = collected_fraction if label_fraction is None else label_fraction
     train_data, test_data = load_svmrank(paths[kind]), load_svmrank(paths["test"])
@@ -104,7 +112,7 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
     found = {"train": metrics(train_data, weights), "test": metrics(test_data, weights, instance_of_qid(paths["test"]))}
     provenance = Provenance(
         maps=[s.stem for s in sources],
-        k=m.collected_k(reasoning) if kind == "ml-s" else {s.stem: s.collected_k(reasoning) for s in sources},
+        k=m.collected_k(config) if kind == "ml-s" else {s.stem: s.collected_k(config) for s in sources},
         seeds=protocol.seeds("train") if kind == "ml-s" else {s.stem: protocol.seeds("train") for s in sources},
         oracle=settings["selector"], followed=settings.get("followed"), time_limit_s=float(settings["time_limit"]),
         clock=settings["clock"],
@@ -114,8 +122,8 @@ def train_model(name: str, kind: str, data: Path, out: Path, c: float, label_fra
                   "max_per_instance": protocol.ML_S_MAX_PER_INSTANCE if kind == "ml-s" else protocol.ML_O_MAX_PER_INSTANCE,
                   "pairs_per_query": training["pairs_per_query"], "seed": protocol.MERGE_SEED},
         train=data_set(paths[kind], train_data, found["train"]), test=data_set(paths["test"], test_data, found["test"]),
-        reasoning=protocol.REASONING if reasoning else None)
-    save_model(target, weights, training, found, provenance=provenance)
+        reasoning=reasoning_of(config))
+    save_model(target, weights, training, found, provenance=provenance, configuration=config)
     print(f"{target}: trained on {found['train']['queries']} nodes ({100 * float(np.mean(train_data.y)):.1f}% of the "
           f"conflicts labelled 1); test ({found['test']['queries']} nodes): swapped pairs "
           f"{100 * found['test']['swapped_pairs']:.2f}%, top pick {100 * found['test']['top_pick_accuracy']:.2f}%")
@@ -133,7 +141,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--label-fraction", type=float, help="default: the collected one")
     p.add_argument("--label-ties", choices=LABEL_TIES, default="equal",
                    help="equal O1 scores: equal labels (the paper's) or ranked by O0's order (o0), as O1 picks")
-    p.add_argument("--reasoning", action="store_true", help="from the collections with symmetry reasoning (-tcr)")
+    add_config_argument(p, "from the collections under this configuration, a model for it")
     p.add_argument("--followed", action="store_true",
                    help="ML-S: also from the training instances collected following the current model "
                         "(<map>-train-follow: mlcbs.learning.collect --follow), DAgger's aggregated set (<stem>-ml-s-dagger)")
@@ -141,7 +149,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.followed and a.kinds != ["ml-s"]:
         p.error("--followed trains ML-S only: give --kinds ml-s")
     for kind in a.kinds:
-        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction, a.reasoning, a.followed, a.label_ties)
+        train_model(a.protocol, kind, a.data, a.out, a.C, a.label_fraction, a.config, a.followed, a.label_ties)
     return 0
 
 
