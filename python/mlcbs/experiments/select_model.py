@@ -5,7 +5,7 @@ both criteria. Other label fractions relabel the collected data from the O1 scor
 
     python -m mlcbs.experiments.select_model --protocol random [--C 0.001 0.01 0.1 1 10] [--label-fractions 0.1 0.2 0.5]
                                  [--label-ties equal|o0] [--time-limit 20] [--k K] [--instances N] [--o0-when-cardinals] [--followed]
-                                 [--out DIR]
+                                 [--config CBSH2-WDG+T+C+R+CH] [--out DIR]
 
 The training set is `<data>/<map>-ml-s`, or with --followed DAgger's `<data>/<map>-ml-s-dagger`
 (mlcbs.learning.protocol_models), merged from the collected folders when not there yet, and the imitation metrics come
@@ -14,13 +14,15 @@ training, test and evaluation) at the map's collection k (or --k), each solve li
 --time-limit CPU seconds. With --o0-when-cardinals, every model is also tried with that option (O0 picks at the
 nodes with two or more cardinal conflicts), a second policy to choose from. For each C it prints the test set's
 swapped pairs and top-pick accuracy (imitation), and the solved count and mean CT nodes expanded on the
-validation instances solved by every model and by CBSH2-WDG, with the geometric mean of each model's ratio to
-CBSH2-WDG's CT nodes there (search). The chosen model is the one with the lowest geometric-mean ratio among the
+validation instances solved by every model and by O0 (CBSH2-WDG), with the geometric mean of each model's ratio
+to O0's CT nodes there (search). The chosen model is the one with the lowest geometric-mean ratio among the
 models that solve the most: the measure the evaluation reports (`mlcbs.experiments.report`'s ratios), under which every
 instance counts once, where the mean CT nodes (the choice before) follow the few hardest instances. `--instances N`
 uses the first N validation seeds. `--label-ties o0` ranks conflicts of equal O1 score by O0's order for the labels,
 as the O1 oracle picks among them (mlcbs.learning.ranker.relabel); with a small fraction (0.01) only O1's own pick is
-labelled 1. Models are written to --out as `<map>-ml-s-C<C>-f<fraction>[-ties-o0].json`.
+labelled 1. Models are written to --out as `<map>-ml-s-C<C>-f<fraction>[-ties-o0].json`. With --config (one of
+mlcbs.protocol.CONFIGURATIONS), the sets collected under it (`<data>/<map>-ml-s-tcrch`, ...) train models that
+search under it, against its own O0 run as the baseline.
 """
 
 from __future__ import annotations
@@ -32,7 +34,8 @@ from pathlib import Path
 import numpy as np
 
 from mlcbs import protocol
-from mlcbs.learning.collect import training_set
+from mlcbs._core import configurations
+from mlcbs.learning.collect import add_config_argument, training_set
 from mlcbs.runs import Job, run_job
 from mlcbs.errors import reports_input_errors
 from mlcbs.files import InputError
@@ -42,10 +45,10 @@ from mlcbs.experiments.report import log_ratios
 
 
 def search_figures(map_path: Path, k: int, weights: list | None, time_limit: float, seeds,
-                   o0_when_cardinals: bool = False) -> list[dict]:
-    """One validated solve per validation seed (the runner's run_job), CBSH2-WDG or the linear model, on the
-    CPU clock (the choice does not depend on what else the machine runs)."""
-    options = {"time_limit": time_limit, "clock": "cpu"}
+                   o0_when_cardinals: bool = False, config: str = protocol.CONFIGURATION) -> list[dict]:
+    """One validated solve per validation seed (the runner's run_job) under `config`, with its O0 or the linear
+    model, on the CPU clock (the choice does not depend on what else the machine runs)."""
+    options = {**configurations()[config], "time_limit": time_limit, "clock": "cpu"}
     if weights is not None:
         options.update(selector="linear", linear_weights=weights, o0_when_cardinals=o0_when_cardinals)
     rows = [run_job(Job(str(map_path), f"random:{s}", k, "validation", options)) for s in seeds]
@@ -82,6 +85,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--followed", action="store_true",
                    help="train on the set with the followed model's states (<map>-ml-s-dagger, mlcbs.learning.protocol_models)")
     p.add_argument("--out", type=Path, default=Path("data/models"))
+    add_config_argument(p, "train on the sets collected under this configuration and search under it")
     a = p.parse_args(argv)
     m = protocol.get(a.protocol)
     seeds = list(protocol.seeds("validation"))
@@ -89,12 +93,13 @@ def main(argv: list[str] | None = None) -> int:
         if not 1 <= a.instances <= len(seeds):
             raise InputError(f"--instances must be between 1 and {len(seeds)}, the validation seeds, not {a.instances}")
         seeds = seeds[:a.instances]
-    train_path = training_set(a.protocol, "ml-s", a.data, followed=a.followed)
-    test_path = training_set(a.protocol, "test", a.data)
+    train_path = training_set(a.protocol, "ml-s", a.data, a.config, followed=a.followed)
+    test_path = training_set(a.protocol, "test", a.data, a.config)
     collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
-    k = a.k or m.k
+    k = a.k or m.collected_k(a.config)
+    baseline = a.config
     policies = [False, True] if a.o0_when_cardinals else [False]
-    results = {"CBSH2-WDG": search_figures(m.map_file(), k, None, a.time_limit, seeds)}
+    results = {baseline: search_figures(m.map_file(), k, None, a.time_limit, seeds, config=a.config)}
     imitation = {}
     for fraction in a.label_fractions:
         train_data = relabel(collected_train, train_path, fraction, ties=a.label_ties)
@@ -107,23 +112,24 @@ def main(argv: list[str] | None = None) -> int:
             imitation[(fraction, c)] = metrics(test_data, weights, instance_of_qid(test_path))
             for hybrid in policies:
                 results[(fraction, c, hybrid)] = search_figures(m.map_file(), k, [float(w) for w in weights],
-                                                                a.time_limit, seeds, hybrid)
+                                                                a.time_limit, seeds, hybrid, a.config)
             ties = "" if a.label_ties == "equal" else f"-ties-{a.label_ties}"
             out = a.out / f"{train_path.stem}-C{c:g}-f{fraction:g}{ties}.json"
             if not out.exists():
                 save_model(out, weights, settings, {"train": metrics(train_data, weights), "test": imitation[(fraction, c)]},
-                           provenance=Provenance(maps=[m.stem], k=m.k, seeds=protocol.seeds("train"), C=c,
-                                                 label_fraction=fraction, label_ties=a.label_ties))
+                           provenance=Provenance(maps=[m.stem], k=m.collected_k(a.config), seeds=protocol.seeds("train"),
+                                                 C=c, label_fraction=fraction, label_ties=a.label_ties),
+                           configuration=a.config)
     n = len(seeds)
     common = [i for i in range(n) if all(runs[i]["solved"] for runs in results.values())]
     print(f"{m.short} k={k}: {n} validation instances, {len(common)} solved by every model")
     print(f"{'model':<26} {'test swapped %':>14} {'test top pick %':>15} {'solved':>7} {'mean CT nodes':>14} "
-          f"{'CT nodes / CBSH2':>16} {'mean runtime s':>14}")
+          f"{'CT nodes / O0':>16} {'mean runtime s':>14}")
     best = None
     for name, runs in results.items():
         solved = sum(r["solved"] for r in runs)
         nodes = float(np.mean([runs[i]["nodes"] for i in common])) if common else float("nan")
-        ratio = ratio_to_baseline(runs, results["CBSH2-WDG"], common)
+        ratio = ratio_to_baseline(runs, results[baseline], common)
         secs = float(np.mean([runs[i]["runtime_s"] for i in common])) if common else float("nan")
         im = imitation.get(name[:2]) if not isinstance(name, str) else None
         sw = f"{100 * im['swapped_pairs']:.2f}" if im else "-"
