@@ -214,6 +214,12 @@ def test_every_solver_config_is_named_as_the_engine_names_its_options():
             assert job.config == "ML-S" + variant
         assert app.job_from(app.settings_of(compose("config", overrides=["solver=ml-s", "map=random-20-20-25-v1"]))
                             ).config == "ML-S"
+        # So is O0's lookahead over its top 5.
+        for solver, shortlist, name in (("cbsh2-tcr-ch", 5, "CBSH2-WDG+T+C+R+CH+shortlist5"),
+                                        ("cbsh2-tcr-ch", 0, "CBSH2-WDG+T+C+R+CH"), ("cbsh2", 3, "CBSH2-WDG+shortlist3")):
+            job = app.job_from(app.settings_of(compose("config", overrides=[
+                f"solver={solver}", "map=random-20-20-25-v1", f"solver.shortlist={shortlist}"])))
+            assert job.config == name
 
 
 def test_map_paths_resolve_outside_the_clone(tmp_path, monkeypatch):

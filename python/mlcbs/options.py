@@ -9,7 +9,7 @@ from typing import Any, Optional
 
 from mlcbs import _core
 
-__all__ = ["OPTIONS", "PYTHON_TYPES", "learned_variant", "option_defaults", "options_markdown", "solve", "solver_name"]
+__all__ = ["OPTIONS", "PYTHON_TYPES", "selector_variant", "option_defaults", "options_markdown", "solve", "solver_name"]
 
 OPTIONS: list[dict] = _core.option_table()  # name, flag, type, default, help; min/max or choices
 PYTHON_TYPES = {"bool": bool, "int": int, "float": float, "str": str, "list[float]": "list[float]"}  # the table's types
@@ -40,12 +40,14 @@ def solver_name(config: Optional[str] = None, **options: Any) -> str:
     return _core.solver_name(config=config, **options)
 
 
-def learned_variant(options: dict) -> str:
-    """What the engine's name adds to the learned selector for a variant of the paper's (`+o0cardinals`,
-    `+shortlist5`); "" for the paper's selector and for every other. A result of a variant carries it in its name."""
-    if options.get("selector") != "linear":
-        return ""
-    return solver_name(**options).partition("+ML")[2]
+def selector_variant(options: dict) -> str:
+    """What the engine's name adds to a selector for a variant of it: of the learned selector (`+o0cardinals`,
+    `+shortlist5`), or of another with a shortlist (O0's `+shortlist5`); "" for the plain selector. A result of a
+    variant carries it in its name."""
+    if options.get("selector") == "linear":
+        return solver_name(**options).partition("+ML")[2]
+    full, plain = solver_name(**options), solver_name(**{**options, "shortlist": 0})
+    return full[len(plain):] if full.startswith(plain) else ""
 
 
 def solve(instance: _core.Instance, *, config: Optional[str] = None, model: Optional[str] = None,

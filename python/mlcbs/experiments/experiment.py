@@ -41,7 +41,7 @@ from mlcbs.files import InputError, read_text
 from mlcbs import _core
 from mlcbs._core import DEFAULT_CONFIGURATION, configurations
 from mlcbs.model_files import is_model_name, models, shipped_models_dir
-from mlcbs.options import OPTIONS, PYTHON_TYPES, learned_variant, option_defaults
+from mlcbs.options import OPTIONS, PYTHON_TYPES, option_defaults, selector_variant
 from mlcbs.runs import Job, check_results_file, is_done, record, run_job
 
 log = logging.getLogger("mlcbs.experiments.experiment")
@@ -300,9 +300,9 @@ def job_from(settings: ExperimentConfig) -> Job:
     bound = bound_model(settings)
     model = None if bound is None else bound["name"] if is_model_name(model_of(settings)) else bound["path"]
     options = solve_options(settings, bound)
-    # A variant of the learned selector is named as one (ML-S+o0cardinals), never in the paper's method's place.
+    # A variant of a selector is named as one (ML-S+o0cardinals, CBSH2-WDG+shortlist5), never in the plain one's place.
     name = settings.solver.name
-    variant = learned_variant(options)
+    variant = selector_variant(options)
     if variant and not name.endswith(variant):
         name += variant
     return Job(map_path, scen_of(settings), k_of(settings), name, options, model=model)

@@ -44,7 +44,7 @@ import pandas as pd
 from mlcbs.errors import reports_input_errors
 from mlcbs.files import InputError, parse_json, read_rows, write_replacing
 from mlcbs import protocol
-from mlcbs.options import learned_variant
+from mlcbs.options import selector_variant
 
 REQUIRED = ["map", "scen", "k", "solver", "status", "runtime_s", "hl_expanded"]
 BOOTSTRAP = 10_000
@@ -109,9 +109,10 @@ def _short(v) -> str:
 
 
 def _named_variant(solver: str, job: str) -> str:
-    """The name of what ran: a learned selector's variant recorded under the paper's method's name (rows written
-    before a job was named by its variant: ML-S run with o0_when_cardinals) gets the variant's name, ML-S+o0cardinals."""
-    variant = learned_variant(json.loads(job).get("options", {})) if job else ""
+    """The name of what ran: a selector's variant recorded under the plain selector's name (rows written before a
+    job was named by its variant: ML-S run with o0_when_cardinals, O0 with a shortlist) gets the variant's name,
+    ML-S+o0cardinals, CBSH2-WDG+T+C+R+CH+shortlist5."""
+    variant = selector_variant(json.loads(job).get("options", {})) if job else ""
     return solver + variant if variant and not solver.endswith(variant) else solver
 
 
