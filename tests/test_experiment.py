@@ -189,7 +189,7 @@ def test_every_solver_config_is_named_as_the_engine_names_its_options():
     from mlcbs.experiments import experiment as app
     inst = mlcbs.Instance.random(mlcbs.Grid.load(REPO / "maps" / "paper" / "random-20-20-25-v1.map"), 6, 1)
     names = sorted(p.stem for p in (app.config_dir() / "solver").glob("*.yaml"))
-    assert {"cbsh2", "cbsh2-tcr", "ml-s", "ml-s-tcr", "ml-o-tcr"} <= set(names)
+    assert {"cbsh2", "cbsh2-tcr", "ml-s", "ml-s-tcr", "ml-o-tcr", "ml-s-tcrch", "ml-o-tcrch"} <= set(names)
     with initialize_config_dir(config_dir=str(app.config_dir()), version_base=None):
         for name in names:
             settings = app.settings_of(compose("config", overrides=[f"solver={name}", "map=random-20-20-25-v1"]))

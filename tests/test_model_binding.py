@@ -15,7 +15,7 @@ from conftest import MAPS, REPO
 
 EXE = shutil.which("mlcbs")
 MAP, SCEN = MAPS / "random-32-32-20.map", MAPS / "random-32-32-20-random-1.scen"
-PLAIN, TCR = "random-20-20-25-v1-ml-s", "random-20-20-25-v1-ml-s-tcr"
+PLAIN, TCR, DEFAULT = "random-20-20-25-v1-ml-s", "random-20-20-25-v1-ml-s-tcr", "random-20-20-25-v1-ml-s-tcrch"
 
 
 def cli(*args):
@@ -43,10 +43,12 @@ def nodes_of(done: subprocess.CompletedProcess) -> int:
 def test_models_know_the_configuration_they_were_trained_for():
     assert mlcbs.read_model(PLAIN).configuration == "CBSH2-WDG"
     assert mlcbs.read_model(TCR).configuration == "CBSH2-WDG+T+C+R"
+    assert mlcbs.read_model(DEFAULT).configuration == mlcbs.DEFAULT_CONFIGURATION == "CBSH2-WDG+T+C+R+CH"
     assert mlcbs.read_model(REPO / "tests/fixtures/model_without_provenance.json").configuration == "CBSH2-WDG"
 
 
-@pytest.mark.parametrize("model, configuration", [(PLAIN, "CBSH2-WDG"), (TCR, "CBSH2-WDG+T+C+R")])
+@pytest.mark.parametrize("model, configuration", [(PLAIN, "CBSH2-WDG"), (TCR, "CBSH2-WDG+T+C+R"),
+                                                  (DEFAULT, "CBSH2-WDG+T+C+R+CH")])
 def test_a_model_alone_runs_its_configuration_at_both_doors(model, configuration):
     done = cli("--model", model)
     result, said = python(model=model)
@@ -60,6 +62,10 @@ def test_asking_for_another_configuration_takes_the_maps_model_trained_for_it():
     assert solver_of(done) == result.solver == f"CBSH2-WDG+T+C+R+ML:{TCR}"
     assert f"using {TCR}, trained for CBSH2-WDG+T+C+R" in done.stderr and f"using {TCR}" in said[0]
     assert nodes_of(done) == result.stats["hl_expanded"] == nodes_of(cli("--model", TCR))
+    # The default's own model, from either sibling.
+    for model in (PLAIN, TCR):
+        done = cli("--model", model, "--config", "CBSH2-WDG+T+C+R+CH")
+        assert solver_of(done) == f"CBSH2-WDG+T+C+R+CH+ML:{DEFAULT}" and f"using {DEFAULT}" in done.stderr
 
 
 @pytest.mark.parametrize("forced, python_options", [(["--config", "CBSH2-WDG+T"], {"config": "CBSH2-WDG+T"}),
@@ -102,6 +108,8 @@ def test_hydra_runs_ml_s_under_its_models_configuration():
         assert app.solve_options(plain)["target"] is False and app.job_from(plain).model == PLAIN
         tcr = app.settings_of(compose("config", overrides=["solver=ml-s-tcr", "map=random-20-20-25-v1"]))
         assert app.solve_options(tcr)["rectangle"] is True and app.job_from(tcr).model == TCR
+        default = app.settings_of(compose("config", overrides=["solver=ml-s-tcrch", "map=random-20-20-25-v1"]))
+        assert app.solve_options(default)["clusters"] is True and app.job_from(default).model == DEFAULT
         asked = app.settings_of(compose("config", overrides=["solver=ml-s", "solver.config=CBSH2-WDG+T+C+R",
                                                              "map=random-20-20-25-v1"]))
         assert app.solve_options(asked)["corridor"] is True and app.job_from(asked).model == TCR

@@ -109,7 +109,7 @@ def test_the_ranker_command_records_provenance(tmp_path):
 
 
 def test_shipped_models_by_name_and_by_path():
-    assert SHIPPED in mlcbs.models() and all(re.fullmatch(r".+-ml-[so](-tcr)?", n) for n in mlcbs.models())
+    assert SHIPPED in mlcbs.models() and all(re.fullmatch(r".+-ml-[so](-tcr|-tcrch)?", n) for n in mlcbs.models())
     m = mlcbs.read_model(SHIPPED)
     assert m.provenance.maps == ["random-20-20-25-v1"] and m.name == SHIPPED
     old = mlcbs.read_model(REPO / "tests" / "fixtures" / "model_without_provenance.json")
