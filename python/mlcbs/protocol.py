@@ -88,6 +88,7 @@ def has_reasoning(config: str) -> bool:
     """Whether a protocol configuration searches with symmetry reasoning (and so collects at `reasoning_k`)."""
     return check_configuration(config) != CONFIGURATION
 
+
 _SOURCE_ROOT = Path(__file__).resolve().parents[2]  # the repository when running from a source tree
 _PACKAGE_ROOT = Path(__file__).resolve().parent     # an installed wheel carries maps/ here (pyproject.toml)
 
