@@ -62,14 +62,22 @@ def test_folders_collected_with_other_settings_are_refused(tmp_path, capsys):
     assert "different settings" in err and "max_nodes_per_instance" in err
 
 
-def test_ml_s_with_reasoning_from_the_tcr_folders(tmp_path, capsys):
+def train_ml_s_under(config, tmp_path):
+    """ML-S of random from training seeds 1, 5 and test seed 29 collected under `config`: (data, models, model path)."""
     data, out = tmp_path / "data", tmp_path / "models"
     out.mkdir()
-    collect_into(data / "random-train-tcr", [1, 5], config=protocol.REASONING_CONFIGURATION)
-    collect_into(data / "random-test-tcr", [29], config=protocol.REASONING_CONFIGURATION)
+    suffix = protocol.suffix(config)
+    collect_into(data / f"random-train{suffix}", [1, 5], config=config)
+    collect_into(data / f"random-test{suffix}", [29], config=config)
     assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out),
-                 "--config", "CBSH2-WDG+T+C+R"]) == 0
-    model = mlcbs.read_model(out / "random-20-20-25-v1-ml-s-tcr.json")
+                 "--config", config]) == 0
+    return data, out, out / f"random-20-20-25-v1-ml-s{suffix}.json"
+
+
+def test_ml_s_with_reasoning_from_the_tcr_folders(tmp_path, capsys):
+    data, out, path = train_ml_s_under(protocol.REASONING_CONFIGURATION, tmp_path)
+    assert path.name == "random-20-20-25-v1-ml-s-tcr.json"
+    model = mlcbs.read_model(path)
     assert model.schema_version == mlcbs.FEATURE_SCHEMA_VERSION == 2
     assert model.configuration == "CBSH2-WDG+T+C+R"
     assert model.provenance.reasoning == {"target": True, "corridor": True, "rectangle": True}
@@ -86,13 +94,8 @@ def test_ml_s_with_reasoning_from_the_tcr_folders(tmp_path, capsys):
 def test_ml_s_under_the_default_configuration_runs_under_it(tmp_path, monkeypatch):
     """The default's collections (`-tcrch`) make a model whose file names its configuration, the cluster heuristic
     included (the provenance's reasoning alone would say CBSH2-WDG+T+C+R), and every door runs it under it."""
-    data, out = tmp_path / "data", tmp_path / "models"
-    out.mkdir()
-    collect_into(data / "random-train-tcrch", [1, 5], config=protocol.DEFAULT_CONFIGURATION)
-    collect_into(data / "random-test-tcrch", [29], config=protocol.DEFAULT_CONFIGURATION)
-    assert main(["--protocol", "random", "--kinds", "ml-s", "--data", str(data), "--out", str(out),
-                 "--config", "CBSH2-WDG+T+C+R+CH"]) == 0
-    path = out / "random-20-20-25-v1-ml-s-tcrch.json"
+    _, out, path = train_ml_s_under(protocol.DEFAULT_CONFIGURATION, tmp_path)
+    assert path.name == "random-20-20-25-v1-ml-s-tcrch.json"
     assert mlcbs.read_model(path).configuration == "CBSH2-WDG+T+C+R+CH"
     instance = mlcbs.Instance.random(mlcbs.Grid.load(str(MAP)), 18, 3)
     assert mlcbs.solve(instance, model=str(path), time_limit=SAFETY_TIME_LIMIT).solver == \

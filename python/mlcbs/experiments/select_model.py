@@ -14,8 +14,8 @@ training, test and evaluation) at the map's collection k (or --k), each solve li
 --time-limit CPU seconds. With --o0-when-cardinals, every model is also tried with that option (O0 picks at the
 nodes with two or more cardinal conflicts), a second policy to choose from. For each C it prints the test set's
 swapped pairs and top-pick accuracy (imitation), and the solved count and mean CT nodes expanded on the
-validation instances solved by every model and by O0 (CBSH2-WDG), with the geometric mean of each model's ratio
-to O0's CT nodes there (search). The chosen model is the one with the lowest geometric-mean ratio among the
+validation instances solved by every model and by O0 (under CBSH2-WDG unless --config), with the geometric
+mean of each model's ratio to O0's CT nodes there (search). The chosen model is the one with the lowest geometric-mean ratio among the
 models that solve the most: the measure the evaluation reports (`mlcbs.experiments.report`'s ratios), under which every
 instance counts once, where the mean CT nodes (the choice before) follow the few hardest instances. `--instances N`
 uses the first N validation seeds. `--label-ties o0` ranks conflicts of equal O1 score by O0's order for the labels,
@@ -97,9 +97,8 @@ def main(argv: list[str] | None = None) -> int:
     test_path = training_set(a.protocol, "test", a.data, a.config)
     collected_train, collected_test = load_svmrank(train_path), load_svmrank(test_path)
     k = a.k or m.collected_k(a.config)
-    baseline = a.config
     policies = [False, True] if a.o0_when_cardinals else [False]
-    results = {baseline: search_figures(m.map_file(), k, None, a.time_limit, seeds, config=a.config)}
+    results = {a.config: search_figures(m.map_file(), k, None, a.time_limit, seeds, config=a.config)}
     imitation = {}
     for fraction in a.label_fractions:
         train_data = relabel(collected_train, train_path, fraction, ties=a.label_ties)
@@ -129,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
     for name, runs in results.items():
         solved = sum(r["solved"] for r in runs)
         nodes = float(np.mean([runs[i]["nodes"] for i in common])) if common else float("nan")
-        ratio = ratio_to_baseline(runs, results[baseline], common)
+        ratio = ratio_to_baseline(runs, results[a.config], common)
         secs = float(np.mean([runs[i]["runtime_s"] for i in common])) if common else float("nan")
         im = imitation.get(name[:2]) if not isinstance(name, str) else None
         sw = f"{100 * im['swapped_pairs']:.2f}" if im else "-"
