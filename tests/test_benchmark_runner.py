@@ -9,7 +9,7 @@ import pandas as pd
 
 import mlcbs
 from conftest import REPO, SAFETY_TIME_LIMIT
-from benchmarks import builds, learned, shortlist_cost
+from benchmarks import builds, learned, safe_intervals, shortlist_cost
 from mlcbs.experiments.report import commonly_solved_table, cost_disagreements, node_ratio
 from mlcbs.runs import Job, run_jobs
 from mlcbs.configs import CONFIGS
@@ -82,6 +82,17 @@ def test_shortlist_cost_benchmark_prints_a_ratio_per_seed(capsys):
     rows = [line.split() for line in lines if line.split() and line.split()[0] in ("2001", "2002")]
     assert len(rows) == 2 and all(float(r[1]) > 0 and float(r[2]) > 0 and float(r[3]) > 0 for r in rows)
     assert lines[-1].startswith("geometric mean time ratio per CT node: ")
+
+
+def test_safe_intervals_benchmark_compares_the_two_low_levels(capsys):
+    # Two quick instances of a 32x32 random map under O0; both searches must solve them at the same cost.
+    args = ["--map", str(REPO / "maps" / "movingai" / "random-32-32-20.map"), "--k", "20", "--seeds", "1-2",
+            "--model", "none", "--time-limit", str(SAFETY_TIME_LIMIT)]
+    assert safe_intervals.main(args) == 0
+    lines = capsys.readouterr().out.splitlines()
+    rows = [line.split() for line in lines if line.split() and line.split()[0] in ("1", "2")]
+    assert len(rows) == 2 and all(r[1] == r[4] == "opt" for r in rows)
+    assert lines[-1].startswith("geometric mean runtime ratio where both solve: ") and "(2 instances)" in lines[-1]
 
 
 def test_builds_benchmark_times_two_builds_and_flags_a_different_search(tmp_path, capsys):

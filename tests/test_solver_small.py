@@ -30,6 +30,9 @@ CONFIGS["CBSH2-WDG+shortlist"] = dict(heuristic="wdg", selector="o0", shortlist=
 CONFIGS["CBSH2-WDG+CH"] = dict(heuristic="wdg", clusters=True)
 CONFIGS["CBSH2-WDG+T+C+R+CH"] = mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+R+CH"]
 CONFIGS["CBSH2-WDG+CH+o1"] = dict(heuristic="wdg", selector="o1", clusters=True)
+# The low level by safe intervals, alone and under the default.
+CONFIGS["CBSH2-WDG+SIPP"] = dict(heuristic="wdg", safe_intervals=True)
+CONFIGS["CBSH2-WDG+T+C+R+CH+SIPP"] = {**mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+R+CH"], "safe_intervals": True}
 
 
 # The hand-made instances below need at most a few dozen CT nodes with every configuration.
@@ -154,6 +157,8 @@ NODE_LIMITS = {
     "CBSH2-WDG+CH": 14_000,       # [3,898] spread 255
     "CBSH2-WDG+T+C+R+CH": 3_200,  # [905] spread 266
     "CBSH2-WDG+CH+o1": 12_000,    # [3,331] spread 255
+    "CBSH2-WDG+SIPP": 20_000,     # as CBSH2-WDG: on these maps agents rarely wait long enough for safe intervals
+    "CBSH2-WDG+T+C+R+CH+SIPP": 3_200,
 }
 # On the cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100

@@ -50,7 +50,7 @@ void ConstraintTable::add(const Constraint& c) {
       c.kind != ConstraintKind::Barrier)
     extended_ = true;
   auto add_vertex = [this](int loc, int t) {
-    vertex_.insert(vertex_key(loc, t), 1);
+    if (vertex_.insert(vertex_key(loc, t), 1)) vertex_states_.emplace_back(loc, t);
     mark_time(vertex_times_, t);
     if (loc == goal_) last_goal_constraint_ = std::max(last_goal_constraint_, t);
   };
@@ -61,6 +61,7 @@ void ConstraintTable::add(const Constraint& c) {
     case ConstraintKind::Edge:
       move_.insert(move_key(c.loc, c.loc2, c.t, width_), 1);
       mark_time(move_times_, c.t);
+      edge_times_.push_back(c.t);
       break;
     case ConstraintKind::LengthAtMost:
       latest_arrival_ = std::min(latest_arrival_, c.t);

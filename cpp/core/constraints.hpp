@@ -118,6 +118,10 @@ class ConstraintTable {
   int latest_time() const { return latest_; }
   // VertexFrom constraints: (cell, the earliest time it is forbidden from on).
   const std::vector<std::pair<int, int>>& closed_from() const { return blocked_from_; }
+  // Every (cell, time) a vertex, Range or Barrier constraint forbids, each once, in the order added.
+  const std::vector<std::pair<int, int>>& vertex_states() const { return vertex_states_; }
+  // The times of the edge constraints, in the order added (repeats possible).
+  const std::vector<int>& edge_times() const { return edge_times_; }
 
  private:
   // Whether bit t is set: the times at which some constraint of the kind exists. The low level asks about every
@@ -138,6 +142,8 @@ class ConstraintTable {
   int earliest_arrival_ = 0, latest_arrival_ = kUnbounded;
   bool arrival_by_move_ = false, goal_blocked_ = false, extended_ = false;
   FlatMap vertex_, move_;  // keys only
+  std::vector<std::pair<int, int>> vertex_states_;  // vertex_'s keys as (cell, time), for per-cell views
+  std::vector<int> edge_times_;
   // VertexFrom: (cell, the earliest time it is forbidden from), one entry per cell. Few (one per target conflict
   // the agent had to give way in) and usually none: a vector that allocates nothing until it is needed.
   std::vector<std::pair<int, int>> blocked_from_;

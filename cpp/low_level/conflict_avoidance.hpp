@@ -33,11 +33,15 @@ class ConflictAvoidanceTable {
   int resting_conflicts(int goal, int t, const Path* own) const;
   // After this time step no other agent moves.
   int horizon() const { return horizon_; }
+  // The times some path is at `cell` while travelling (the planning agent's old path included), and the time an
+  // agent starts resting there (kNever: none): where step_conflicts() at the cell can change.
+  const std::vector<int>& visit_times(int cell) const { return visits_[cell]; }
+  int rest_from(int cell) const { return cells_[cell].rest_from; }
+  static constexpr int kNever = 1 << 30;
 
  private:
   void apply(const Path& path, int delta);
 
-  static constexpr int kNever = 1 << 30;
   int width_;
   int horizon_ = 0;
   std::vector<const Path*> paths_;

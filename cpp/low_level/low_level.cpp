@@ -27,6 +27,10 @@ struct Worse {
 }  // namespace
 
 Path SpaceTimeAStar::find_path(const PathRequest& r, const Deadline& deadline) {
+  // Safe intervals only where the agent must wait long for its goal: there a step-by-step search visits every
+  // (cell, time) of the wait, and elsewhere its inner loop is the faster one.
+  if (use_safe_intervals_ && r.constraints->goal_holding_time() - (*r.distance_to_goal)[r.start] > kLongWait)
+    return safe_intervals_.find_path(r, deadline);
   // Two instances of one search: the plain one for vertex and edge constraints alone (nearly every call), and
   // one that also honours length and vertex-from constraints, so that the plain inner loop pays nothing for them.
   auto run = [&](bool depth_first, std::uint64_t& budget) {

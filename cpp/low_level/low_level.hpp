@@ -11,28 +11,26 @@
 #include "core/solution.hpp"
 #include "low_level/closing_cells.hpp"
 #include "low_level/conflict_avoidance.hpp"
+#include "low_level/path_request.hpp"
+#include "low_level/safe_intervals.hpp"
 
 namespace mlcbs {
 
-struct PathRequest {
-  int start, goal;
-  const std::vector<int>* distance_to_goal;    // exact BFS distances from every cell to `goal`
-  const ConstraintTable* constraints;
-  const ConflictAvoidanceTable* avoid = nullptr;  // optional tie-breaking table
-  const Path* own_old_path = nullptr;            // excluded from `avoid`
-};
-
 class SpaceTimeAStar {
  public:
-  explicit SpaceTimeAStar(const Grid& grid) : grid_(grid), closing_(grid) {}
+  explicit SpaceTimeAStar(const Grid& grid) : grid_(grid), closing_(grid), safe_intervals_(grid) {}
 
   // A shortest path that respects the constraints and, among those, has the fewest conflicts in `avoid` (unless
   // the tie-break budget runs out, see find_path). Empty when the agent cannot reach its goal. Polls the deadline
   // (throws TimeLimitReached).
   Path find_path(const PathRequest& request, const Deadline& deadline);
 
-  std::uint64_t expanded() const { return expanded_; }
-  std::uint64_t generated() const { return generated_; }
+  std::uint64_t expanded() const { return expanded_ + safe_intervals_.expanded(); }
+  std::uint64_t generated() const { return generated_ + safe_intervals_.generated(); }
+  // Whether find_path plans by safe intervals (safe_intervals.hpp) the agents that must wait more than kLongWait
+  // steps for their goal (a length or vertex constraint there), instead of time step by time step.
+  void set_safe_intervals(bool on) { use_safe_intervals_ = on; }
+  static constexpr int kLongWait = 20;
   // Expansions a search spends with fewest conflicts first before it starts again depth first (at least 1;
   // ~0 never gives up).
   void set_tie_break_budget(std::uint64_t expansions) { tie_break_budget_ = expansions > 0 ? expansions : 1; }
@@ -58,6 +56,8 @@ class SpaceTimeAStar {
   std::vector<Entry> open_;
   FlatMap closed_;
   ClosingCells closing_;  // extended searches: the bound under VertexFrom constraints, its distance maps cached
+  SafeIntervalSearch safe_intervals_;
+  bool use_safe_intervals_ = false;
 };
 
 }  // namespace mlcbs

@@ -70,6 +70,8 @@ std::vector<OptionSpec> make_table() {
                           "costs add their extra cost to the heuristic's bound"));
   t.push_back(flag_option("bypass", "bypass", &SolverOptions::bypass,
                           "adopt equally cheap child paths with fewer conflicts"));
+  t.push_back(flag_option("safe_intervals", "safeIntervals", &SolverOptions::safe_intervals,
+                          "plan single agents by safe intervals (SIPP): waits cost no search, paths cost the same"));
   for (const ReasoningType& r : reasoning_types())
     t.push_back({r.name, r.name, 0, OptionType::Flag, 0, 1, false, nullptr, r.help,
                  [mark = r.mark](SolverOptions& o, const OptionValue& v) { o.reasoning.set(mark, std::get<bool>(v)); },

@@ -23,6 +23,7 @@ std::string solver_name(const SolverOptions& o) {
   if (!plain && !o.bypass) name += "-nobypass";
   if (o.selector->takes_weights && o.o0_when_cardinals) name += "+o0cardinals";
   if (o.shortlist > 0) name += "+shortlist" + std::to_string(o.shortlist);
+  if (o.safe_intervals) name += "+SIPP";
   return name;
 }
 

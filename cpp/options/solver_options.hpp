@@ -29,6 +29,7 @@ struct SolverOptions {
   const HeuristicType* heuristic = &default_heuristic();  // none | cg | dg | wdg
   bool clusters = false;          // the cluster bound on top of the heuristic (cluster_bound.hpp)
   bool bypass = true;
+  bool safe_intervals = false;    // the low level plans by safe intervals (safe_intervals.hpp), not step by step
   // The reasoning modules switched on (each an option of its registry entry's name, reasoning_types()); none: plain
   // splits as in the paper.
   ReasoningSet reasoning;

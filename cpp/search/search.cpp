@@ -502,6 +502,7 @@ Path Search::plan(Worker& w, int agent, const ConstraintSet& constraints, const 
   ++w.stats.ll_calls;
   const PathRequest request{problem_.starts[agent], problem_.goals[agent], problem_.distance_to_goal[agent], &table,
                             avoid, old_path};
+  w.astar.set_safe_intervals(options_.safe_intervals);
   return w.astar.find_path(request, deadline_);
 }
 

@@ -271,6 +271,7 @@ def solve(instance: Instance, *, config: str | None = None, model: str | os.Path
       selector: str = o0  conflict selection: o0 = cardinal first, earliest, random, or a lookahead oracle: o1 = tightest child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2; linear = a learned ranker (a model) [--selector]
       clusters: bool = true  the cluster heuristic: groups of pairwise independent agents that cannot all keep their costs add their extra cost to the heuristic's bound [--clusterHeuristic]
       bypass: bool = true  adopt equally cheap child paths with fewer conflicts [--bypass]
+      safe_intervals: bool = false  plan single agents by safe intervals (SIPP): waits cost no search, paths cost the same [--safeIntervals]
       target: bool = true  target reasoning: split a conflict with an agent resting at its goal by length constraints [--target]
       corridor: bool = true  corridor reasoning: split a conflict of two agents crossing a corridor (a chain of cells with two neighbours) in opposite directions by range constraints, one agent kept off its exit until the other can have passed [--corridor]
       rectangle: bool = true  rectangle reasoning: split a vertex conflict of two agents crossing a rectangle of equally short paths by barrier constraints, found with the agents' MDDs [--rectangle]

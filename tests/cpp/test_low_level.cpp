@@ -1,6 +1,9 @@
+#include <cstdlib>
+
 #include "check.hpp"
 #include "core/conflict.hpp"
 #include "core/instance.hpp"
+#include "core/rng.hpp"
 #include "low_level/conflict_avoidance.hpp"
 #include "low_level/low_level.hpp"
 
@@ -141,4 +144,119 @@ TEST(checker_rejects_each_kind_of_bad_solution) {
   CHECK(check_solution(inst, {{0, 1, 2}}).find("1 paths for 2 agents") != std::string::npos);
   // An agent resting at its goal blocks later visitors: agent 0 rests at 2 from t = 2, agent 1 comes back at t = 3.
   CHECK(check_solution(inst, {{0, 1, 2}, {2, 5, 5, 2, 1, 0}}).find("both at (2,0) at time 3") != std::string::npos);
+}
+
+namespace {
+
+// The conflicts `path` has with `avoid`, counted as the low level counts them: every step, then resting at the end.
+int conflicts_of(const Path& path, const ConflictAvoidanceTable& avoid) {
+  int n = 0;
+  for (int t = 1; t < static_cast<int>(path.size()); ++t) n += avoid.step_conflicts(path[t - 1], path[t], t, nullptr);
+  return n + avoid.resting_conflicts(path.back(), static_cast<int>(path.size()) - 1, nullptr);
+}
+
+// A random walk of `steps` moves from a random passable cell (it rests where it ends).
+Path random_walk(Rng& rng, const Grid& g, const std::vector<int>& cells, int steps) {
+  Path p{cells[rng.below(cells.size())]};
+  for (int i = 0; i < steps; ++i) {
+    std::vector<int> next{p.back()};
+    for (const int* n = g.neighbours_begin(p.back()); n != g.neighbours_end(p.back()); ++n) next.push_back(*n);
+    p.push_back(next[rng.below(next.size())]);
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST(safe_intervals_find_paths_as_short_as_the_space_time_search_and_as_few_conflicts) {
+  // Random 7 x 7 grids, constraints of every kind at times up to 40 (long waits), three other agents' random walks
+  // to avoid: the same cost, a valid path, and the A*'s conflict count (measured: always; the test allows 2% more).
+  Rng rng(11);
+  int instances = 0, more_conflicts = 0, waits = 0;
+  for (int round = 0; round < 400; ++round) {
+    std::vector<std::string> rows(7, std::string(7, '.'));
+    for (int i = 0; i < 8; ++i) rows[rng.below(7)][rng.below(7)] = '@';
+    const Grid g = Grid::from_rows(rows);
+    std::vector<int> cells;
+    for (int v = 0; v < g.num_cells(); ++v)
+      if (g.passable(v)) cells.push_back(v);
+    const int start = cells[rng.below(cells.size())], goal = cells[rng.below(cells.size())];
+    const std::vector<int> h = g.distances_from(goal);
+    if (h[start] >= Grid::kUnreachable) continue;
+    std::vector<Constraint> cs;
+    const int n = static_cast<int>(rng.below(12));
+    for (int i = 0; i < n; ++i) {
+      const int t = 1 + static_cast<int>(rng.below(40)), v = cells[rng.below(cells.size())];
+      switch (rng.below(7)) {
+        case 0: case 1: cs.push_back({0, ConstraintKind::Vertex, v, -1, t}); break;
+        case 2: {
+          const int* nb = g.neighbours_begin(v);
+          const auto degree = static_cast<std::uint64_t>(g.neighbours_end(v) - nb);
+          if (degree > 0) cs.push_back({0, ConstraintKind::Edge, v, nb[rng.below(degree)], t});
+          break;
+        }
+        case 3: cs.push_back({0, ConstraintKind::LengthMoreThan, goal, -1, t}); break;
+        case 4: cs.push_back({0, ConstraintKind::LengthAtMost, goal, -1, t + 20}); break;
+        case 5: cs.push_back({0, ConstraintKind::VertexFrom, v, -1, t}); break;
+        default: cs.push_back(range_constraint(0, v, t, t + static_cast<int>(rng.below(6)))); break;
+      }
+    }
+    ConstraintTable table(g.width(), goal);
+    for (const Constraint& c : cs) table.add(c);
+    std::vector<Path> others;
+    for (int i = 0; i < 3; ++i) others.push_back(random_walk(rng, g, cells, static_cast<int>(rng.below(45))));
+    ConflictAvoidanceTable avoid(g, 4);
+    for (int i = 0; i < 3; ++i) avoid.set_path(i + 1, &others[i]);
+    const PathRequest request{start, goal, &h, &table, &avoid, nullptr};
+    SpaceTimeAStar astar(g);
+    SafeIntervalSearch sipp(g);
+    astar.set_tie_break_budget(~std::uint64_t(0));
+    const Path a = astar.find_path(request, Deadline(10)), s = sipp.find_path(request, Deadline(10));
+    CHECK_EQ(a.empty(), s.empty());
+    if (a.empty() || s.empty()) continue;
+    ++instances;
+    CHECK_EQ(path_cost(s), path_cost(a));
+    CHECK_EQ(s.front(), start);
+    CHECK_EQ(s.back(), goal);
+    for (std::size_t t = 1; t < s.size(); ++t) {
+      const int d = std::abs(s[t] - s[t - 1]);
+      CHECK(d == 0 || d == 1 || d == g.width());
+      CHECK(g.passable(s[t]));
+      CHECK(!table.blocks_vertex(s[t], static_cast<int>(t)) && !table.blocks_move(s[t - 1], s[t], static_cast<int>(t)));
+    }
+    for (const Constraint& c : cs) CHECK(satisfies(s, c, g.width()));
+    const int ca = conflicts_of(a, avoid), csipp = conflicts_of(s, avoid);
+    CHECK(csipp >= ca);  // the A*'s count is the fewest
+    more_conflicts += csipp > ca;
+    waits += path_cost(a) > h[start] + 10;
+  }
+  CHECK(instances > 250);
+  CHECK(waits > 30);
+  CHECK(more_conflicts * 50 <= instances);
+}
+
+TEST(safe_intervals_wait_out_a_long_goal_hold_in_few_expansions) {
+  // The plateau of astar_past_its_tie_break_budget_searches_depth_first_and_stays_optimal: exact, and small.
+  const Grid g = Grid::from_rows(std::vector<std::string>(12, std::string(12, '.')));
+  const int start = g.id(0, 0), goal = g.id(11, 11);
+  ConstraintTable table(g.width(), goal);
+  table.add({0, ConstraintKind::LengthMoreThan, goal, -1, 150});
+  Path other(162, g.id(11, 10));
+  other[160] = goal;
+  ConflictAvoidanceTable avoid(g, 2);
+  avoid.set_path(1, &other);
+  const std::vector<int> h = g.distances_from(goal);
+  SpaceTimeAStar sipp(g);
+  sipp.set_safe_intervals(true);  // the wait (151 - 22 steps) is long: find_path takes safe intervals
+  const Path p = sipp.find_path({start, goal, &h, &table, &avoid, nullptr}, Deadline(10));
+  CHECK_EQ(path_cost(p), 151);
+  CHECK_EQ(conflicts_of(p, avoid), 1);
+  CHECK(sipp.expanded() < 1000);
+  // A short wait stays with the step-by-step search.
+  ConstraintTable soon(g.width(), goal);
+  soon.add({0, ConstraintKind::LengthMoreThan, goal, -1, 22 + SpaceTimeAStar::kLongWait - 1});
+  SpaceTimeAStar steps(g);
+  steps.set_safe_intervals(true);
+  const Path waited = steps.find_path({start, goal, &h, &soon, nullptr, nullptr}, Deadline(10));
+  CHECK_EQ(path_cost(waited), 22 + SpaceTimeAStar::kLongWait);
 }
