@@ -22,6 +22,7 @@ configuration); a run whose key is there already is skipped, so rerunning a swee
 
 from __future__ import annotations
 
+import faulthandler
 import functools
 import logging
 import math
@@ -410,6 +411,7 @@ def main() -> None:
     """The console script. `--config-dir DIR` (`-cd DIR`) makes DIR the main config folder, with the package's
     configs after it (hydra_plugins.mlcbs_hydra.search_path), so that DIR's files add to or override them."""
     global APP_CONFIG_DIR
+    faulthandler.enable()  # a crash in the engine prints the Python stack: the job it was running
     APP_CONFIG_DIR = str(config_dir())
     args = sys.argv[1:]
     given = None
