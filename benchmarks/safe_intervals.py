@@ -3,8 +3,8 @@
     python -m benchmarks.safe_intervals [--map maps/movingai/maze-128-128-2.map] [--k 20] [--seeds 3010,3016,3021]
                                         [--model maze-128-128-2-ml-s-tcrch] [--time-limit 60]
 
-Each instance (seeded random start/goal pairs; by default three of the evaluation instances of maze-128-128-2 where
-the learned selector's agents wait hundreds of steps for their goals) is solved under the default configuration,
+Each instance (seeded random start/goal pairs; by default three of maze-128-128-2's evaluation instances at the top of
+`main`'s grid, where agents may wait hundreds of steps for their goals) is solved under the default configuration,
 with the model's selector when `--model` names one (`--model none`: O0), once with the space-time A* and once with
 `safe_intervals`, one after the other in this process, on the CPU clock. Prints both searches' status, CT nodes,
 low-level expansions and runtime, and the runtime ratio where both solve; exits 1 if two optimal costs differ.
