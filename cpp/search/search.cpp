@@ -148,6 +148,17 @@ CTNode* Search::make_root() {
   root->id = stats_.hl_generated++;
   const int k = static_cast<int>(problem_.starts.size());
   root->changed.reserve(static_cast<std::size_t>(k));  // the avoidance table points into it
+  // Until the root is kept, a timeout or an unplannable agent destroys it: the table must first forget its paths
+  // (a borrowed table outlives this search, and ~Search clears it through them).
+  struct ForgetUnlessKept {
+    ConflictAvoidanceTable& avoid;
+    const CTNode& root;
+    bool kept = false;
+    ~ForgetUnlessKept() {
+      if (!kept)
+        for (const AgentState& s : root.changed) avoid.clear_path(s.agent);
+    }
+  } guard{avoid_, *root};
   for (int a = 0; a < k; ++a) {
     ConstraintSetPtr constraints = problem_.constraints.empty() ? ConstraintSet::empty() : problem_.constraints[a];
     // Each path avoids those planned before it, as a child's replanning avoids the others' paths.
@@ -167,6 +178,7 @@ CTNode* Search::make_root() {
     for (const auto& m : reasoning_) m->mark(root->conflicts, 0, path_of);
   }
   root->num_conflicts = static_cast<int>(root->conflicts.size());
+  guard.kept = true;
   nodes_.push_back(std::move(root));
   return nodes_.back().get();
 }

@@ -10,11 +10,15 @@
 #include <sstream>
 
 #include "check.hpp"
+#include "core/constraint_set.hpp"
 #include "core/error.hpp"
 #include "core/grid.hpp"
 #include "core/memory.hpp"
 #include "core/output_file.hpp"
 #include "heuristics/vertex_cover.hpp"
+#include "low_level/mdd.hpp"
+#include "options/solver_options.hpp"
+#include "search/search.hpp"
 
 using namespace mlcbs;
 namespace fs = std::filesystem;
@@ -148,4 +152,23 @@ TEST(special_files_and_runaway_lines_are_refused) {
   else
     CHECK_THROWS_WITH(Grid::load((dir / "huge.map").string()), InputError, "map has 1 rows");
   fs::remove_all(dir);
+}
+
+TEST(a_search_that_drops_its_root_leaves_a_borrowed_avoidance_table_empty) {
+  // Agent 2 may never rest at its goal, so the root is dropped after agents 0 and 1 are planned into the table lent
+  // to the search. A search that kept those pointers cleared the table through them when it ended (a timeout
+  // during the root of a WDG pair search did the same): freed memory, which the sanitizer job reports.
+  const Grid g = Grid::from_rows({"......", "......"});
+  const std::vector<int> h0 = g.distances_from(3), h1 = g.distances_from(9), h2 = g.distances_from(5);
+  const ConstraintSetPtr none = ConstraintSet::empty();
+  const ConstraintSetPtr goal_closed = none->with({2, ConstraintKind::VertexFrom, 5, -1, 0});
+  const SearchProblem problem{&g, {0, 1, 2}, {0, 6, 2}, {3, 9, 5}, {&h0, &h1, &h2}, {none, none, goal_closed}, {}, {}};
+  SearchScratch scratch(g, 3);
+  MddCache mdds(g, 1 << 16);
+  const Deadline deadline(10);
+  {
+    Search search(problem, SolverOptions{}, deadline, &mdds, nullptr, nullptr, &scratch);
+    CHECK(search.run(false).status == Status::NoSolution);
+  }
+  CHECK_EQ(scratch.avoid.horizon(), 0);
 }
