@@ -271,7 +271,7 @@ def criteria(f: Frontier) -> list[str]:
         n = len(f.reached(c))
         return f" [partial: {n} of {full_suite} instances reached]" if full_suite and n < full_suite else ""
 
-    reasoning = [c for c in f.configs if c in configs.REASONING or c in configs.CLUSTERS]
+    reasoning = [c for c in f.configs if c in {**configs.REASONING, **configs.CLUSTERS, **configs.SAFE_INTERVALS}]
     if reasoning and REF_FULL not in f.ref_solvers:
         lines += [f"(a) n/a   no {REF_FULL} rows", f"(b) n/a   no {REF_FULL} rows"]
     elif reasoning:
@@ -312,8 +312,7 @@ def chbp_targets(f: Frontier) -> list[str]:
     """The targets past the cluster heuristic, for each reasoning configuration: at least 40 of the frontier suite's 45
     solved (that share of the instances reached), and against CBSH2-RTC-CHBP on the instances both solve at most 1.0x
     its CT nodes and 0.4x its runtime."""
-    reasoning = [c for c in f.configs
-                 if c in configs.REASONING or c in configs.CLUSTERS or c in configs.ML or c in configs.LOOKAHEAD]
+    reasoning = [c for c in f.configs if c in configs.REGISTRY and c not in configs.CONFIGS]
     if REF_CHBP not in f.ref_solvers or not reasoning:
         return []
     lines = [f"targets against {f.label(REF_CHBP)}"]

@@ -30,9 +30,12 @@ CONFIGS["CBSH2-WDG+shortlist"] = dict(heuristic="wdg", selector="o0", shortlist=
 CONFIGS["CBSH2-WDG+CH"] = dict(heuristic="wdg", clusters=True)
 CONFIGS["CBSH2-WDG+T+C+R+CH"] = mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+R+CH"]
 CONFIGS["CBSH2-WDG+CH+o1"] = dict(heuristic="wdg", selector="o1", clusters=True)
+# Area reasoning, alone (it then takes the conflicts rectangles would) and beside the default's reasoning.
+CONFIGS["CBSH2-WDG+A"] = dict(heuristic="wdg", area=True)
+CONFIGS["CBSH2-WDG+T+C+R+A+CH"] = mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+R+A+CH"]
 # The low level by safe intervals, alone and under the default.
 CONFIGS["CBSH2-WDG+SIPP"] = dict(heuristic="wdg", safe_intervals=True)
-CONFIGS["CBSH2-WDG+T+C+R+CH+SIPP"] = {**mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+R+CH"], "safe_intervals": True}
+CONFIGS["CBSH2-WDG+T+C+R+CH+SIPP"] = mlcbs.configs.SAFE_INTERVALS["CBSH2-WDG+T+C+R+CH+SIPP"]
 
 
 # The hand-made instances below need at most a few dozen CT nodes with every configuration.
@@ -159,6 +162,8 @@ NODE_LIMITS = {
     "CBSH2-WDG+CH+o1": 12_000,    # [3,331] spread 255
     "CBSH2-WDG+SIPP": 20_000,     # as CBSH2-WDG: on these maps agents rarely wait long enough for safe intervals
     "CBSH2-WDG+T+C+R+CH+SIPP": 3_200,
+    "CBSH2-WDG+A": 20_000,
+    "CBSH2-WDG+T+C+R+A+CH": 3_200,
 }
 # On the cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100

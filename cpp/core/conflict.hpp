@@ -26,7 +26,9 @@ enum class Cardinality : std::uint8_t { Unknown, Cardinal, SemiCardinal, NonCard
 //             constraints (corridor_reasoning.hpp). Marked from the paths alone; when the agents' constraints make
 //             the range split no better than the plain one, it is split (and classified) as a plain conflict.
 //   Rectangle: a Vertex conflict split by barrier constraints (rectangle_reasoning.hpp), which it carries.
-enum class Reasoning : std::uint8_t { None, Target, Corridor, Rectangle };
+//   Area: a Vertex conflict split by vertex constraints on each agent's exits from an area the agents' MDDs share
+//         in time (area_reasoning.hpp), which it carries.
+enum class Reasoning : std::uint8_t { None, Target, Corridor, Rectangle, Area };
 
 // What one child of a conflict adds: one or more constraints, on one or several agents. Side 0 is the child in
 // which a1 gives way, side 1 the one in which a2 does (and possibly others). A split is sound when every

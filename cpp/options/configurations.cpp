@@ -15,7 +15,8 @@ std::vector<Configuration> make_configurations() {
       {"CBSH-DG", "dg", "o0", true, {}},
       {kPaperBaseline, "wdg", "o0", true, {}},
   };
-  // CBSH2-WDG with each combination of target (T), corridor (C) and rectangle (R) reasoning, one module first.
+  // CBSH2-WDG with each combination of target (T), corridor (C) and rectangle (R) reasoning, one module first; area
+  // reasoning (A) alone.
   for (int size = 1; size <= 3; ++size)
     for (int mask = 1; mask < 8; ++mask) {
       const bool t = mask & 1, c = mask & 2, r = mask & 4;
@@ -29,9 +30,20 @@ std::vector<Configuration> make_configurations() {
     }
   // The strongest reasoning with the cluster bound on top.
   Configuration clusters = out.back();
+  ReasoningSet area;
+  area.set(Reasoning::Area, true);
+  out.push_back({std::string(kPaperBaseline) + "+A", "wdg", "o0", true, area});
   clusters.name += "+CH";
   clusters.clusters = true;
   out.push_back(clusters);
+  Configuration areas = clusters;
+  areas.name = std::string(kPaperBaseline) + "+T+C+R+A+CH";
+  areas.reasoning.set(Reasoning::Area, true);
+  out.push_back(areas);
+  Configuration safe_intervals = clusters;
+  safe_intervals.name += "+SIPP";
+  safe_intervals.safe_intervals = true;
+  out.push_back(safe_intervals);
   return out;
 }
 
@@ -52,6 +64,7 @@ void apply(const Configuration& c, SolverOptions& o) {
   o.bypass = c.bypass;
   o.reasoning = c.reasoning;
   o.clusters = c.clusters;
+  o.safe_intervals = c.safe_intervals;
 }
 
 }  // namespace mlcbs

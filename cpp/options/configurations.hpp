@@ -4,9 +4,10 @@
 // engine gives its options (solver_name()), checked by a test.
 //
 // CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG are the paper's (CBSH2-WDG is its baseline, no symmetry reasoning);
-// CBSH2-WDG+T, +C, +R, +T+C, +T+R, +C+R, +T+C+R add target, corridor and rectangle reasoning; CBSH2-WDG+T+C+R+CH
-// the cluster heuristic on top. Every door's default is kDefaultConfiguration, the strongest measured on the frontier
-// suite (README, Benchmarks).
+// CBSH2-WDG+T, +C, +R, +T+C, +T+R, +C+R, +T+C+R add target, corridor and rectangle reasoning, CBSH2-WDG+A area
+// reasoning; CBSH2-WDG+T+C+R+CH the cluster heuristic on top, CBSH2-WDG+T+C+R+A+CH area reasoning beside those,
+// CBSH2-WDG+T+C+R+CH+SIPP safe-interval planning of long waits. Every door's default is kDefaultConfiguration, the
+// strongest measured on the frontier suite (README, Benchmarks).
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ struct Configuration {
   std::string heuristic, selector;
   bool bypass;
   ReasoningSet reasoning;
-  bool clusters = false;  // the cluster bound (+CH)
+  bool clusters = false;        // the cluster bound (+CH)
+  bool safe_intervals = false;  // safe-interval planning of long waits (+SIPP)
 };
 
 inline constexpr const char* kDefaultConfiguration = "CBSH2-WDG+T+C+R+CH";

@@ -1,5 +1,6 @@
 #include "reasoning/reasoning.hpp"
 
+#include "reasoning/area_reasoning.hpp"
 #include "reasoning/corridor_reasoning.hpp"
 #include "reasoning/rectangle_reasoning.hpp"
 #include "reasoning/target_reasoning.hpp"
@@ -33,6 +34,11 @@ const std::vector<ReasoningType>& reasoning_types() {
        "barrier constraints, found with the agents' MDDs",
        Reasoning::Rectangle, kPlainRank, "is_rectangle", "rectangle_area",
        make<RectangleReasoning>},
+      {"area", "+A",
+       "area reasoning: split a vertex conflict that rectangles leave by vertex constraints on each agent's exits "
+       "from the area where the agents' MDDs meet at the same times, when a search of the MDDs proves that no two "
+       "paths pass both",
+       Reasoning::Area, kPlainRank, nullptr, nullptr, make<AreaReasoning>},
   };
   return types;
 }

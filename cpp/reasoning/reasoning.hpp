@@ -79,8 +79,8 @@ class ReasoningSet {
 // A module by name (its option's too), its part of the solver's name, its place among O0's ranks, its feature columns and
 // what makes it for a search on a grid.
 struct ReasoningType {
-  const char* name;              // "target", "corridor", "rectangle"
-  const char* suffix;            // "+T", "+C", "+R" (solver_name() in cbs.hpp)
+  const char* name;              // "target", "corridor", "rectangle", "area"
+  const char* suffix;            // "+T", "+C", "+R", "+A" (solver_name() in cbs.hpp)
   const char* help;              // one sentence for the option table (option_table.hpp)
   Reasoning mark;                // of the conflicts it splits
   // O0 orders conflicts by class, then by this rank (lower first; plain conflicts have kPlainRank), then by time.
@@ -93,9 +93,9 @@ struct ReasoningType {
   std::unique_ptr<ReasoningModule> (*make)(const Grid& grid);
 };
 inline constexpr int kPlainRank = 2;
-// Every module, in the order the search runs them and the solver's name lists them: target, corridor, rectangle.
-// The order is part of the outputs: target marks first (corridor marks only unmarked conflicts), and rectangle
-// takes only the conflicts the others leave plain once classified.
+// Every module, in the order the search runs them and the solver's name lists them: target, corridor, rectangle,
+// area. The order is part of the outputs: target marks first (corridor marks only unmarked conflicts), rectangle
+// takes only the conflicts the others leave plain once classified, and area those rectangle leaves.
 const std::vector<ReasoningType>& reasoning_types();
 // The entry of the module that marks `mark`'s conflicts; null for None.
 const ReasoningType* reasoning_type(Reasoning mark);

@@ -275,6 +275,7 @@ def solve(instance: Instance, *, config: str | None = None, model: str | os.Path
       target: bool = true  target reasoning: split a conflict with an agent resting at its goal by length constraints [--target]
       corridor: bool = true  corridor reasoning: split a conflict of two agents crossing a corridor (a chain of cells with two neighbours) in opposite directions by range constraints, one agent kept off its exit until the other can have passed [--corridor]
       rectangle: bool = true  rectangle reasoning: split a vertex conflict of two agents crossing a rectangle of equally short paths by barrier constraints, found with the agents' MDDs [--rectangle]
+      area: bool = false  area reasoning: split a vertex conflict that rectangles leave by vertex constraints on each agent's exits from the area where the agents' MDDs meet at the same times, when a search of the MDDs proves that no two paths pass both [--area]
       linear_weights: list[float] = []  the linear selector's weights, one per feature (the executable takes them from --model)
       o0_when_cardinals: bool = false  with a model: O0's pick at nodes with two or more cardinal conflicts, the model's elsewhere [--o0WhenCardinals]
       shortlist: int = 0  O0's or the model's first of its top N conflicts (non-cardinal ones skipped) whose two children both raise the bound g + h (O1's lookahead), else its top pick (0: its top pick) [--shortlist]

@@ -16,11 +16,16 @@ PAPER_NAMES = ("CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG")
 CONFIGS = {name: _ENGINE[name] for name in PAPER_NAMES}
 PAPER = CONFIGS
 
-# The cluster heuristic on top of the strongest reasoning (after Shen et al.'s CHBP, ICAPS 2023).
-CLUSTERS = {name: options for name, options in _ENGINE.items() if options.get("clusters")}
+# The cluster heuristic on top of the strongest reasoning (after Shen et al.'s CHBP, ICAPS 2023), and with area
+# reasoning beside it.
+CLUSTERS = {name: options for name, options in _ENGINE.items() if options["clusters"] and not options["safe_intervals"]}
+
+# Safe-interval planning of long waits on top of the cluster heuristic.
+SAFE_INTERVALS = {name: options for name, options in _ENGINE.items() if options["safe_intervals"]}
 
 # Symmetry reasoning on CBSH2-WDG (issue 9), every combination, in the engine's naming order T, C, R.
-REASONING = {name: options for name, options in _ENGINE.items() if name not in CONFIGS and name not in CLUSTERS}
+REASONING = {name: options for name, options in _ENGINE.items()
+             if name not in CONFIGS and not options["clusters"] and not options["safe_intervals"]}
 
 # The learned selector on top of all three reasonings; the model is chosen per run (a shipped name or a file).
 ML_SUFFIX = "+ML"
@@ -33,7 +38,7 @@ ML = {"CBSH2-WDG+T+C+R+ML": {**REASONING["CBSH2-WDG+T+C+R"], "selector": "linear
 # Boyarski et al.'s f-aware prioritization (AAAI 2021).
 LOOKAHEAD = {"CBSH2-WDG+T+C+R+shortlist5": {**REASONING["CBSH2-WDG+T+C+R"], "shortlist": 5}}
 
-REGISTRY = {**CONFIGS, **REASONING, **CLUSTERS, **ML, **LOOKAHEAD}
+REGISTRY = {**CONFIGS, **REASONING, **CLUSTERS, **SAFE_INTERVALS, **ML, **LOOKAHEAD}
 
 
 def needs_model(name: str) -> bool:

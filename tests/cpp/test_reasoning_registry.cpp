@@ -23,6 +23,7 @@ const Expected kExpected[] = {
     {"target", "+T", Reasoning::Target, 0, "CBSH2-WDG+T"},
     {"corridor", "+C", Reasoning::Corridor, 1, "CBSH2-WDG+C"},
     {"rectangle", "+R", Reasoning::Rectangle, kPlainRank, "CBSH2-WDG+R"},
+    {"area", "+A", Reasoning::Area, kPlainRank, "CBSH2-WDG+A"},
 };
 constexpr std::size_t kModules = sizeof(kExpected) / sizeof(kExpected[0]);
 
@@ -33,7 +34,7 @@ Instance fixture(const std::string& map, const std::string& scen, int k) {
 
 }  // namespace
 
-TEST(reasoning_registry_lists_target_corridor_rectangle_in_order) {
+TEST(reasoning_registry_lists_target_corridor_rectangle_area_in_order) {
   const std::vector<ReasoningType>& types = reasoning_types();
   CHECK_EQ(types.size(), kModules);
   const Grid grid = Grid::from_rows({"...", "...", "..."});
@@ -47,7 +48,8 @@ TEST(reasoning_registry_lists_target_corridor_rectangle_in_order) {
     const auto module = types[i].make(grid);
     CHECK(module->owns() == kExpected[i].owns);
     CHECK(module->for_sub_search()->owns() == kExpected[i].owns);
-    CHECK_EQ(module->upgrades(), kExpected[i].owns == Reasoning::Rectangle);  // rectangle needs every node classified
+    // Rectangle and area reasoning need every node classified.
+    CHECK_EQ(module->upgrades(), kExpected[i].owns == Reasoning::Rectangle || kExpected[i].owns == Reasoning::Area);
     all.reasoning.set(types[i].mark, true);
   }
   const ReasoningModules made = make_reasoning(all, grid);
@@ -56,7 +58,7 @@ TEST(reasoning_registry_lists_target_corridor_rectangle_in_order) {
   CHECK(make_reasoning(SolverOptions{}, grid).empty());
   CHECK_EQ(o0_rank(Reasoning::None), kPlainRank);
   CHECK(reasoning_type(Reasoning::None) == nullptr);
-  CHECK_EQ(solver_name(all), std::string("CBSH2-WDG+T+C+R"));
+  CHECK_EQ(solver_name(all), std::string("CBSH2-WDG+T+C+R+A"));
 }
 
 TEST(each_reasoning_module_alone_names_the_solver_and_changes_the_search) {

@@ -206,36 +206,6 @@ TEST(mdd_cache_keys_on_barriers) {
   CHECK_EQ(cache.hits(), 2u);
 }
 
-namespace {
-
-struct Crossing {
-  Path p1, p2;
-  Mdd m1, m2;
-  Conflict c;
-  bool conflict = false;
-};
-
-// Plans both agents under their constraints, builds their MDDs and takes their first vertex conflict.
-Crossing cross(const Grid& g, int s1, int g1, int s2, int g2, const std::vector<Constraint>& c1 = {},
-               const std::vector<Constraint>& c2 = {}) {
-  Crossing x;
-  x.p1 = astar(g, s1, g1, c1);
-  x.p2 = astar(g, s2, g2, c2);
-  if (x.p1.empty() || x.p2.empty()) return x;
-  x.m1 = mdd(g, s1, g1, path_cost(x.p1), c1);
-  x.m2 = mdd(g, s2, g2, path_cost(x.p2), c2);
-  std::vector<Conflict> found;
-  find_conflicts(0, x.p1, 1, x.p2, found);
-  for (const Conflict& c : found)
-    if (c.kind == ConflictKind::Vertex) {
-      x.c = c;
-      x.conflict = true;
-      break;
-    }
-  return x;
-}
-
-}  // namespace
 
 TEST(rectangle_of_two_agents_crossing_an_open_grid_by_hand) {
   // An empty 8 x 8 grid. a1 (0,2) -> (6,4) and a2 (2,0) -> (4,6) are in one layer (time = x + y - 2 on any
@@ -273,34 +243,6 @@ TEST(rectangle_of_two_agents_crossing_an_open_grid_by_hand) {
                        classify(straight.c, straight.m1, straight.m2)) == nullptr);
 }
 
-namespace {
-
-// Every walk from `start` of exactly `horizon` steps that ends at `goal` (then rests there), pruned by distance.
-std::vector<Path> walks_to(const Grid& g, int start, int goal, int horizon) {
-  const std::vector<int> d = g.distances_from(goal);
-  std::vector<Path> out;
-  Path p{start};
-  std::function<void()> extend = [&]() {
-    const int t = static_cast<int>(p.size()) - 1;
-    if (t == horizon) {
-      if (p.back() == goal) out.push_back(p);
-      return;
-    }
-    const int u = p.back();
-    auto go = [&](int v) {
-      if (d[v] > horizon - t - 1) return;
-      p.push_back(v);
-      extend();
-      p.pop_back();
-    };
-    go(u);
-    for (const int* n = g.neighbours_begin(u); n != g.neighbours_end(u); ++n) go(*n);
-  };
-  if (d[start] <= horizon) extend();
-  return out;
-}
-
-}  // namespace
 
 TEST(rectangle_split_is_sound_against_every_pair_of_conflict_free_paths) {
   // Small grids with random obstacles, random starts and goals, and random vertex constraints on both agents, so

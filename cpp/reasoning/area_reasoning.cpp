@@ -1,0 +1,194 @@
+#include "reasoning/area_reasoning.hpp"
+
+#include <algorithm>
+#include <unordered_set>
+#include <utility>
+
+namespace mlcbs {
+
+namespace {
+
+// Product states the proof may visit before it gives up (a conflict of two long, wide MDDs stays plain).
+constexpr std::size_t kMaxProductStates = 200000;
+// Cells an area may hold before the proposal is dropped.
+constexpr std::size_t kMaxAreaCells = 4096;
+
+// The cells at which the MDD has exactly one node, with that node's level, sorted by cell.
+std::vector<std::pair<int, int>> timed_cells(const Mdd& m) {
+  std::vector<std::pair<int, int>> all;
+  all.reserve(m.num_nodes());
+  for (int level = 0; level <= m.cost(); ++level)
+    for (int node = m.level_begin(level); node < m.level_end(level); ++node) all.push_back({m.loc(node), level});
+  std::sort(all.begin(), all.end());
+  std::vector<std::pair<int, int>> single;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const bool repeated = (i > 0 && all[i - 1].first == all[i].first) ||
+                          (i + 1 < all.size() && all[i + 1].first == all[i].first);
+    if (!repeated) single.push_back(all[i]);
+  }
+  return single;
+}
+
+// The level at which `cell` is timed, -1 when it is not.
+int time_of(const std::vector<std::pair<int, int>>& timed, int cell) {
+  const auto it = std::lower_bound(timed.begin(), timed.end(), std::pair<int, int>{cell, -1});
+  return it != timed.end() && it->first == cell ? it->second : -1;
+}
+
+// The 4-connected component of v among the cells timed at the same level in both MDDs; empty when it outgrows
+// kMaxAreaCells.
+std::unordered_set<int> overlap_area(const Grid& g, int v, const std::vector<std::pair<int, int>>& timed1,
+                                     const std::vector<std::pair<int, int>>& timed2) {
+  std::unordered_set<int> area{v};
+  std::vector<int> frontier{v};
+  while (!frontier.empty()) {
+    const int u = frontier.back();
+    frontier.pop_back();
+    for (const int* n = g.neighbours_begin(u); n != g.neighbours_end(u); ++n) {
+      if (area.count(*n) != 0) continue;
+      const int time = time_of(timed1, *n);
+      if (time < 0 || time != time_of(timed2, *n)) continue;
+      if (area.size() == kMaxAreaCells) return {};
+      area.insert(*n);
+      frontier.push_back(*n);
+    }
+  }
+  return area;
+}
+
+// The MDD's exits from the area (one flag per node): its nodes in it with a child outside, and its goal node there.
+std::vector<char> exits(const Mdd& m, const std::unordered_set<int>& area) {
+  std::vector<char> out(m.num_nodes(), 0);
+  for (int level = 0; level <= m.cost(); ++level)
+    for (int node = m.level_begin(level); node < m.level_end(level); ++node) {
+      if (area.count(m.loc(node)) == 0) continue;
+      bool leaves = level == m.cost();
+      for (const int* c = m.children_begin(node); !leaves && c != m.children_end(node); ++c)
+        leaves = area.count(m.loc(*c)) == 0;
+      out[node] = leaves;
+    }
+  return out;
+}
+
+// Whether some MDD path reaches a marked node from each node (itself marked included).
+std::vector<char> reaches(const Mdd& m, const std::vector<char>& marked) {
+  std::vector<char> out(marked);
+  for (int level = m.cost() - 1; level >= 0; --level)
+    for (int node = m.level_begin(level); node < m.level_end(level); ++node)
+      for (const int* c = m.children_begin(node); !out[node] && c != m.children_end(node); ++c) out[node] = out[*c];
+  return out;
+}
+
+// Whether every path of the MDD passes a marked node (then keeping the agent off them raises its cost).
+bool cuts_every_path(const Mdd& m, const std::vector<char>& marked) {
+  std::vector<char> reached(m.num_nodes(), 0);
+  reached[m.level_begin(0)] = !marked[m.level_begin(0)];
+  for (int level = 0; level < m.cost(); ++level)
+    for (int node = m.level_begin(level); node < m.level_end(level); ++node)
+      if (reached[node])
+        for (const int* c = m.children_begin(node); c != m.children_end(node); ++c) reached[*c] |= !marked[*c];
+  return !reached[m.level_begin(m.cost())];
+}
+
+bool passes(const Path& p, const Mdd& m, const std::vector<char>& marked) {
+  for (int t = 0; t <= std::min(path_cost(p), m.cost()); ++t) {
+    const int node = m.node_at(t, cell_at(p, t));
+    if (node >= 0 && marked[node]) return true;
+  }
+  return false;
+}
+
+ConstraintList vertex_constraints(int agent, const Mdd& m, const std::vector<char>& marked) {
+  ConstraintList out;
+  for (int level = 0; level <= m.cost(); ++level)
+    for (int node = m.level_begin(level); node < m.level_end(level); ++node)
+      if (marked[node]) out.push_back({agent, ConstraintKind::Vertex, m.loc(node), -1, level});
+  return out;
+}
+
+Cardinality class_of(bool cut1, bool cut2) {
+  return cut1 && cut2 ? Cardinality::Cardinal : cut1 || cut2 ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
+}
+
+}  // namespace
+
+bool barriers_exclusive(const Mdd& m1, const std::vector<char>& in1, const Mdd& m2, const std::vector<char>& in2,
+                        std::size_t max_states) {
+  const std::vector<char> reach1 = reaches(m1, in1), reach2 = reaches(m2, in2);
+  const int last = std::min(m1.cost(), m2.cost());
+  std::vector<std::pair<int, int>> level{{m1.level_begin(0), m2.level_begin(0)}}, next;
+  std::size_t states = 0;
+  for (int t = 0; t <= last && !level.empty(); ++t) {
+    next.clear();
+    for (const auto& [n1, n2] : level) {
+      // A pair that can no longer reach both barriers proves nothing either way.
+      if (!reach1[n1] || !reach2[n2]) continue;
+      if (in1[n1] || in2[n2]) return false;  // one at its barrier, the other still able to reach its own
+      if (t == last) continue;
+      for (const int* c1 = m1.children_begin(n1); c1 != m1.children_end(n1); ++c1)
+        for (const int* c2 = m2.children_begin(n2); c2 != m2.children_end(n2); ++c2) {
+          const int u1 = m1.loc(*c1), u2 = m2.loc(*c2);
+          if (u1 == u2 || (u1 == m2.loc(n2) && u2 == m1.loc(n1))) continue;  // a vertex or swap conflict
+          next.push_back({*c1, *c2});
+        }
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    states += next.size();
+    if (states > max_states) return false;
+    std::swap(level, next);
+  }
+  return true;
+}
+
+std::optional<AreaProposal> propose_area(const Grid& g, const Conflict& c, const Mdd& m1, const Mdd& m2) {
+  if (m1.empty() || m2.empty()) return std::nullopt;
+  const std::vector<std::pair<int, int>> timed1 = timed_cells(m1), timed2 = timed_cells(m2);
+  if (time_of(timed1, c.loc1) != c.t || time_of(timed2, c.loc1) != c.t) return std::nullopt;
+  const std::unordered_set<int> area = overlap_area(g, c.loc1, timed1, timed2);
+  if (area.size() < 2) return std::nullopt;  // a single cell: the vertex split itself
+  return AreaProposal{static_cast<int>(area.size()), exits(m1, area), exits(m2, area)};
+}
+
+std::shared_ptr<const AreaConflict> find_area_split(const Grid& g, const Conflict& c, const Path& p1, const Path& p2,
+                                                    const Mdd& m1, const Mdd& m2, Cardinality plain) {
+  if (plain == Cardinality::Cardinal) return nullptr;
+  const std::optional<AreaProposal> proposal = propose_area(g, c, m1, m2);
+  if (!proposal) return nullptr;
+  const std::vector<char>& x1 = proposal->exits1;
+  const std::vector<char>& x2 = proposal->exits2;
+  if (!passes(p1, m1, x1) || !passes(p2, m2, x2)) return nullptr;
+  const Cardinality cardinality = class_of(cuts_every_path(m1, x1), cuts_every_path(m2, x2));
+  if (static_cast<int>(cardinality) >= static_cast<int>(plain)) return nullptr;  // no better than the vertex split
+  if (!barriers_exclusive(m1, x1, m2, x2, kMaxProductStates)) return nullptr;
+  auto split = std::make_shared<AreaConflict>();
+  split->area = proposal->area;
+  split->barriers = {vertex_constraints(c.a1, m1, x1), vertex_constraints(c.a2, m2, x2)};
+  split->cardinality = cardinality;
+  return split;
+}
+
+bool AreaReasoning::classify(Conflict& c, const View&, const MddOf&, const Deadline&) {
+  c.reasoning = Reasoning::None;
+  c.payload = nullptr;
+  return false;
+}
+
+void AreaReasoning::upgrade(Conflict& c, const Path& p1, const Path& p2, const Mdd& mdd1, const Mdd& mdd2) const {
+  if (c.kind != ConflictKind::Vertex || c.cardinality == Cardinality::Cardinal) return;
+  std::shared_ptr<const AreaConflict> split = find_area_split(grid_, c, p1, p2, mdd1, mdd2, c.cardinality);
+  if (split == nullptr) return;
+  c.reasoning = Reasoning::Area;
+  c.cardinality = split->cardinality;
+  c.symmetry_size = split->area;
+  c.payload = std::move(split);
+}
+
+std::optional<ConstraintList> AreaReasoning::split(const Conflict& c, int side, const View&, const Deadline&,
+                                                   Profiler&) {
+  return static_cast<const AreaConflict&>(*c.payload).barriers.at(side);
+}
+
+std::unique_ptr<ReasoningModule> AreaReasoning::for_sub_search() const { return std::make_unique<AreaReasoning>(grid_); }
+
+}  // namespace mlcbs
