@@ -1,7 +1,6 @@
 #include "reasoning/area_reasoning.hpp"
 
 #include <algorithm>
-#include <unordered_set>
 #include <utility>
 
 namespace mlcbs {
@@ -9,62 +8,81 @@ namespace mlcbs {
 namespace {
 
 // Product states the proof may visit before it gives up (a conflict of two long, wide MDDs stays plain).
-constexpr std::size_t kMaxProductStates = 200000;
-// Cells an area may hold before the proposal is dropped.
-constexpr std::size_t kMaxAreaCells = 4096;
+constexpr std::size_t kMaxProductStates = 50000;
+// MDD nodes either MDD may have, and cells the area may hold, before the proposal is dropped: in a maze an agent
+// waiting for its goal has an MDD of every cell of its corridor at every level, none of them timed.
+constexpr std::size_t kMaxMddNodes = 20000, kMaxAreaCells = 4096;
 
-// The cells at which the MDD has exactly one node, with that node's level, sorted by cell.
-std::vector<std::pair<int, int>> timed_cells(const Mdd& m) {
-  std::vector<std::pair<int, int>> all;
-  all.reserve(m.num_nodes());
+// Whether the MDD has a node at `cell` at level t and at no other level.
+bool timed_at(const Mdd& m, int cell, int t) {
+  if (m.node_at(t, cell) < 0) return false;
   for (int level = 0; level <= m.cost(); ++level)
-    for (int node = m.level_begin(level); node < m.level_end(level); ++node) all.push_back({m.loc(node), level});
-  std::sort(all.begin(), all.end());
-  std::vector<std::pair<int, int>> single;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const bool repeated = (i > 0 && all[i - 1].first == all[i].first) ||
-                          (i + 1 < all.size() && all[i + 1].first == all[i].first);
-    if (!repeated) single.push_back(all[i]);
+    if (level != t && m.node_at(level, cell) >= 0) return false;
+  return true;
+}
+
+// Per cell of the grid, how many levels of each MDD have a node there and the level of the last, and whether it
+// is in the area: scratch of one proposal, on the calling thread (lookahead threads classify at once), left
+// zeroed.
+struct CellScratch {
+  std::vector<int> count1, level1, count2, level2;
+  std::vector<char> in_area;
+  std::vector<int> area;  // the area's cells, to clear in_area
+
+  void fill(const Mdd& m1, const Mdd& m2, int cells) {
+    if (static_cast<int>(count1.size()) < cells)
+      for (auto* v : {&count1, &level1, &count2, &level2}) v->resize(cells, 0);
+    if (static_cast<int>(in_area.size()) < cells) in_area.resize(cells, 0);
+    count(m1, count1, level1, 1);
+    count(m2, count2, level2, 1);
   }
-  return single;
-}
+  void clear(const Mdd& m1, const Mdd& m2) {
+    count(m1, count1, level1, 0);
+    count(m2, count2, level2, 0);
+    for (const int u : area) in_area[u] = 0;
+    area.clear();
+  }
+  // The level at which both MDDs have their only node at `cell`, -1 when there is none.
+  int common_time(int cell) const {
+    return count1[cell] == 1 && count2[cell] == 1 && level1[cell] == level2[cell] ? level1[cell] : -1;
+  }
 
-// The level at which `cell` is timed, -1 when it is not.
-int time_of(const std::vector<std::pair<int, int>>& timed, int cell) {
-  const auto it = std::lower_bound(timed.begin(), timed.end(), std::pair<int, int>{cell, -1});
-  return it != timed.end() && it->first == cell ? it->second : -1;
-}
+ private:
+  static void count(const Mdd& m, std::vector<int>& n, std::vector<int>& at, int on) {
+    for (int level = 0; level <= m.cost(); ++level)
+      for (int node = m.level_begin(level); node < m.level_end(level); ++node) {
+        n[m.loc(node)] = on ? n[m.loc(node)] + 1 : 0;
+        at[m.loc(node)] = on ? level : 0;
+      }
+  }
+};
 
-// The 4-connected component of v among the cells timed at the same level in both MDDs; empty when it outgrows
-// kMaxAreaCells.
-std::unordered_set<int> overlap_area(const Grid& g, int v, const std::vector<std::pair<int, int>>& timed1,
-                                     const std::vector<std::pair<int, int>>& timed2) {
-  std::unordered_set<int> area{v};
-  std::vector<int> frontier{v};
-  while (!frontier.empty()) {
-    const int u = frontier.back();
-    frontier.pop_back();
+// The 4-connected component of v among the cells both MDDs time alike, into scratch.area / in_area; false when it
+// outgrows kMaxAreaCells.
+bool overlap_area(const Grid& g, int v, CellScratch& scratch) {
+  scratch.area.push_back(v);
+  scratch.in_area[v] = 1;
+  for (std::size_t next = 0; next < scratch.area.size(); ++next) {
+    const int u = scratch.area[next];
     for (const int* n = g.neighbours_begin(u); n != g.neighbours_end(u); ++n) {
-      if (area.count(*n) != 0) continue;
-      const int time = time_of(timed1, *n);
-      if (time < 0 || time != time_of(timed2, *n)) continue;
-      if (area.size() == kMaxAreaCells) return {};
-      area.insert(*n);
-      frontier.push_back(*n);
+      if (scratch.in_area[*n] || scratch.common_time(*n) < 0) continue;
+      if (scratch.area.size() == kMaxAreaCells) return false;
+      scratch.area.push_back(*n);
+      scratch.in_area[*n] = 1;
     }
   }
-  return area;
+  return true;
 }
 
 // The MDD's exits from the area (one flag per node): its nodes in it with a child outside, and its goal node there.
-std::vector<char> exits(const Mdd& m, const std::unordered_set<int>& area) {
+std::vector<char> exits(const Mdd& m, const std::vector<char>& in_area) {
   std::vector<char> out(m.num_nodes(), 0);
   for (int level = 0; level <= m.cost(); ++level)
     for (int node = m.level_begin(level); node < m.level_end(level); ++node) {
-      if (area.count(m.loc(node)) == 0) continue;
+      if (!in_area[m.loc(node)]) continue;
       bool leaves = level == m.cost();
       for (const int* c = m.children_begin(node); !leaves && c != m.children_end(node); ++c)
-        leaves = area.count(m.loc(*c)) == 0;
+        leaves = !in_area[m.loc(*c)];
       out[node] = leaves;
     }
   return out;
@@ -142,12 +160,16 @@ bool barriers_exclusive(const Mdd& m1, const std::vector<char>& in1, const Mdd& 
 }
 
 std::optional<AreaProposal> propose_area(const Grid& g, const Conflict& c, const Mdd& m1, const Mdd& m2) {
-  if (m1.empty() || m2.empty()) return std::nullopt;
-  const std::vector<std::pair<int, int>> timed1 = timed_cells(m1), timed2 = timed_cells(m2);
-  if (time_of(timed1, c.loc1) != c.t || time_of(timed2, c.loc1) != c.t) return std::nullopt;
-  const std::unordered_set<int> area = overlap_area(g, c.loc1, timed1, timed2);
-  if (area.size() < 2) return std::nullopt;  // a single cell: the vertex split itself
-  return AreaProposal{static_cast<int>(area.size()), exits(m1, area), exits(m2, area)};
+  if (m1.empty() || m2.empty() || m1.num_nodes() > kMaxMddNodes || m2.num_nodes() > kMaxMddNodes) return std::nullopt;
+  if (!timed_at(m1, c.loc1, c.t) || !timed_at(m2, c.loc1, c.t)) return std::nullopt;
+  thread_local CellScratch scratch;
+  scratch.fill(m1, m2, g.num_cells());
+  std::optional<AreaProposal> out;
+  // A single cell is the vertex split itself.
+  if (overlap_area(g, c.loc1, scratch) && scratch.area.size() >= 2)
+    out = AreaProposal{static_cast<int>(scratch.area.size()), exits(m1, scratch.in_area), exits(m2, scratch.in_area)};
+  scratch.clear(m1, m2);
+  return out;
 }
 
 std::shared_ptr<const AreaConflict> find_area_split(const Grid& g, const Conflict& c, const Path& p1, const Path& p2,
