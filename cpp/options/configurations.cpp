@@ -15,8 +15,7 @@ std::vector<Configuration> make_configurations() {
       {"CBSH-DG", "dg", "o0", true, {}},
       {kPaperBaseline, "wdg", "o0", true, {}},
   };
-  // CBSH2-WDG with each combination of target (T), corridor (C) and rectangle (R) reasoning, one module first; area
-  // reasoning (A) alone.
+  // CBSH2-WDG with each combination of target (T), corridor (C) and rectangle (R) reasoning, one module first.
   for (int size = 1; size <= 3; ++size)
     for (int mask = 1; mask < 8; ++mask) {
       const bool t = mask & 1, c = mask & 2, r = mask & 4;
@@ -28,18 +27,20 @@ std::vector<Configuration> make_configurations() {
       out.push_back({std::string(kPaperBaseline) + (t ? "+T" : "") + (c ? "+C" : "") + (r ? "+R" : ""), "wdg", "o0",
                      true, reasoning});
     }
-  // The strongest reasoning with the cluster bound on top.
+  // The strongest reasoning (the last combination) with the cluster bound on top.
   Configuration clusters = out.back();
+  clusters.name += "+CH";
+  clusters.clusters = true;
+  // Area reasoning alone, then the cluster bound's configuration without and with it.
   ReasoningSet area;
   area.set(Reasoning::Area, true);
   out.push_back({std::string(kPaperBaseline) + "+A", "wdg", "o0", true, area});
-  clusters.name += "+CH";
-  clusters.clusters = true;
   out.push_back(clusters);
   Configuration areas = clusters;
   areas.name = std::string(kPaperBaseline) + "+T+C+R+A+CH";
   areas.reasoning.set(Reasoning::Area, true);
   out.push_back(areas);
+  // Safe-interval planning of long waits under the cluster bound.
   Configuration safe_intervals = clusters;
   safe_intervals.name += "+SIPP";
   safe_intervals.safe_intervals = true;

@@ -211,6 +211,8 @@ std::optional<ConstraintList> AreaReasoning::split(const Conflict& c, int side, 
   return static_cast<const AreaConflict&>(*c.payload).barriers.at(side);
 }
 
-std::unique_ptr<ReasoningModule> AreaReasoning::for_sub_search() const { return std::make_unique<AreaReasoning>(grid_); }
+std::unique_ptr<ReasoningModule> AreaReasoning::for_sub_search() const {
+  return std::make_unique<AreaReasoning>(grid_);
+}
 
 }  // namespace mlcbs

@@ -29,8 +29,8 @@
 //    must rise), semi-cardinal when one does. Computed exactly on the MDDs.
 //
 // Candidates: the semi- and non-cardinal Vertex conflicts between two travelling agents (not Target conflicts) that
-// rectangle reasoning leaves plain (it runs first). The product search stops past kMaxProductStates states
-// (area_reasoning.cpp) and the conflict stays plain.
+// rectangle reasoning leaves plain (it runs first). MDDs of more than kMaxMddNodes nodes are not tried, and the
+// product search stops past kMaxProductStates states (area_reasoning.cpp): the conflict then stays plain.
 #include <array>
 #include <memory>
 #include <optional>

@@ -23,7 +23,8 @@ CLUSTERS = {name: options for name, options in _ENGINE.items() if options["clust
 # Safe-interval planning of long waits on top of the cluster heuristic.
 SAFE_INTERVALS = {name: options for name, options in _ENGINE.items() if options["safe_intervals"]}
 
-# Symmetry reasoning on CBSH2-WDG (issue 9), every combination, in the engine's naming order T, C, R.
+# Symmetry reasoning on CBSH2-WDG (issue 9), every combination, in the engine's naming order T, C, R; area
+# reasoning alone.
 REASONING = {name: options for name, options in _ENGINE.items()
              if name not in CONFIGS and not options["clusters"] and not options["safe_intervals"]}
 
