@@ -52,7 +52,7 @@ def test_two_runs_that_differ_only_in_a_solver_option_are_both_run_and_kept(tmp_
     done = experiment(*sweep, tmp_path=tmp_path)
     assert done.returncode == 0, done.stderr[-3000:]
     df = pd.read_csv(results)
-    assert len(df) == 2 and set(df["solver"]) == {"CBSH2-WDG"} and df["job_key"].nunique() == 2
+    assert len(df) == 2 and set(df["solver"]) == {"CBSH2-WDG", "CBSH2-WDG+o1"} and df["job_key"].nunique() == 2
     assert sorted(json.loads(j)["options"]["selector"] for j in df["job"]) == ["o0", "o1"]
     assert df["cost"].nunique() == 1
     # one more option (the pair budget) is a third run; the rerun of the first two is not
@@ -62,12 +62,10 @@ def test_two_runs_that_differ_only_in_a_solver_option_are_both_run_and_kept(tmp_
     assert len(pd.read_csv(results)) == 3
     again = experiment(*sweep, tmp_path=tmp_path)
     assert again.returncode == 0 and "2 already done, 0 to run" in again.stdout
-    # the report tells the configurations apart
+    # the report tells the configurations apart: O1 by its name, the two pair budgets by their option
     from mlcbs.experiments import report
     df = report.load([results])
-    assert sorted(df["label"]) == ["CBSH2-WDG[pair_node_budget=16,selector=o0]",
-                                   "CBSH2-WDG[pair_node_budget=16,selector=o1]",
-                                   "CBSH2-WDG[pair_node_budget=4,selector=o0]"]
+    assert sorted(df["label"]) == ["CBSH2-WDG+o1", "CBSH2-WDG[pair_node_budget=16]", "CBSH2-WDG[pair_node_budget=4]"]
 
 
 def test_seeded_random_instances_and_errors(tmp_path):
@@ -214,11 +212,17 @@ def test_every_solver_config_is_named_as_the_engine_names_its_options():
             assert job.config == "ML-S" + variant
         assert app.job_from(app.settings_of(compose("config", overrides=["solver=ml-s", "map=random-20-20-25-v1"]))
                             ).config == "ML-S"
-        # So is O0's lookahead over its top 5.
-        for solver, shortlist, name in (("cbsh2-tcr-ch", 5, "CBSH2-WDG+T+C+R+CH+shortlist5"),
-                                        ("cbsh2-tcr-ch", 0, "CBSH2-WDG+T+C+R+CH"), ("cbsh2", 3, "CBSH2-WDG+shortlist3")):
+        # So is O0's lookahead over its top 5, and any override of a solver without a model that its engine name
+        # shows (area reasoning, safe intervals, no bypass).
+        for solver, override, name in (("cbsh2-tcr-ch", "shortlist=5", "CBSH2-WDG+T+C+R+CH+shortlist5"),
+                                       ("cbsh2-tcr-ch", "shortlist=0", "CBSH2-WDG+T+C+R+CH"),
+                                       ("cbsh2", "shortlist=3", "CBSH2-WDG+shortlist3"),
+                                       ("cbsh2-tcr-ch", "area=true", "CBSH2-WDG+T+C+R+A+CH"),
+                                       ("cbsh2-tcr-ch", "safe_intervals=true", "CBSH2-WDG+T+C+R+CH+SIPP"),
+                                       ("cbsh2", "bypass=false", "CBSH2-WDG-nobypass"),
+                                       ("cbsh2", "pair_node_budget=8", "CBSH2-WDG")):
             job = app.job_from(app.settings_of(compose("config", overrides=[
-                f"solver={solver}", "map=random-20-20-25-v1", f"solver.shortlist={shortlist}"])))
+                f"solver={solver}", "map=random-20-20-25-v1", f"solver.{override}"])))
             assert job.config == name
 
 

@@ -42,7 +42,7 @@ from mlcbs.files import InputError, read_text
 from mlcbs import _core
 from mlcbs._core import DEFAULT_CONFIGURATION, configurations
 from mlcbs.model_files import is_model_name, models, shipped_models_dir
-from mlcbs.options import OPTIONS, PYTHON_TYPES, option_defaults, selector_variant
+from mlcbs.options import OPTIONS, PYTHON_TYPES, option_defaults, selector_variant, solver_name
 from mlcbs.runs import Job, check_results_file, is_done, record, run_job
 
 log = logging.getLogger("mlcbs.experiments.experiment")
@@ -295,17 +295,28 @@ def solve_options(settings: ExperimentConfig, bound: Optional[dict] = None) -> d
             "time_limit": time_limit_of(settings), "clock": settings.clock}
 
 
+# The first part of the engine's solver names (options.solver_name): the paper's five configurations.
+_ENGINE_NAMES = ("CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG")
+
+
 def job_from(settings: ExperimentConfig) -> Job:
     """The solve a (checked) job config describes."""
     map_path = str(resolve_path(settings.map.path, settings.root))
     bound = bound_model(settings)
     model = None if bound is None else bound["name"] if is_model_name(model_of(settings)) else bound["path"]
     options = solve_options(settings, bound)
-    # A variant of a selector is named as one (ML-S+o0cardinals, CBSH2-WDG+shortlist5), never in the plain one's place.
+    # A run is named by what ran. A solver named as the engine names configurations (CBSH2-WDG+T+C+R+CH, ICBS)
+    # takes the engine's name of its options, so that an override (solver.area=true) shows in it; a name of the
+    # user's own is kept. A learned selector's variant is named as one (ML-S+o0cardinals, ML-S+shortlist5), never
+    # in the plain one's place.
     name = settings.solver.name
-    variant = selector_variant(options)
-    if variant and not name.endswith(variant):
-        name += variant
+    if options["selector"] != "linear":
+        if name.split("+", 1)[0] in _ENGINE_NAMES:
+            name = solver_name(**options)
+    else:
+        variant = selector_variant(options)
+        if variant and not name.endswith(variant):
+            name += variant
     return Job(map_path, scen_of(settings), k_of(settings), name, options, model=model)
 
 
