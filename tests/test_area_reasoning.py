@@ -31,7 +31,6 @@ def test_two_agents_leaving_a_room_in_step_need_one_area_split():
     plain = solve_optimal(inst, 100, **default)
     split = solve_optimal(inst, 100, **with_area)
     assert split.cost == plain.cost == 244
-    # Measured: 13 CT nodes expanded without it (one vertex split per cell of the staircase), 1 with it (CBSH2-RTC
-    # full, whose generalized rectangles find this area by its perimeter, also expands 1).
+    # Measured: 13 CT nodes expanded without it (one vertex split per cell of the staircase), 1 with it.
     assert split.stats["hl_expanded"] == 1 and plain.stats["hl_expanded"] >= 10
     assert mlcbs.solve(inst, **{**with_area, "area": False}).stats["hl_expanded"] == plain.stats["hl_expanded"]

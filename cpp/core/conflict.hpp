@@ -18,6 +18,10 @@ enum class ConflictKind : std::uint8_t {
 
 // Whether resolving the conflict raises the cost of both children, one, or neither (Boyarski et al. 2015).
 enum class Cardinality : std::uint8_t { Unknown, Cardinal, SemiCardinal, NonCardinal };
+// The class of a split whose children raise a1's cost (`first`) and a2's (`second`).
+inline Cardinality cardinality_of(bool first, bool second) {
+  return first && second ? Cardinality::Cardinal : first || second ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
+}
 
 // How a conflict is split, i.e. which module says what its children's constraints are:
 //   None:   by one vertex or edge constraint per child (resolving_constraint below);

@@ -9,7 +9,7 @@ bool cost_must_rise(const Conflict& c, int side, const Mdd& mdd) {
 
 Cardinality classify(const Conflict& c, const Mdd& mdd1, const Mdd& mdd2) {
   const bool first = cost_must_rise(c, 0, mdd1), second = cost_must_rise(c, 1, mdd2);
-  return first && second ? Cardinality::Cardinal : first || second ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
+  return cardinality_of(first, second);
 }
 
 }  // namespace mlcbs

@@ -110,6 +110,16 @@ Mdd MddBuilder::build(int start, int goal, int cost, const std::vector<int>& h, 
   return mdd;
 }
 
+bool mdd_cut_by_nodes(const Mdd& m, const std::vector<char>& forbidden) {
+  std::vector<char> reached(m.num_nodes(), 0);
+  reached[m.level_begin(0)] = !forbidden[m.level_begin(0)];
+  for (int level = 0; level < m.cost(); ++level)
+    for (int node = m.level_begin(level); node < m.level_end(level); ++node)
+      if (reached[node])
+        for (const int* c = m.children_begin(node); c != m.children_end(node); ++c) reached[*c] |= !forbidden[*c];
+  return !reached[m.level_begin(m.cost())];
+}
+
 bool mdd_visits_from(const Mdd& m, int v, int t) { return mdd_visits_during(m, v, t, std::numeric_limits<int>::max()); }
 
 bool mdd_visits_during(const Mdd& m, int v, int from, int to) {

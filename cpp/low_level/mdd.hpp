@@ -52,6 +52,9 @@ bool mdds_dependent(const Mdd& a, const Mdd& b, std::size_t dense_after, const D
 bool mdd_keep_compatible(const Mdd& a, std::vector<char>& alive, const Mdd& b, std::size_t max_states,
                          const Deadline* deadline = nullptr);
 
+// Whether every path of the MDD passes a node marked in `forbidden` (one flag per node): keeping the agent off
+// them raises its cost.
+bool mdd_cut_by_nodes(const Mdd& mdd, const std::vector<char>& forbidden);
 // Whether every path of the MDD is at cell v at some time >= t, counting the rest at the goal after its cost
 // (false for an empty MDD): then a VertexFrom(v, t) constraint raises the agent's cost.
 bool mdd_visits_from(const Mdd& mdd, int v, int t);

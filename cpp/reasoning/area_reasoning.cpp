@@ -97,17 +97,6 @@ std::vector<char> reaches(const Mdd& m, const std::vector<char>& marked) {
   return out;
 }
 
-// Whether every path of the MDD passes a marked node (then keeping the agent off them raises its cost).
-bool cuts_every_path(const Mdd& m, const std::vector<char>& marked) {
-  std::vector<char> reached(m.num_nodes(), 0);
-  reached[m.level_begin(0)] = !marked[m.level_begin(0)];
-  for (int level = 0; level < m.cost(); ++level)
-    for (int node = m.level_begin(level); node < m.level_end(level); ++node)
-      if (reached[node])
-        for (const int* c = m.children_begin(node); c != m.children_end(node); ++c) reached[*c] |= !marked[*c];
-  return !reached[m.level_begin(m.cost())];
-}
-
 bool passes(const Path& p, const Mdd& m, const std::vector<char>& marked) {
   for (int t = 0; t <= std::min(path_cost(p), m.cost()); ++t) {
     const int node = m.node_at(t, cell_at(p, t));
@@ -122,10 +111,6 @@ ConstraintList vertex_constraints(int agent, const Mdd& m, const std::vector<cha
     for (int node = m.level_begin(level); node < m.level_end(level); ++node)
       if (marked[node]) out.push_back({agent, ConstraintKind::Vertex, m.loc(node), -1, level});
   return out;
-}
-
-Cardinality class_of(bool cut1, bool cut2) {
-  return cut1 && cut2 ? Cardinality::Cardinal : cut1 || cut2 ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
 }
 
 }  // namespace
@@ -180,7 +165,7 @@ std::shared_ptr<const AreaConflict> find_area_split(const Grid& g, const Conflic
   const std::vector<char>& x1 = proposal->exits1;
   const std::vector<char>& x2 = proposal->exits2;
   if (!passes(p1, m1, x1) || !passes(p2, m2, x2)) return nullptr;
-  const Cardinality cardinality = class_of(cuts_every_path(m1, x1), cuts_every_path(m2, x2));
+  const Cardinality cardinality = cardinality_of(mdd_cut_by_nodes(m1, x1), mdd_cut_by_nodes(m2, x2));
   if (static_cast<int>(cardinality) >= static_cast<int>(plain)) return nullptr;  // no better than the vertex split
   if (!barriers_exclusive(m1, x1, m2, x2, kMaxProductStates)) return nullptr;
   auto split = std::make_shared<AreaConflict>();

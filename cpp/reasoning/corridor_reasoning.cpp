@@ -226,7 +226,7 @@ Cardinality classify_corridor(const CorridorSplit& split, const Mdd& mdd1, const
   const Constraint& r2 = split.side[1];
   const bool first = mdd_visits_during(mdd1, r1.loc, r1.loc2, r1.t);
   const bool second = mdd_visits_during(mdd2, r2.loc, r2.loc2, r2.t);
-  return first && second ? Cardinality::Cardinal : first || second ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
+  return cardinality_of(first, second);
 }
 
 std::size_t CorridorMemo::KeyHash::operator()(const Key& k) const {

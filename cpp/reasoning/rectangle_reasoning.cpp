@@ -79,13 +79,6 @@ bool every_path_passes(const Mdd& m, const IsTarget& is_target, int last, const 
   return true;
 }
 
-// Whether the `forbidden` nodes cut every path of the MDD: its cost must rise.
-bool cut(const Mdd& m, const std::vector<char>& forbidden) {
-  const int goal = m.level_begin(m.cost());
-  return every_path_passes(
-      m, [goal](int node) { return node == goal; }, m.cost(), [&](int node, int) { return forbidden[node] != 0; });
-}
-
 // One candidate rectangle: a frame, which agent crosses horizontally (h: 0 for a1, 1 for a2), the anchors that
 // give Rs, and Rg.
 struct Candidate {
@@ -126,10 +119,6 @@ ConstraintList barrier(const Grid& g, int agent, const Mdd& m, int tau, int from
   return out;
 }
 
-Cardinality class_of(bool cut1, bool cut2) {
-  return cut1 && cut2 ? Cardinality::Cardinal : cut1 || cut2 ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
-}
-
 }  // namespace
 
 bool mdd_cut_by(const Mdd& m, const ConstraintList& barriers, int width) {
@@ -143,7 +132,7 @@ bool mdd_cut_by(const Mdd& m, const ConstraintList& barriers, int width) {
       const int node = m.node_at(time, cell);
       if (node >= 0) forbidden[node] = 1;
     });
-  return at_rest || cut(m, forbidden);
+  return at_rest || mdd_cut_by_nodes(m, forbidden);
 }
 
 std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Conflict& c, const Path& p1,
@@ -255,10 +244,10 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
       bool cuts[2];
       rect->barriers[h] = barrier(g, agents[h], *mdds[h], tau, k.start_h.t, f, column, forbidden);
       if (k.verify_entry && !every_path_passes(*mdds[h], is_barrier, last, entry(*mdds[h], true))) continue;
-      cuts[h] = cut(*mdds[h], forbidden);
+      cuts[h] = mdd_cut_by_nodes(*mdds[h], forbidden);
       rect->barriers[v] = barrier(g, agents[v], *mdds[v], tau, k.start_v.t, f, row, forbidden);
       if (k.verify_entry && !every_path_passes(*mdds[v], is_barrier, last, entry(*mdds[v], false))) continue;
-      cuts[v] = cut(*mdds[v], forbidden);
+      cuts[v] = mdd_cut_by_nodes(*mdds[v], forbidden);
       // Both children must exclude the node's paths.
       bool blocked = true;
       for (int i = 0; i < 2; ++i)
@@ -266,7 +255,7 @@ std::shared_ptr<const RectangleConflict> find_rectangle(const Grid& g, const Con
                     return !satisfies(*paths[i], b, g.width());
                   });
       if (!blocked) continue;
-      rect->cardinality = class_of(cuts[0], cuts[1]);
+      rect->cardinality = cardinality_of(cuts[0], cuts[1]);
       rect->verified_entry = k.verify_entry;
       rect->rs_x = f.sx * x0, rect->rs_y = f.sy * y0, rect->rg_x = f.sx * k.x1, rect->rg_y = f.sy * k.y1;
       if (best == nullptr ||

@@ -6,13 +6,16 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <set>
+#include <string>
 #include <tuple>
 #include <vector>
 
 #include "check.hpp"
 #include "core/conflict.hpp"
 #include "core/constraint_set.hpp"
+#include "core/grid.hpp"
 #include "core/rng.hpp"
 #include "core/solution.hpp"
 #include "low_level/low_level.hpp"
@@ -184,6 +187,42 @@ inline Crossing cross(const Grid& g, int s1, int g1, int s2, int g2, const std::
       break;
     }
   return x;
+}
+
+// Whether the path obeys every constraint (satisfies(), the definition of each kind).
+inline bool satisfies_all(const Path& p, const std::vector<Constraint>& cs, int width) {
+  return std::all_of(cs.begin(), cs.end(), [&](const Constraint& c) { return satisfies(p, c, width); });
+}
+
+// A random crossing of two agents (rectangle and area reasoning's soundness tests): a 4-6 x 4-6 grid with 0 to
+// (densities - 1) * 10 % obstacles, distinct starts and goals, up to two vertex constraints per agent at times 1-4,
+// both planned (cross()). None when the draw has fewer than 6 free cells or shared ends.
+struct RandomCrossing {
+  Grid g;
+  int s1, g1, s2, g2;
+  std::vector<Constraint> c1, c2;
+  Crossing x;
+};
+inline std::optional<RandomCrossing> random_crossing(Rng& rng, int densities) {
+  const int w = 4 + static_cast<int>(rng.below(3)), hgt = 4 + static_cast<int>(rng.below(3));
+  std::vector<std::string> rows(hgt, std::string(w, '.'));
+  const int density = static_cast<int>(rng.below(densities));
+  for (auto& r : rows)
+    for (char& ch : r)
+      if (static_cast<int>(rng.below(10)) < density) ch = '@';
+  Grid g = Grid::from_rows(rows);
+  const std::vector<int> cells = passable_cells(g);
+  if (cells.size() < 6) return std::nullopt;
+  const int s1 = cells[rng.below(cells.size())], g1 = cells[rng.below(cells.size())];
+  const int s2 = cells[rng.below(cells.size())], g2 = cells[rng.below(cells.size())];
+  if (s1 == s2 || g1 == g2 || s1 == g1 || s2 == g2) return std::nullopt;
+  std::vector<Constraint> c1, c2;
+  for (int i = 0, n = static_cast<int>(rng.below(3)); i < n; ++i)
+    c1.push_back({0, ConstraintKind::Vertex, cells[rng.below(cells.size())], -1, 1 + static_cast<int>(rng.below(4))});
+  for (int i = 0, n = static_cast<int>(rng.below(3)); i < n; ++i)
+    c2.push_back({1, ConstraintKind::Vertex, cells[rng.below(cells.size())], -1, 1 + static_cast<int>(rng.below(4))});
+  Crossing x = cross(g, s1, g1, s2, g2, c1, c2);
+  return RandomCrossing{std::move(g), s1, g1, s2, g2, std::move(c1), std::move(c2), std::move(x)};
 }
 
 // Every walk from `start` of exactly `horizon` steps that ends at `goal` (then rests there), pruned by distance.

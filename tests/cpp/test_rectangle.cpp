@@ -28,10 +28,6 @@ namespace {
 
 constexpr ConstraintKind kBarrier = ConstraintKind::Barrier;
 
-bool satisfies_all(const Path& p, const std::vector<Constraint>& cs, int width) {
-  return std::all_of(cs.begin(), cs.end(), [&](const Constraint& c) { return satisfies(p, c, width); });
-}
-
 // A random barrier on agent 0 of the grid: a segment of 1 to 3 cells in a row or a column, ending at time 0..6.
 Constraint random_barrier(Rng& rng, const Grid& g) {
   for (;;) {
@@ -253,24 +249,13 @@ TEST(rectangle_split_is_sound_against_every_pair_of_conflict_free_paths) {
   Rng rng(77);
   int found = 0, classes[4] = {0, 0, 0, 0}, pairs_checked = 0, delayed = 0, inner_corners = 0, verified = 0;
   for (int trial = 0; trial < 60000 && found < 300; ++trial) {
-    const int w = 4 + static_cast<int>(rng.below(3)), hgt = 4 + static_cast<int>(rng.below(3));
-    std::vector<std::string> rows(hgt, std::string(w, '.'));
-    const int density = static_cast<int>(rng.below(3));  // 0, 10 or 20 % obstacles
-    for (auto& r : rows)
-      for (char& ch : r)
-        if (static_cast<int>(rng.below(10)) < density) ch = '@';
-    const Grid g = Grid::from_rows(rows);
-    const std::vector<int> cells = passable_cells(g);
-    if (cells.size() < 6) continue;
-    const int s1 = cells[rng.below(cells.size())], g1 = cells[rng.below(cells.size())];
-    const int s2 = cells[rng.below(cells.size())], g2 = cells[rng.below(cells.size())];
-    if (s1 == s2 || g1 == g2 || s1 == g1 || s2 == g2) continue;
-    std::vector<Constraint> c1, c2;
-    for (int i = 0, n = static_cast<int>(rng.below(3)); i < n; ++i)
-      c1.push_back({0, ConstraintKind::Vertex, cells[rng.below(cells.size())], -1, 1 + static_cast<int>(rng.below(4))});
-    for (int i = 0, n = static_cast<int>(rng.below(3)); i < n; ++i)
-      c2.push_back({1, ConstraintKind::Vertex, cells[rng.below(cells.size())], -1, 1 + static_cast<int>(rng.below(4))});
-    Crossing x = cross(g, s1, g1, s2, g2, c1, c2);
+    const std::optional<RandomCrossing> drawn = random_crossing(rng, 3);  // 0, 10 or 20 % obstacles
+    if (!drawn) continue;
+    const Grid& g = drawn->g;
+    const int s1 = drawn->s1, g1 = drawn->g1, s2 = drawn->s2, g2 = drawn->g2;
+    const std::vector<Constraint>& c1 = drawn->c1;
+    const std::vector<Constraint>& c2 = drawn->c2;
+    const Crossing& x = drawn->x;
     if (!x.conflict) continue;
     const auto rect = find_rectangle(g, x.c, x.p1, x.p2, x.m1, x.m2, Cardinality::NonCardinal);
     if (rect == nullptr) continue;
