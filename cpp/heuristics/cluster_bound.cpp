@@ -163,6 +163,30 @@ bool ClusterBound::keep_compatible(const std::shared_ptr<const Mdd>& a, Alive& a
   return pruned;
 }
 
+int ClusterBound::group_cost(const std::vector<int>& agents, const std::vector<const AgentState*>& view,
+                             const Heuristic::SolveGroup& solve_group) {
+  std::uint64_t key = 0;
+  for (int a : agents) key = (key * 0x100000001b3ULL) ^ view[a]->constraints->hash() ^ static_cast<std::uint64_t>(a);
+  auto same = [&](const Group& g) {
+    if (g.agents != agents) return false;
+    for (std::size_t i = 0; i < agents.size(); ++i)
+      if (!g.constraints[i]->same_as(*view[agents[i]]->constraints)) return false;
+    return true;
+  };
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (auto bucket = groups_.find(key); bucket != groups_.end())
+      for (const Group& g : bucket->second)
+        if (same(g)) return g.cost;
+  }
+  Group group{agents, {}, solve_group(agents)};
+  for (int a : agents) group.constraints.push_back(view[a]->constraints);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (groups_.size() >= kMaxMemo) groups_.clear();  // bounded memory: start afresh
+  groups_[key].push_back(group);
+  return group.cost;
+}
+
 int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& view, std::vector<char>& covered,
                            const Heuristic::MddOf& mdd_of, const Heuristic::SolveGroup& solve_group,
                            const Deadline& deadline) {
@@ -248,7 +272,7 @@ int ClusterBound::evaluate(CTNode& node, const std::vector<const AgentState*>& v
     auto cluster = std::make_shared<AgentCluster>();
     cluster->agents = members;
     for (int a : members) cluster->costs.push_back(view[a]->cost());
-    cluster->extra = std::max(1, solve_group(members) - sum_of_costs(members, view));
+    cluster->extra = std::max(1, group_cost(members, view, solve_group) - sum_of_costs(members, view));
     take(std::move(cluster));
   }
   return bound;

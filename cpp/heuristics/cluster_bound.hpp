@@ -41,7 +41,18 @@ class ClusterBound {
     Alive kept;
     bool pruned;
   };
+  // solve_group() of a cluster, memoised by its agents' constraint sets (what their joint optimum depends on, as a
+  // WDG pair weight does): a cluster found again at a sibling or a descendant is not searched again.
+  int group_cost(const std::vector<int>& agents, const std::vector<const AgentState*>& view,
+                 const Heuristic::SolveGroup& solve_group);
+
+  struct Group {
+    std::vector<int> agents;
+    std::vector<ConstraintSetPtr> constraints;
+    int cost;
+  };
   mutable std::mutex mutex_;
+  std::unordered_map<std::uint64_t, std::vector<Group>> groups_;
   std::unordered_map<std::uint64_t, std::vector<Pruning>> memo_;
   std::size_t memo_size_ = 0, memo_bytes_ = 0;
   std::uint64_t next_id_ = 1;  // never reused, across the memo's fresh starts
