@@ -25,8 +25,10 @@ if EXE is None:
 
 def test_registry_holds_the_paper_reasoning_and_learned_configurations():
     assert list(configs.CONFIGS) == ["CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"]
-    assert list(configs.REASONING) == [f"CBSH2-WDG+{r}" for r in ("T", "C", "R", "T+C", "T+R", "C+R", "T+C+R", "A")]
-    assert list(configs.CLUSTERS) == ["CBSH2-WDG+T+C+R+CH", "CBSH2-WDG+T+C+R+A+CH"]
+    assert list(configs.REASONING) == [f"CBSH2-WDG+{r}" for r in ("T", "C", "R", "T+C", "T+R", "C+R", "T+C+R", "A",
+                                                                         "PC")]
+    assert list(configs.CLUSTERS) == ["CBSH2-WDG+T+C+R+CH", "CBSH2-WDG+T+C+R+A+CH", "CBSH2-WDG+T+C+PC+R+CH",
+                                      "CBSH2-WDG+T+C+PC+R+A+CH"]
     assert list(configs.SAFE_INTERVALS) == ["CBSH2-WDG+T+C+R+CH+SIPP"]
     assert list(configs.ML) == ["CBSH2-WDG+T+C+R+ML", "CBSH2-WDG+T+C+R+ML+o0cardinals"]
     assert list(configs.LOOKAHEAD) == ["CBSH2-WDG+T+C+R+shortlist5"]

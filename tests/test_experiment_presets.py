@@ -133,8 +133,8 @@ def test_suite_is_the_cbsh2_suite_of_the_benchmark_script(tmp_path):
     for name, config in names.items():
         settings = job_config(f"solver={name}")
         resolved = app.solve_options(settings)
-        options = {k: resolved[k] for k in ("heuristic", "selector", "bypass", "target", "corridor", "rectangle", "area",
-                                            "clusters", "safe_intervals")}
+        options = {k: resolved[k] for k in ("heuristic", "selector", "bypass", "target", "corridor", "pseudo_corridor",
+                                            "rectangle", "area", "clusters", "safe_intervals")}
         assert (settings.solver.name, options) == (config, cbsh2_suite.CONFIGS[config])
 
 

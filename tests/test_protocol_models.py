@@ -80,7 +80,8 @@ def test_ml_s_with_reasoning_from_the_tcr_folders(tmp_path, capsys):
     model = mlcbs.read_model(path)
     assert model.schema_version == mlcbs.FEATURE_SCHEMA_VERSION == 2
     assert model.configuration == "CBSH2-WDG+T+C+R"
-    assert model.provenance.reasoning == {"target": True, "corridor": True, "rectangle": True, "area": False}
+    assert model.provenance.reasoning == {"target": True, "corridor": True, "pseudo_corridor": False, "rectangle": True,
+                                          "area": False}
     assert model.provenance.train.instances == 2
     assert (data / "random-20-20-25-v1-ml-s-tcr.svmrank").is_file() and (data / "random-20-20-25-v1-test-tcr.svmrank").is_file()
     # Folders collected without reasoning do not make a -tcr model.

@@ -33,6 +33,10 @@ CONFIGS["CBSH2-WDG+CH+o1"] = dict(heuristic="wdg", selector="o1", clusters=True)
 # Area reasoning, alone (it then takes the conflicts rectangles would) and beside the default's reasoning.
 CONFIGS["CBSH2-WDG+A"] = dict(heuristic="wdg", area=True)
 CONFIGS["CBSH2-WDG+T+C+R+A+CH"] = mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+R+A+CH"]
+# Pseudo-corridor reasoning, alone and beside the default's reasoning.
+CONFIGS["CBSH2-WDG+PC"] = dict(heuristic="wdg", pseudo_corridor=True)
+CONFIGS["CBSH2-WDG+T+C+PC+R+CH"] = mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+PC+R+CH"]
+CONFIGS["CBSH2-WDG+T+C+PC+R+A+CH"] = mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+PC+R+A+CH"]
 # The low level by safe intervals, alone and under the default.
 CONFIGS["CBSH2-WDG+SIPP"] = dict(heuristic="wdg", safe_intervals=True)
 CONFIGS["CBSH2-WDG+T+C+R+CH+SIPP"] = mlcbs.configs.SAFE_INTERVALS["CBSH2-WDG+T+C+R+CH+SIPP"]
@@ -164,6 +168,9 @@ NODE_LIMITS = {
     "CBSH2-WDG+T+C+R+CH+SIPP": 3_200,
     "CBSH2-WDG+A": 20_000,
     "CBSH2-WDG+T+C+R+A+CH": 3_200,
+    "CBSH2-WDG+PC": 20_000,
+    "CBSH2-WDG+T+C+PC+R+CH": 3_200,
+    "CBSH2-WDG+T+C+PC+R+A+CH": 3_200,
 }
 # On the cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100

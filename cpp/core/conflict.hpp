@@ -32,7 +32,9 @@ inline Cardinality cardinality_of(bool first, bool second) {
 //   Rectangle: a Vertex conflict split by barrier constraints (rectangle_reasoning.hpp), which it carries.
 //   Area: a Vertex conflict split by vertex constraints on each agent's exits from an area the agents' MDDs share
 //         in time (area_reasoning.hpp), which it carries.
-enum class Reasoning : std::uint8_t { None, Target, Corridor, Rectangle, Area };
+//   PseudoCorridor: a head-on vertex or edge conflict anywhere, split by the range constraints of a corridor one
+//                   move long (pseudo_corridor_reasoning.hpp).
+enum class Reasoning : std::uint8_t { None, Target, Corridor, Rectangle, Area, PseudoCorridor };
 
 // What one child of a conflict adds: one or more constraints, on one or several agents. Side 0 is the child in
 // which a1 gives way, side 1 the one in which a2 does (and possibly others). A split is sound when every

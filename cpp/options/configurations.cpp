@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/named.hpp"
+#include "reasoning/reasoning.hpp"
 
 namespace mlcbs {
 
@@ -31,15 +32,25 @@ std::vector<Configuration> make_configurations() {
   Configuration clusters = out.back();
   clusters.name += "+CH";
   clusters.clusters = true;
-  // Area reasoning alone, then the cluster bound's configuration without and with it.
-  ReasoningSet area;
-  area.set(Reasoning::Area, true);
-  out.push_back({std::string(kPaperBaseline) + "+A", "wdg", "o0", true, area});
+  // Area and pseudo-corridor reasoning alone, then the cluster bound's configuration without and with each.
+  for (const Reasoning alone : {Reasoning::Area, Reasoning::PseudoCorridor}) {
+    ReasoningSet reasoning;
+    reasoning.set(alone, true);
+    out.push_back({std::string(kPaperBaseline) + reasoning_type(alone)->suffix, "wdg", "o0", true, reasoning});
+  }
   out.push_back(clusters);
   Configuration areas = clusters;
   areas.name = std::string(kPaperBaseline) + "+T+C+R+A+CH";
   areas.reasoning.set(Reasoning::Area, true);
   out.push_back(areas);
+  Configuration pseudo_corridors = clusters;
+  pseudo_corridors.name = std::string(kPaperBaseline) + "+T+C+PC+R+CH";
+  pseudo_corridors.reasoning.set(Reasoning::PseudoCorridor, true);
+  out.push_back(pseudo_corridors);
+  Configuration both = pseudo_corridors;
+  both.name = std::string(kPaperBaseline) + "+T+C+PC+R+A+CH";
+  both.reasoning.set(Reasoning::Area, true);
+  out.push_back(both);
   // Safe-interval planning of long waits under the cluster bound.
   Configuration safe_intervals = clusters;
   safe_intervals.name += "+SIPP";

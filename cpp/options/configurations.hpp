@@ -5,7 +5,9 @@
 //
 // CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG are the paper's (CBSH2-WDG is its baseline, no symmetry reasoning);
 // CBSH2-WDG+T, +C, +R, +T+C, +T+R, +C+R, +T+C+R add target, corridor and rectangle reasoning, CBSH2-WDG+A area
-// reasoning; CBSH2-WDG+T+C+R+CH the cluster heuristic on top, CBSH2-WDG+T+C+R+A+CH area reasoning beside those,
+// reasoning, CBSH2-WDG+PC pseudo-corridor reasoning; CBSH2-WDG+T+C+R+CH the cluster heuristic on top,
+// CBSH2-WDG+T+C+R+A+CH area and CBSH2-WDG+T+C+PC+R+CH pseudo-corridor reasoning beside those (CBSH2-WDG+T+C+PC+R+A+CH
+// both),
 // CBSH2-WDG+T+C+R+CH+SIPP safe-interval planning of long waits. Every door's default is kDefaultConfiguration, the
 // strongest measured on the frontier suite (README, Benchmarks).
 #include <string>

@@ -73,7 +73,7 @@ std::vector<OptionSpec> make_table() {
   t.push_back(flag_option("safe_intervals", "safeIntervals", &SolverOptions::safe_intervals,
                           "plan single agents by safe intervals (SIPP): waits cost no search, paths cost the same"));
   for (const ReasoningType& r : reasoning_types())
-    t.push_back({r.name, r.name, 0, OptionType::Flag, 0, 1, false, nullptr, r.help,
+    t.push_back({r.name, r.cli_name, 0, OptionType::Flag, 0, 1, false, nullptr, r.help,
                  [mark = r.mark](SolverOptions& o, const OptionValue& v) { o.reasoning.set(mark, std::get<bool>(v)); },
                  [mark = r.mark](const SolverOptions& o) { return OptionValue(o.reasoning.has(mark)); }});
   t.push_back({"linear_weights", "", 0, OptionType::Weights, 0, 0, false, nullptr,

@@ -161,11 +161,15 @@ void Corridors::mark(Conflict& c, const Path& p1, const Path& p2) const {
 
 std::optional<CorridorSplit> Corridors::resolve(const Conflict& c, const AgentState& s1, const AgentState& s2,
                                                 const Deadline& deadline) {
+  const std::optional<CorridorSegment> found = find(c, s1.path, s2.path);
+  if (!found) return std::nullopt;
+  return split_on(*found, c, s1, s2, deadline);
+}
+
+std::optional<CorridorSplit> Corridors::split_on(const CorridorSegment& seg, const Conflict& c, const AgentState& s1,
+                                                 const AgentState& s2, const Deadline& deadline) {
   const Path& p1 = s1.path;
   const Path& p2 = s2.path;
-  const std::optional<CorridorSegment> found = find(c, p1, p2);
-  if (!found) return std::nullopt;
-  const CorridorSegment& seg = *found;
   const int k = seg.length;
   // The current first visits: each side must forbid them (and they bound the earliest arrivals from above).
   const int f1 = first_visit(p1, seg.e2), f2 = first_visit(p2, seg.e1);
@@ -235,15 +239,15 @@ std::size_t CorridorMemo::KeyHash::operator()(const Key& k) const {
   return static_cast<std::size_t>(h ^ (h >> 29));
 }
 
-std::optional<CorridorSplit> CorridorMemo::resolve(Corridors& corridors, const Conflict& c, const AgentState& s1,
-                                                   const AgentState& s2, const Deadline& deadline) {
+std::optional<CorridorSplit> CorridorMemo::get(const Conflict& c, const AgentState& s1, const AgentState& s2,
+                                               const std::function<std::optional<CorridorSplit>()>& compute) {
   const Key key{s1.version, s2.version, c.a1, c.a2, static_cast<int>(c.kind), c.loc1, c.loc2, c.t};
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     const auto it = entries_.find(key);
     if (it != entries_.end()) return it->second;
   }
-  std::optional<CorridorSplit> split = corridors.resolve(c, s1, s2, deadline);
+  std::optional<CorridorSplit> split = compute();
   const std::lock_guard<std::mutex> lock(mutex_);
   if (entries_.size() >= (std::size_t(1) << 16)) entries_.clear();  // bounded: most entries serve one node
   entries_.emplace(key, split);
@@ -264,8 +268,12 @@ void CorridorReasoning::mark(std::vector<Conflict>& conflicts, std::size_t from,
 
 void CorridorReasoning::reclassify(Conflict& c, const Path& p1, const Path& p2) const { corridors_.mark(c, p1, p2); }
 
+std::optional<CorridorSplit> CorridorReasoning::resolve(const Conflict& c, const View& view, const Deadline& deadline) {
+  return memo_.get(c, *view[c.a1], *view[c.a2], [&] { return corridors_.resolve(c, *view[c.a1], *view[c.a2], deadline); });
+}
+
 bool CorridorReasoning::classify(Conflict& c, const View& view, const MddOf& mdd_of, const Deadline& deadline) {
-  if (const auto s = memo_.resolve(corridors_, c, *view[c.a1], *view[c.a2], deadline)) {
+  if (const auto s = resolve(c, view, deadline)) {
     c.cardinality = classify_corridor(*s, *mdd_of(c.a1), *mdd_of(c.a2));
     c.symmetry_size = s->segment.length;
     return true;
@@ -277,7 +285,7 @@ bool CorridorReasoning::classify(Conflict& c, const View& view, const MddOf& mdd
 std::optional<ConstraintList> CorridorReasoning::split(const Conflict& c, int side, const View& view,
                                                        const Deadline& deadline, Profiler& profiler) {
   Profiler::Scope timed(profiler, Section::Conflicts);
-  if (const auto s = memo_.resolve(corridors_, c, *view[c.a1], *view[c.a2], deadline)) return ConstraintList{s->side[side]};
+  if (const auto s = resolve(c, view, deadline)) return ConstraintList{s->side[side]};
   return std::nullopt;
 }
 

@@ -39,6 +39,7 @@
 // conflict. O0 orders corridor conflicts after target ones and before plain ones within a class (o0_key).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -100,6 +101,10 @@ class Corridors {
   // when it would not forbid both current paths (the conflict is then split as a plain one). Polls the deadline.
   std::optional<CorridorSplit> resolve(const Conflict& c, const AgentState& s1, const AgentState& s2,
                                        const Deadline& deadline);
+  // The split on segment `seg` (any two cells e1, e2 with k moves between them that the proof above covers), as
+  // resolve() computes it for the segment find() gives.
+  std::optional<CorridorSplit> split_on(const CorridorSegment& seg, const Conflict& c, const AgentState& s1,
+                                        const AgentState& s2, const Deadline& deadline);
 
   // Number of cells in chains (for tests).
   int chain_cells() const;
@@ -127,9 +132,9 @@ Cardinality classify_corridor(const CorridorSplit& split, const Mdd& mdd1, const
 // and the conflict: a conflict is classified once and split twice, usually with the same states. Thread-safe.
 class CorridorMemo {
  public:
-  // resolve() through the memo.
-  std::optional<CorridorSplit> resolve(Corridors& corridors, const Conflict& c, const AgentState& s1,
-                                       const AgentState& s2, const Deadline& deadline);
+  // The split of c at these states: the stored one, else compute()'s, stored.
+  std::optional<CorridorSplit> get(const Conflict& c, const AgentState& s1, const AgentState& s2,
+                                   const std::function<std::optional<CorridorSplit>()>& compute);
 
  private:
   struct Key {
@@ -162,6 +167,8 @@ class CorridorReasoning : public ReasoningModule {
   std::unique_ptr<ReasoningModule> for_sub_search() const override;
 
  private:
+  std::optional<CorridorSplit> resolve(const Conflict& c, const View& view, const Deadline& deadline);
+
   std::unique_ptr<Corridors> own_corridors_;
   Corridors& corridors_;
   CorridorMemo memo_;

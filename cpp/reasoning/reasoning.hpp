@@ -54,7 +54,8 @@ class ReasoningModule {
   // A lower bound on how much child `side` of a conflict it marked raises the node's g, known before building it
   // (see plain_split_rise() in conflict.hpp, which the search uses for plain conflicts); none: built at once.
   virtual std::optional<int> split_rise(const Conflict&, int /*side*/, const View&) const { return std::nullopt; }
-  // The module of a 2-agent sub-search of this one on the same grid: shares what depends on the grid alone.
+  // The module of a 2-agent sub-search of this one on the same grid: shares what depends on the grid alone. Null:
+  // the sub-searches do without it.
   virtual std::unique_ptr<ReasoningModule> for_sub_search() const = 0;
 
  private:
@@ -79,8 +80,9 @@ class ReasoningSet {
 // A module by name (its option's too), its part of the solver's name, its place among O0's ranks, its feature columns and
 // what makes it for a search on a grid.
 struct ReasoningType {
-  const char* name;              // "target", "corridor", "rectangle", "area"
-  const char* suffix;            // "+T", "+C", "+R", "+A" (solver_name() in cbs.hpp)
+  const char* name;              // "target", "corridor", "pseudo_corridor", "rectangle", "area" (Python's keyword)
+  const char* cli_name;          // the executable's option: "target", ..., "pseudoCorridor"
+  const char* suffix;            // "+T", "+C", "+PC", "+R", "+A" (solver_name() in cbs.hpp)
   const char* help;              // one sentence for the option table (option_table.hpp)
   Reasoning mark;                // of the conflicts it splits
   // O0 orders conflicts by class, then by this rank (lower first; plain conflicts have kPlainRank), then by time.
@@ -93,9 +95,10 @@ struct ReasoningType {
   std::unique_ptr<ReasoningModule> (*make)(const Grid& grid);
 };
 inline constexpr int kPlainRank = 2;
-// Every module, in the order the search runs them and the solver's name lists them: target, corridor, rectangle,
-// area. The order is part of the outputs: target marks first (corridor marks only unmarked conflicts), rectangle
-// takes only the conflicts the others leave plain once classified, and area those rectangle leaves.
+// Every module, in the order the search runs them and the solver's name lists them: target, corridor,
+// pseudo-corridor, rectangle, area. The order is part of the outputs: target marks first (corridor, then
+// pseudo-corridor, mark only unmarked conflicts), rectangle takes only the conflicts the others leave plain once
+// classified, and area those rectangle leaves.
 const std::vector<ReasoningType>& reasoning_types();
 // The entry of the module that marks `mark`'s conflicts; null for None.
 const ReasoningType* reasoning_type(Reasoning mark);

@@ -26,7 +26,8 @@ constexpr std::size_t kMemoCells = std::size_t(1) << 23;      // about 32 MB of 
 ReasoningModules reasoning_of(const SolverOptions& options, const Grid& grid, const ReasoningModules* enclosing) {
   if (enclosing == nullptr) return make_reasoning(options, grid);
   ReasoningModules modules;
-  for (const auto& m : *enclosing) modules.push_back(m->for_sub_search());
+  for (const auto& m : *enclosing)
+    if (auto sub = m->for_sub_search()) modules.push_back(std::move(sub));
   return modules;
 }
 

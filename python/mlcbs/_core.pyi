@@ -274,6 +274,7 @@ def solve(instance: Instance, *, config: str | None = None, model: str | os.Path
       safe_intervals: bool = false  plan single agents by safe intervals (SIPP): waits cost no search, paths cost the same [--safeIntervals]
       target: bool = true  target reasoning: split a conflict with an agent resting at its goal by length constraints [--target]
       corridor: bool = true  corridor reasoning: split a conflict of two agents crossing a corridor (a chain of cells with two neighbours) in opposite directions by range constraints, one agent kept off its exit until the other can have passed [--corridor]
+      pseudo_corridor: bool = false  pseudo-corridor reasoning: split a head-on conflict anywhere (the agents swap cells, or meet at one coming from where the other goes) by the range constraints of a corridor one move long, where its class is at least the plain split's [--pseudoCorridor]
       rectangle: bool = true  rectangle reasoning: split a vertex conflict of two agents crossing a rectangle of equally short paths by barrier constraints, found with the agents' MDDs [--rectangle]
       area: bool = false  area reasoning: split a vertex conflict that rectangles leave by vertex constraints on each agent's exits from the area where the agents' MDDs meet at the same times, when a search of the MDDs proves that no two paths pass both [--area]
       linear_weights: list[float] = []  the linear selector's weights, one per feature (the executable takes them from --model)

@@ -161,6 +161,55 @@ inline void check_set_keys(const std::vector<Constraint>& universe, std::size_t 
   CHECK(equal > 10);
 }
 
+// A random constraint on `agent` (goal `goal`) for corridor and pseudo-corridor reasoning's soundness tests, among
+// vertex, edge (never a move to the left: see test_length_constraints.cpp), range, vertex-from and length kinds, at
+// times 0..max_t; ranges half the time.
+inline Constraint random_any_constraint(Rng& rng, const Grid& g, int agent, int goal, int max_t = 5) {
+  const int t = static_cast<int>(rng.below(static_cast<std::uint64_t>(max_t) + 1));
+  const std::vector<int> cells = passable_cells(g);
+  const int v = cells[rng.below(cells.size())];
+  if (rng.below(2) == 0) {
+    const int from = static_cast<int>(rng.below(static_cast<std::uint64_t>(t) + 1));
+    return range_constraint(agent, v, from, t);
+  }
+  switch (rng.below(5)) {
+    case 0: return {agent, ConstraintKind::Vertex, v, -1, t};
+    case 1: {
+      std::vector<int> to;
+      for (const int* n = g.neighbours_begin(v); n != g.neighbours_end(v); ++n)
+        if (*n != v - 1) to.push_back(*n);
+      if (to.empty()) return {agent, ConstraintKind::Vertex, v, -1, t};
+      return {agent, ConstraintKind::Edge, v, to[rng.below(to.size())], std::max(1, t)};
+    }
+    case 2: return {agent, ConstraintKind::LengthAtMost, goal, -1, t + 3};
+    case 3: return {agent, ConstraintKind::LengthMoreThan, goal, -1, t};
+    default: return {agent, ConstraintKind::VertexFrom, v, -1, t + 2};
+  }
+}
+
+// Whether two walks (each resting at its last cell afterwards) collide: a vertex or a swap conflict.
+inline bool walks_collide(const Path& a, const Path& b) {
+  const int end = static_cast<int>(std::max(a.size(), b.size()));
+  for (int t = 0; t <= end; ++t) {
+    if (cell_at(a, t) == cell_at(b, t)) return true;
+    if (t > 0 && cell_at(a, t) == cell_at(b, t - 1) && cell_at(b, t) == cell_at(a, t - 1)) return true;
+  }
+  return false;
+}
+
+// A random grid of `min_width` + [0, width_choices) columns and `min_height` + [0, height_choices) rows, each cell an
+// obstacle with probability obstacle_percent / 100 (corridor and pseudo-corridor reasoning's soundness tests).
+inline Grid random_grid(Rng& rng, int min_width, int width_choices, int min_height, int height_choices,
+                        int obstacle_percent) {
+  const int width = min_width + static_cast<int>(rng.below(static_cast<std::uint64_t>(width_choices)));
+  const int height = min_height + static_cast<int>(rng.below(static_cast<std::uint64_t>(height_choices)));
+  std::vector<std::string> rows(height, std::string(width, '.'));
+  for (auto& row : rows)
+    for (char& ch : row)
+      if (static_cast<int>(rng.below(100)) < obstacle_percent) ch = '@';
+  return Grid::from_rows(rows);
+}
+
 struct Crossing {
   Path p1, p2;
   Mdd m1, m2;

@@ -29,41 +29,6 @@ bool obeys(const Path& p, const std::vector<Constraint>& cs) {
   return std::all_of(cs.begin(), cs.end(), [&](const Constraint& c) { return satisfies(p, c); });
 }
 
-// A random constraint on `agent` (goal `goal`) among vertex, edge (never a move to the left: see
-// test_length_constraints.cpp), range, vertex-from and length kinds, at times 0..5; ranges half the time.
-Constraint random_constraint(Rng& rng, const Grid& g, int agent, int goal, int max_t = 5) {
-  const int t = static_cast<int>(rng.below(static_cast<std::uint64_t>(max_t) + 1));
-  const std::vector<int> cells = passable_cells(g);
-  const int v = cells[rng.below(cells.size())];
-  if (rng.below(2) == 0) {
-    const int from = static_cast<int>(rng.below(static_cast<std::uint64_t>(t) + 1));
-    return range_constraint(agent, v, from, t);
-  }
-  switch (rng.below(5)) {
-    case 0: return {agent, ConstraintKind::Vertex, v, -1, t};
-    case 1: {
-      std::vector<int> to;
-      for (const int* n = g.neighbours_begin(v); n != g.neighbours_end(v); ++n)
-        if (*n != v - 1) to.push_back(*n);
-      if (to.empty()) return {agent, ConstraintKind::Vertex, v, -1, t};
-      return {agent, ConstraintKind::Edge, v, to[rng.below(to.size())], std::max(1, t)};
-    }
-    case 2: return {agent, ConstraintKind::LengthAtMost, goal, -1, t + 3};
-    case 3: return {agent, ConstraintKind::LengthMoreThan, goal, -1, t};
-    default: return {agent, ConstraintKind::VertexFrom, v, -1, t + 2};
-  }
-}
-
-// Whether two walks (each resting at its last cell afterwards) collide: a vertex or a swap conflict.
-bool collide(const Path& a, const Path& b) {
-  const int end = static_cast<int>(std::max(a.size(), b.size()));
-  for (int t = 0; t <= end; ++t) {
-    if (cell_at(a, t) == cell_at(b, t)) return true;
-    if (t > 0 && cell_at(a, t) == cell_at(b, t - 1) && cell_at(b, t) == cell_at(a, t - 1)) return true;
-  }
-  return false;
-}
-
 const Grid& ring_grid() {
   static const Grid g = Grid::from_rows({"...", ".@.", "..."});  // a ring of 8 cells around a block
   return g;
@@ -118,7 +83,7 @@ TEST(low_level_optimum_equals_the_direct_optimum_with_range_constraints) {
     const int start = cells[rng.below(cells.size())], goal = cells[rng.below(cells.size())];
     std::vector<Constraint> cs;
     for (int i = 0, n = 1 + static_cast<int>(rng.below(4)); i < n; ++i) {
-      const Constraint c = random_constraint(rng, g, 0, goal);
+      const Constraint c = random_any_constraint(rng, g, 0, goal);
       if (c.kind == ConstraintKind::Range) ++ranges;
       if (satisfies(Path{start}, c) || c.loc != start || c.kind == ConstraintKind::VertexFrom) cs.push_back(c);
     }
@@ -145,7 +110,7 @@ TEST(mdd_with_range_constraints_is_the_set_of_cost_minimal_walks) {
   for (int trial = 0; trial < 300; ++trial) {
     const int start = cells[rng.below(cells.size())], goal = cells[rng.below(cells.size())];
     std::vector<Constraint> cs;
-    for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) cs.push_back(random_constraint(rng, g, 0, goal));
+    for (int i = 0, n = static_cast<int>(rng.below(4)); i < n; ++i) cs.push_back(random_any_constraint(rng, g, 0, goal));
     const Obeys obeys_all = [&](const Path& p) { return obeys(p, cs); };
     const int cost = direct_optimum(g, start, goal, kHorizon, obeys_all);
     if (cost < 0 || cost > kHorizon - 1) continue;
@@ -243,7 +208,7 @@ TEST(earliest_arrival_equals_the_direct_check) {
     const int start = cells[rng.below(cells.size())], target = cells[rng.below(cells.size())];
     std::vector<Constraint> cs;
     for (int i = 0, n = static_cast<int>(rng.below(5)); i < n; ++i) {
-      const Constraint c = random_constraint(rng, g, 0, target);
+      const Constraint c = random_any_constraint(rng, g, 0, target);
       if (c.kind != ConstraintKind::LengthAtMost && c.kind != ConstraintKind::LengthMoreThan) cs.push_back(c);
     }
     int ban = -1;
@@ -395,12 +360,7 @@ TEST(corridor_splits_are_sound_and_classified_right_on_random_instances) {
   Rng rng(2021);
   int splits = 0, odd = 0, pairs_checked = 0, cardinal = 0, semi = 0;
   for (int trial = 0; trial < 40000 && splits < 400; ++trial) {
-    const int width = 3 + static_cast<int>(rng.below(4)), height = 2 + static_cast<int>(rng.below(3));
-    std::vector<std::string> rows(height, std::string(width, '.'));
-    for (auto& row : rows)
-      for (char& ch : row)
-        if (rng.below(100) < 30) ch = '@';
-    const Grid g = Grid::from_rows(rows);
+    const Grid g = random_grid(rng, 3, 4, 2, 3, 30);
     const std::vector<int> cells = passable_cells(g);
     if (cells.size() < 4) continue;
     Corridors corridors(g);
@@ -409,8 +369,10 @@ TEST(corridor_splits_are_sound_and_classified_right_on_random_instances) {
     const int start2 = cells[rng.below(cells.size())], goal2 = cells[rng.below(cells.size())];
     if (start1 == start2 || goal1 == goal2) continue;
     std::vector<Constraint> c1, c2;
-    for (int i = 0, n = static_cast<int>(rng.below(3)); i < n; ++i) c1.push_back(random_constraint(rng, g, 0, goal1, 4));
-    for (int i = 0, n = static_cast<int>(rng.below(3)); i < n; ++i) c2.push_back(random_constraint(rng, g, 1, goal2, 4));
+    for (int i = 0, n = static_cast<int>(rng.below(3)); i < n; ++i)
+      c1.push_back(random_any_constraint(rng, g, 0, goal1, 4));
+    for (int i = 0, n = static_cast<int>(rng.below(3)); i < n; ++i)
+      c2.push_back(random_any_constraint(rng, g, 1, goal2, 4));
     const Path p1 = astar(g, start1, goal1, c1), p2 = astar(g, start2, goal2, c2);
     if (p1.empty() || p2.empty() || path_cost(p1) > kHorizon - 1 || path_cost(p2) > kHorizon - 1) continue;
     // The agents' shortest paths, and a few pairs of other walks that obey the constraints (any current paths
@@ -451,8 +413,8 @@ TEST(corridor_splits_are_sound_and_classified_right_on_random_instances) {
         for (const Path* a : w1)
           for (const Path* b : w2) {
             ++pairs_checked;
-            if (!collide(*a, *b)) {
-              CHECK(collide(*a, *b));
+            if (!walks_collide(*a, *b)) {
+              CHECK(walks_collide(*a, *b));
               return;
             }
           }

@@ -22,6 +22,7 @@ struct Expected {
 const Expected kExpected[] = {
     {"target", "+T", Reasoning::Target, 0, "CBSH2-WDG+T"},
     {"corridor", "+C", Reasoning::Corridor, 1, "CBSH2-WDG+C"},
+    {"pseudo_corridor", "+PC", Reasoning::PseudoCorridor, kPlainRank, "CBSH2-WDG+PC"},
     {"rectangle", "+R", Reasoning::Rectangle, kPlainRank, "CBSH2-WDG+R"},
     {"area", "+A", Reasoning::Area, kPlainRank, "CBSH2-WDG+A"},
 };
@@ -34,7 +35,7 @@ Instance fixture(const std::string& map, const std::string& scen, int k) {
 
 }  // namespace
 
-TEST(reasoning_registry_lists_target_corridor_rectangle_area_in_order) {
+TEST(reasoning_registry_lists_target_corridor_pseudo_corridor_rectangle_area_in_order) {
   const std::vector<ReasoningType>& types = reasoning_types();
   CHECK_EQ(types.size(), kModules);
   const Grid grid = Grid::from_rows({"...", "...", "..."});
@@ -47,7 +48,10 @@ TEST(reasoning_registry_lists_target_corridor_rectangle_area_in_order) {
     CHECK(reasoning_type(types[i].mark) == &types[i]);
     const auto module = types[i].make(grid);
     CHECK(module->owns() == kExpected[i].owns);
-    CHECK(module->for_sub_search()->owns() == kExpected[i].owns);
+    // Every module but pseudo-corridor reasoning also runs in the WDG's 2-agent sub-searches.
+    const auto sub = module->for_sub_search();
+    CHECK(kExpected[i].owns == Reasoning::PseudoCorridor ? sub == nullptr
+                                                         : sub != nullptr && sub->owns() == kExpected[i].owns);
     // Rectangle and area reasoning need every node classified.
     CHECK_EQ(module->upgrades(), kExpected[i].owns == Reasoning::Rectangle || kExpected[i].owns == Reasoning::Area);
     all.reasoning.set(types[i].mark, true);
@@ -58,11 +62,12 @@ TEST(reasoning_registry_lists_target_corridor_rectangle_area_in_order) {
   CHECK(make_reasoning(SolverOptions{}, grid).empty());
   CHECK_EQ(o0_rank(Reasoning::None), kPlainRank);
   CHECK(reasoning_type(Reasoning::None) == nullptr);
-  CHECK_EQ(solver_name(all), std::string("CBSH2-WDG+T+C+R+A"));
+  CHECK_EQ(solver_name(all), std::string("CBSH2-WDG+T+C+PC+R+A"));
 }
 
 TEST(each_reasoning_module_alone_names_the_solver_and_changes_the_search) {
-  // Where each matters: agents crossing an open area (target, rectangle) and corridors between rooms (corridor).
+  // Where each matters: agents crossing an open area (target, pseudo-corridor, rectangle) and corridors between rooms
+  // (corridor).
   const Instance crossings = fixture("rectangle/empty-16-16.map", "rectangle/empty-16-16-crossings.scen", 8);
   const Instance corridors = fixture("corridor_rooms.map", "corridor_rooms.scen", 4);
   SolverOptions base;

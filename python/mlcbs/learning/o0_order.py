@@ -14,7 +14,7 @@ from mlcbs.files import InputError
 
 SIDECAR_COLUMNS = {"qid", "conflict", "cardinality", "t", "reasoning"}  # what o0_keys reads
 CARDINALITY_ORDER = {"cardinal": 0, "semi": 1, "non": 2}
-REASONING_ORDER = {"target": 0, "corridor": 1, "rectangle": 2, "area": 2, "none": 2}
+REASONING_ORDER = {"target": 0, "corridor": 1, "pseudo_corridor": 2, "rectangle": 2, "area": 2, "none": 2}
 _TARGET_FEATURE, _CORRIDOR_FEATURE = 68, 69  # is_target_reasoning, is_corridor (feature schema 2, 1-based)
 
 

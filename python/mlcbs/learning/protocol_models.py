@@ -83,7 +83,7 @@ def _one_setting_each(folders: list[Path]) -> dict:
 def reasoning_of(config: str) -> dict | None:
     """The symmetry reasoning a configuration searches with, as the provenance records it (None: none)."""
     options = configurations()[config]
-    on = {name: options[name] for name in ("target", "corridor", "rectangle", "area")}
+    on = {name: options[name] for name in ("target", "corridor", "pseudo_corridor", "rectangle", "area")}
     return on if any(on.values()) else None
 
 
