@@ -197,7 +197,7 @@ CLI_ARG_CASES = [
     ("unknown_option_last", ["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "--frobnicate"],
      "unknown option --frobnicate"),
     ("unknown_selector", ["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "--selector", "best"],
-     "option --selector: 'best' is not one of o0, earliest, random, o1, o2, o1o2, linear"),
+     "option --selector: 'best' is not one of o0, o0-latest, earliest, random, o1, o2, o1o2, linear"),
     ("unknown_heuristic", ["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "--heuristic", "xyz"],
      "option --heuristic: 'xyz' is not one of none, cg, dg, wdg"),
     ("bad_bypass", ["-m", GOOD_MAP, "-a", GOOD_SCEN, "-k", "3", "--bypass", "yes"],

@@ -76,7 +76,7 @@ def test_the_default_is_the_strongest_configuration_and_config_names_the_others(
     # Named configurations (one registry, cpp/options/configurations.hpp): each name is the engine's name
     # of its options; the executable's default is CBSH2-WDG+T+C+R+CH, the paper's baseline CBSH2-WDG.
     configs = mlcbs.configurations()
-    assert list(configs)[:5] == ["CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"] and len(configs) == 19
+    assert list(configs)[:5] == ["CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG"] and len(configs) == 20
     assert mlcbs.DEFAULT_CONFIGURATION == "CBSH2-WDG+T+C+R+CH" and mlcbs.PAPER_BASELINE == "CBSH2-WDG"
     inst = mlcbs.Instance.load(str(maps / "random-32-32-20.map"), str(maps / "random-32-32-20-random-1.scen"), 30)
     for name, options in configs.items():

@@ -30,10 +30,11 @@ def test_registry_holds_the_paper_reasoning_and_learned_configurations():
     assert list(configs.CLUSTERS) == ["CBSH2-WDG+T+C+R+CH", "CBSH2-WDG+T+C+R+A+CH", "CBSH2-WDG+T+C+PC+R+CH",
                                       "CBSH2-WDG+T+C+PC+R+A+CH"]
     assert list(configs.SAFE_INTERVALS) == ["CBSH2-WDG+T+C+R+CH+SIPP"]
+    assert list(configs.PORTFOLIO) == ["CBSH2-WDG+T+C+PC+R+A+CH+PF"]
     assert list(configs.ML) == ["CBSH2-WDG+T+C+R+ML", "CBSH2-WDG+T+C+R+ML+o0cardinals"]
     assert list(configs.LOOKAHEAD) == ["CBSH2-WDG+T+C+R+shortlist5"]
     assert configs.REGISTRY == {**configs.CONFIGS, **configs.REASONING, **configs.CLUSTERS,
-                                **configs.SAFE_INTERVALS, **configs.ML, **configs.LOOKAHEAD}
+                                **configs.SAFE_INTERVALS, **configs.PORTFOLIO, **configs.ML, **configs.LOOKAHEAD}
 
 
 @pytest.mark.parametrize("name", [n for n in configs.REGISTRY if not configs.needs_model(n)])

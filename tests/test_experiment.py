@@ -150,7 +150,7 @@ def test_the_job_key_covers_every_solve_option_and_the_model_content(tmp_path):
     changed = {"time_limit": 5.0, "node_limit": 7, "seed": 1, "selector": "o1", "heuristic": "dg", "bypass": False,
                "pair_node_budget": 3, "memory_limit_mb": 100.0, "o0_when_cardinals": True, "reuse_lookahead": False,
                "threads": 2, "target": True, "clock": "cpu", "corridor": True, "rectangle": True, "shortlist": 5,
-               "clusters": True, "safe_intervals": True, "area": True, "pseudo_corridor": True}
+               "clusters": True, "safe_intervals": True, "area": True, "pseudo_corridor": True, "portfolio": True}
     assert set(changed) == set(runs.SOLVE_DEFAULTS) - {"linear_weights"}
     keys = {Job(m, scen, 8, "X", {name: value}).key() for name, value in changed.items()}
     assert len(keys) == len(changed) and base.key() not in keys

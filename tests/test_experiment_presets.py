@@ -134,7 +134,7 @@ def test_suite_is_the_cbsh2_suite_of_the_benchmark_script(tmp_path):
         settings = job_config(f"solver={name}")
         resolved = app.solve_options(settings)
         options = {k: resolved[k] for k in ("heuristic", "selector", "bypass", "target", "corridor", "pseudo_corridor",
-                                            "rectangle", "area", "clusters", "safe_intervals")}
+                                            "rectangle", "area", "clusters", "safe_intervals", "portfolio")}
         assert (settings.solver.name, options) == (config, cbsh2_suite.CONFIGS[config])
 
 

@@ -22,7 +22,8 @@ NODE_LIMITS = {"CBS": 2_000, "ICBS": 30_000, "CBSH-CG": 20_000, "CBSH-DG": 1_000
                "CBSH2-WDG+CH": 1_000, "CBSH2-WDG+T+C+R+CH": 1_000, "CBSH2-WDG+CH+o1": 1_000, "CBSH2-WDG+SIPP": 1_000,
                "CBSH2-WDG+T+C+R+CH+SIPP": 1_000, "CBSH2-WDG+A": 1_000, "CBSH2-WDG+T+C+R+A+CH": 1_000,
                "CBSH2-WDG+PC": 1_000, "CBSH2-WDG+T+C+PC+R+CH": 1_000,
-               "CBSH2-WDG+T+C+PC+R+A+CH": 1_000}
+               "CBSH2-WDG+T+C+PC+R+A+CH": 1_000, "CBSH2-WDG+o0-latest": 1_000,
+               "CBSH2-WDG+T+C+PC+R+A+CH+PF": 2_000}
 # The (case, configuration) pairs expected NOT to finish within their node limit; every other pair must.
 # On den312d CBS needs 67,907 nodes (7 s) and ICBS+o1 7,363 nodes (4 s, its lookahead is costly).
 UNFINISHED = {(("den312d", 1, 20), "CBS"), (("den312d", 1, 20), "ICBS+o1")}

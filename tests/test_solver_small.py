@@ -40,6 +40,9 @@ CONFIGS["CBSH2-WDG+T+C+PC+R+A+CH"] = mlcbs.configs.CLUSTERS["CBSH2-WDG+T+C+PC+R+
 # The low level by safe intervals, alone and under the default.
 CONFIGS["CBSH2-WDG+SIPP"] = dict(heuristic="wdg", safe_intervals=True)
 CONFIGS["CBSH2-WDG+T+C+R+CH+SIPP"] = mlcbs.configs.SAFE_INTERVALS["CBSH2-WDG+T+C+R+CH+SIPP"]
+# O0 with its ties to the latest conflict, alone and in turns with O0 over the strongest reasoning.
+CONFIGS["CBSH2-WDG+o0-latest"] = dict(heuristic="wdg", selector="o0-latest")
+CONFIGS["CBSH2-WDG+T+C+PC+R+A+CH+PF"] = mlcbs.configs.PORTFOLIO["CBSH2-WDG+T+C+PC+R+A+CH+PF"]
 
 
 # The hand-made instances below need at most a few dozen CT nodes with every configuration.
@@ -171,6 +174,8 @@ NODE_LIMITS = {
     "CBSH2-WDG+PC": 20_000,
     "CBSH2-WDG+T+C+PC+R+CH": 3_200,
     "CBSH2-WDG+T+C+PC+R+A+CH": 3_200,
+    "CBSH2-WDG+o0-latest": 20_000,
+    "CBSH2-WDG+T+C+PC+R+A+CH+PF": 6_400,  # both searches' nodes
 }
 # On the cases with no solution, which CBS cannot prove, every configuration must stop at this limit.
 UNSOLVABLE_NODE_LIMIT = 100

@@ -253,6 +253,7 @@ void bind_solver(py::module_& m) {
             for (const ReasoningType& r : reasoning_types()) options[py::str(r.name)] = c.reasoning.has(r.mark);
             options["clusters"] = c.clusters;
             options["safe_intervals"] = c.safe_intervals;
+            options["portfolio"] = c.portfolio;
             out[py::str(c.name)] = options;
           }
           return out;

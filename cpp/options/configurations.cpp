@@ -56,6 +56,11 @@ std::vector<Configuration> make_configurations() {
   safe_intervals.name += "+SIPP";
   safe_intervals.safe_intervals = true;
   out.push_back(safe_intervals);
+  // The strongest reasoning with O0's two tie orders in turns.
+  Configuration portfolio = both;
+  portfolio.name += "+PF";
+  portfolio.portfolio = true;
+  out.push_back(portfolio);
   return out;
 }
 
@@ -77,6 +82,7 @@ void apply(const Configuration& c, SolverOptions& o) {
   o.reasoning = c.reasoning;
   o.clusters = c.clusters;
   o.safe_intervals = c.safe_intervals;
+  o.portfolio = c.portfolio;
 }
 
 }  // namespace mlcbs

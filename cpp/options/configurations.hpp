@@ -8,7 +8,8 @@
 // reasoning, CBSH2-WDG+PC pseudo-corridor reasoning; CBSH2-WDG+T+C+R+CH the cluster heuristic on top,
 // CBSH2-WDG+T+C+R+A+CH area and CBSH2-WDG+T+C+PC+R+CH pseudo-corridor reasoning beside those (CBSH2-WDG+T+C+PC+R+A+CH
 // both),
-// CBSH2-WDG+T+C+R+CH+SIPP safe-interval planning of long waits. Every door's default is kDefaultConfiguration, the
+// CBSH2-WDG+T+C+R+CH+SIPP safe-interval planning of long waits, CBSH2-WDG+T+C+PC+R+A+CH+PF O0's two tie orders in
+// turns (portfolio.hpp). Every door's default is kDefaultConfiguration, the
 // strongest measured on the frontier suite (README, Benchmarks).
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ struct Configuration {
   ReasoningSet reasoning;
   bool clusters = false;        // the cluster bound (+CH)
   bool safe_intervals = false;  // safe-interval planning of long waits (+SIPP)
+  bool portfolio = false;       // O0's two tie orders in turns (+PF)
 };
 
 inline constexpr const char* kDefaultConfiguration = "CBSH2-WDG+T+C+R+CH";

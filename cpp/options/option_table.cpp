@@ -61,8 +61,9 @@ std::vector<OptionSpec> make_table() {
                [](SolverOptions& o, const OptionValue& v) { o.heuristic = &heuristic_type(std::get<std::string>(v)); },
                [](const SolverOptions& o) { return OptionValue(std::string(o.heuristic->name)); }});
   t.push_back({"selector", "selector", 0, OptionType::Choice, 0, 0, false, [] { return names(selector_types()); },
-               "conflict selection: o0 = cardinal first, earliest, random, or a lookahead oracle: o1 = tightest "
-               "child bound, o2 = fewest child conflicts, o1o2 = o1, ties by o2; linear = a learned ranker (a model)",
+               "conflict selection: o0 = cardinal first, o0-latest = o0 with ties to the latest conflict, earliest, "
+               "random, or a lookahead oracle: o1 = tightest child bound, o2 = fewest child conflicts, o1o2 = o1, "
+               "ties by o2; linear = a learned ranker (a model)",
                [](SolverOptions& o, const OptionValue& v) { o.selector = &selector_type(std::get<std::string>(v)); },
                [](const SolverOptions& o) { return OptionValue(std::string(o.selector->name)); }});
   t.push_back(flag_option("clusters", "clusterHeuristic", &SolverOptions::clusters,
@@ -72,6 +73,9 @@ std::vector<OptionSpec> make_table() {
                           "adopt equally cheap child paths with fewer conflicts"));
   t.push_back(flag_option("safe_intervals", "safeIntervals", &SolverOptions::safe_intervals,
                           "plan single agents by safe intervals (SIPP): waits cost no search, paths cost the same"));
+  t.push_back(flag_option("portfolio", "portfolio", &SolverOptions::portfolio,
+                          "two searches in turns on one thread, O0 with ties to the earliest and to the latest "
+                          "conflict: the first to finish answers (both are optimal)"));
   for (const ReasoningType& r : reasoning_types())
     t.push_back({r.name, r.cli_name, 0, OptionType::Flag, 0, 1, false, nullptr, r.help,
                  [mark = r.mark](SolverOptions& o, const OptionValue& v) { o.reasoning.set(mark, std::get<bool>(v)); },

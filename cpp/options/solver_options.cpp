@@ -24,6 +24,7 @@ std::string solver_name(const SolverOptions& o) {
   if (o.selector->takes_weights && o.o0_when_cardinals) name += "+o0cardinals";
   if (o.shortlist > 0) name += "+shortlist" + std::to_string(o.shortlist);
   if (o.safe_intervals) name += "+SIPP";
+  if (o.portfolio) name += "+PF";
   return name;
 }
 
@@ -62,6 +63,9 @@ void validate_options(const SolverOptions& o) {
   if (!o.selector->takes_weights && o.selector != &default_selector() && o.shortlist > 0)
     throw InputError("", 0, "--shortlist is an option of O0 and of the learned selector, not of " +
                                 std::string(o.selector->name));
+  if (o.portfolio && o.selector != &default_selector())
+    throw InputError("", 0, "--portfolio 1 (portfolio=True) runs O0 beside O0 with its ties to the latest conflict: "
+                            "it takes the o0 selector, not " + std::string(o.selector->name));
   make_selector(*o.selector, o.linear_weights, o.o0_when_cardinals, o.shortlist);  // the weight count
 }
 

@@ -30,6 +30,7 @@ struct SolverOptions {
   bool clusters = false;          // the cluster bound on top of the heuristic (cluster_bound.hpp)
   bool bypass = true;
   bool safe_intervals = false;    // the low level plans by safe intervals (safe_intervals.hpp), not step by step
+  bool portfolio = false;         // O0 and O0 with ties to the latest conflict, searching in turns (portfolio.hpp)
   // The reasoning modules switched on (each an option of its registry entry's name, reasoning_types()); none: plain
   // splits as in the paper.
   ReasoningSet reasoning;

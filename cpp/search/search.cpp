@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <thread>
 #include <optional>
 #include <stdexcept>
@@ -78,37 +79,51 @@ Search::~Search() {
     for (std::size_t a = 0; a < problem_.starts.size(); ++a) avoid_.clear_path(static_cast<int>(a));
 }
 
-SolveResult Search::run(bool propagate_timeout) {
-  SolveResult result;
+SolveResult Search::run(bool propagate_timeout) { return *run_until(nullptr, propagate_timeout); }
+
+std::optional<SolveResult> Search::run_until(const std::function<bool()>& pause, bool propagate_timeout) {
+  std::optional<Status> status;
   try {
-    result.status = search(result);
+    status = search(pause);
   } catch (const TimeLimitReached&) {
     if (propagate_timeout) throw;
-    result.status = Status::Timeout;
+    status = Status::Timeout;
   } catch (const MemoryLimitReached&) {
     if (propagate_timeout) throw;
-    result.status = Status::MemoryLimit;
+    status = Status::MemoryLimit;
   } catch (const std::bad_alloc&) {
-    result.status = Status::MemoryLimit;
+    status = Status::MemoryLimit;
     nodes_.clear();
   }
+  if (!status) return std::nullopt;
+  return stop(*status);
+}
+
+SolveResult Search::stop(Status status) {
+  SolveResult result = std::move(result_);
+  result.status = status;
   finish(result);
   return result;
 }
 
-Status Search::search(SolveResult& result) {
+std::optional<Status> Search::search(const std::function<bool()>& pause) {
   const int k = static_cast<int>(problem_.starts.size());
-  for (int a = 0; a < k; ++a) {
-    const int d = (*problem_.distance_to_goal[a])[problem_.starts[a]];
-    if (d >= Grid::kUnreachable) return Status::NoSolution;
-    result.lower_bound += d;
+  SolveResult& result = result_;
+  if (root_ == nullptr) {
+    for (int a = 0; a < k; ++a) {
+      const int d = (*problem_.distance_to_goal[a])[problem_.starts[a]];
+      if (d >= Grid::kUnreachable) return Status::NoSolution;
+      result.lower_bound += d;
+    }
+    root_ = make_root();
+    if (root_ == nullptr) return Status::NoSolution;
+    stats_.root_cost = root_->g;
+    result.lower_bound = std::max(result.lower_bound, root_->g);
+    open_.push(root_);
   }
-  CTNode* root = make_root();
-  if (root == nullptr) return Status::NoSolution;
-  stats_.root_cost = root->g;
-  result.lower_bound = std::max(result.lower_bound, root->g);
-  open_.push(root);
+  CTNode* const root = root_;
   while (!open_.empty()) {
+    if (pause && pause()) return std::nullopt;
     CTNode* node = open_.top();
     open_.pop();
     result.lower_bound = std::max(result.lower_bound, node->f());  // a deferred node's f is a lower bound too

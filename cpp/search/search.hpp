@@ -2,6 +2,7 @@
 // The CT search engine behind solve(); also runs the sub-problems of agent groups (WDG's pairs, the cluster
 // bound's clusters).
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <queue>
@@ -79,11 +80,17 @@ class Search {
   // Runs to a status. With propagate_timeout, TimeLimitReached and MemoryLimitReached escape (sub-searches),
   // else they are a status.
   SolveResult run(bool propagate_timeout = false);
+  // The same in turns with other work: runs until a status (returned), or until `pause()` holds between two
+  // expansions (nullopt: call again to go on from there). Null `pause`: never.
+  std::optional<SolveResult> run_until(const std::function<bool()>& pause, bool propagate_timeout = false);
+  // Ends a paused search with `status` (its bound and counters so far).
+  SolveResult stop(Status status);
+  std::uint64_t expanded() const { return stats_.hl_expanded; }
   // The process exits after this search: what a timeout interrupts (a lookahead's children) is not freed either.
   void leave_memory_to_exit() { leave_to_exit_ = true; }
 
  private:
-  Status search(SolveResult& result);
+  std::optional<Status> search(const std::function<bool()>& pause);  // nullopt: paused
   CTNode* make_root();
   friend class NodeLookahead;  // builds children as the search does (node_lookahead.hpp)
   void expand(CTNode& node, std::vector<const AgentState*>& view);
@@ -168,6 +175,8 @@ class Search {
   int threads_;                        // for lookaheads that build every child (recording)
   double memory_limit_mb_;
   bool leave_to_exit_ = false;
+  CTNode* root_ = nullptr;  // made by the first run
+  SolveResult result_;      // its bound so far, and the solution once found
   bool observer_stopped_ = false;  // the observer answered Stop (a full recorder)
   std::atomic<std::uint64_t> children_built_{0};  // the memory limit is checked every few children
   std::atomic<std::uint64_t> next_version_{1};    // AgentState::version of the next state created or changed

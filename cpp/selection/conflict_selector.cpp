@@ -48,10 +48,14 @@ std::size_t shortlist_pick(const std::vector<Conflict>& conflicts, SelectionCont
 
 class O0Selector : public ConflictSelector {
  public:
-  explicit O0Selector(std::size_t shortlist = 0) : shortlist_(shortlist) {}
+  O0Selector(std::size_t shortlist, bool latest) : shortlist_(shortlist), latest_(latest) {}
   std::size_t select(const std::vector<Conflict>& conflicts, SelectionContext& context) override {
     // Cardinal < SemiCardinal < NonCardinal in the enum order; Unknown is never left when this runs.
-    const auto key = [&](std::size_t i) { return o0_key(conflicts[i]); };
+    const auto key = [&](std::size_t i) {
+      auto k = o0_key(conflicts[i]);
+      if (latest_) std::get<2>(k) = -std::get<2>(k);
+      return k;
+    };
     if (shortlist_ > 0) return shortlist_pick(conflicts, context, shortlist_, key);
     return random_among_smallest(conflicts.size(), context.rng, key);
   }
@@ -60,6 +64,7 @@ class O0Selector : public ConflictSelector {
 
  private:
   std::size_t shortlist_;
+  bool latest_;
 };
 
 class LinearSelector : public ConflictSelector {
@@ -72,7 +77,7 @@ class LinearSelector : public ConflictSelector {
     if (o0_when_cardinals_ && std::count_if(conflicts.begin(), conflicts.end(), [](const Conflict& c) {
           return c.cardinality == Cardinality::Cardinal;
         }) >= 2)
-      return O0Selector().select(conflicts, context);
+      return O0Selector(0, false).select(conflicts, context);
     const Eigen::VectorXd scores = context.features->normalized() * weights_;
     const auto key = [&](std::size_t i) { return std::make_pair(-scores[static_cast<Eigen::Index>(i)], o0_key(conflicts[i])); };
     if (shortlist_ == 0) return random_among_smallest(conflicts.size(), context.rng, key);
@@ -92,7 +97,8 @@ class LinearSelector : public ConflictSelector {
 
 const std::vector<SelectorType>& selector_types() {
   static const std::vector<SelectorType> types{
-      {"o0", false, [](const std::vector<double>&, bool, std::size_t shortlist) -> std::unique_ptr<ConflictSelector> { return std::make_unique<O0Selector>(shortlist); }},
+      {"o0", false, [](const std::vector<double>&, bool, std::size_t shortlist) -> std::unique_ptr<ConflictSelector> { return std::make_unique<O0Selector>(shortlist, false); }},
+      {"o0-latest", false, [](const std::vector<double>&, bool, std::size_t shortlist) -> std::unique_ptr<ConflictSelector> { return std::make_unique<O0Selector>(shortlist, true); }},
       {"earliest", false, [](const std::vector<double>&, bool, std::size_t) -> std::unique_ptr<ConflictSelector> { return std::make_unique<EarliestSelector>(); }},
       {"random", false, [](const std::vector<double>&, bool, std::size_t) -> std::unique_ptr<ConflictSelector> { return std::make_unique<RandomSelector>(); }},
       {"o1", false, [](const std::vector<double>&, bool, std::size_t) { return make_oracle_selector(OracleKind::O1); }},

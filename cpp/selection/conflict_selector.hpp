@@ -90,7 +90,8 @@ class ConflictSelector {
 // "o0": cardinal, then semi-cardinal, then non-cardinal (target, then corridor conflicts first within a class); ties
 // to the smallest time step, then uniformly at random (oracle O0 of the paper); with a shortlist of N > 0, the first
 // of O0's top N, non-cardinal ones skipped, whose two children both raise the lower bound (an f-cardinal conflict,
-// after Boyarski et al.'s f-aware prioritization, AAAI 2021), else O0's pick. "earliest": smallest time step, ties at random. "random": uniformly at random.
+// after Boyarski et al.'s f-aware prioritization, AAAI 2021), else O0's pick. "o0-latest": O0 with ties to the
+// largest time step. "earliest": smallest time step, ties at random. "random": uniformly at random.
 // "o1", "o2", "o1o2": the lookahead oracles (see oracle.hpp).
 // "linear": the highest score features . weights (a learned ranker; `weights` must have one entry per feature),
 // ties by the O0 key, then at random; with o0_when_cardinals, nodes with two or more cardinal conflicts are

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <memory>
 
+#include "core/error.hpp"
 #include "core/left_to_exit.hpp"
 #include "core/memory.hpp"
 #include "learning/node_features.hpp"
+#include "search/portfolio.hpp"
 #include "search/search.hpp"
 
 namespace mlcbs {
@@ -60,9 +62,14 @@ SolveResult solve(const Instance& instance, const SolverOptions& given, NodeObse
     // The features, when the selector or the observer reads them (the search itself computes none).
     const bool reads_features = (observer != nullptr && observer->needs().features) || selector->needs_features();
     if (reads_features) features = std::make_unique<SearchFeatures>(k);
-    search = std::make_unique<Search>(problem, options, deadline, nullptr, observer, features.get());
-    if (teardown == Teardown::LeaveToExit) search->leave_memory_to_exit();
-    result = search->run();
+    if (options.portfolio) {
+      if (observer != nullptr) throw InputError("", 0, "the portfolio (--portfolio 1) records nothing: collect without it");
+      result = run_portfolio(problem, options, deadline);
+    } else {
+      search = std::make_unique<Search>(problem, options, deadline, nullptr, observer, features.get());
+      if (teardown == Teardown::LeaveToExit) search->leave_memory_to_exit();
+      result = search->run();
+    }
   } catch (const TimeLimitReached&) {
     result = stopped(Status::Timeout, deadline);
   } catch (const std::bad_alloc&) {

@@ -18,15 +18,20 @@ PAPER = CONFIGS
 
 # The cluster heuristic on top of the strongest reasoning (after Shen et al.'s CHBP, ICAPS 2023), and with area
 # reasoning beside it.
-CLUSTERS = {name: options for name, options in _ENGINE.items() if options["clusters"] and not options["safe_intervals"]}
+CLUSTERS = {name: options for name, options in _ENGINE.items()
+            if options["clusters"] and not options["safe_intervals"] and not options["portfolio"]}
 
 # Safe-interval planning of long waits on top of the cluster heuristic.
 SAFE_INTERVALS = {name: options for name, options in _ENGINE.items() if options["safe_intervals"]}
 
+# O0 and O0 with its ties to the latest conflict, searching in turns, on top of the strongest reasoning.
+PORTFOLIO = {name: options for name, options in _ENGINE.items() if options["portfolio"]}
+
 # Symmetry reasoning on CBSH2-WDG (issue 9), every combination, in the engine's naming order T, C, R; area
 # reasoning alone.
 REASONING = {name: options for name, options in _ENGINE.items()
-             if name not in CONFIGS and not options["clusters"] and not options["safe_intervals"]}
+             if name not in CONFIGS and not options["clusters"] and not options["safe_intervals"]
+             and not options["portfolio"]}
 
 # The learned selector on top of all three reasonings; the model is chosen per run (a shipped name or a file).
 ML_SUFFIX = "+ML"
@@ -39,7 +44,7 @@ ML = {"CBSH2-WDG+T+C+R+ML": {**REASONING["CBSH2-WDG+T+C+R"], "selector": "linear
 # Boyarski et al.'s f-aware prioritization (AAAI 2021).
 LOOKAHEAD = {"CBSH2-WDG+T+C+R+shortlist5": {**REASONING["CBSH2-WDG+T+C+R"], "shortlist": 5}}
 
-REGISTRY = {**CONFIGS, **REASONING, **CLUSTERS, **SAFE_INTERVALS, **ML, **LOOKAHEAD}
+REGISTRY = {**CONFIGS, **REASONING, **CLUSTERS, **SAFE_INTERVALS, **PORTFOLIO, **ML, **LOOKAHEAD}
 
 
 def needs_model(name: str) -> bool:

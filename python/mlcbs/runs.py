@@ -57,13 +57,14 @@ SOLVE_DEFAULTS = {"time_limit": 60.0, "node_limit": 0, "seed": 0, "selector": "o
                   "bypass": True, "pair_node_budget": 16, "memory_limit_mb": 0.0, "linear_weights": (),
                   "o0_when_cardinals": False, "reuse_lookahead": True, "threads": 0, "target": False,
                   "clock": "wall", "corridor": False, "rectangle": False, "shortlist": 0, "clusters": False,
-                  "safe_intervals": False, "area": False, "pseudo_corridor": False}
+                  "safe_intervals": False, "area": False, "pseudo_corridor": False, "portfolio": False}
 # Options added after results were first keyed, with the behaviour every run had before they existed: left out of
 # a job's identity while at that value, so that the keys of earlier runs stay valid. The value is fixed here, not
 # read from SOLVE_DEFAULTS, so that changing a default later cannot give a new behaviour an old run's key.
 # A new option goes here.
 LATER_OPTIONS = {"target": False, "clock": "wall", "corridor": False, "rectangle": False, "shortlist": 0,
-                 "clusters": False, "safe_intervals": False, "area": False, "pseudo_corridor": False}
+                 "clusters": False, "safe_intervals": False, "area": False, "pseudo_corridor": False,
+                 "portfolio": False}
 
 
 def sha256_bytes(data: bytes) -> str:

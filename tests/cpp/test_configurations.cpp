@@ -6,7 +6,7 @@
 using namespace mlcbs;
 
 TEST(each_configuration_is_named_as_the_engine_names_its_options) {
-  CHECK_EQ(configurations().size(), static_cast<std::size_t>(19));
+  CHECK_EQ(configurations().size(), static_cast<std::size_t>(20));
   for (const Configuration& c : configurations()) {
     SolverOptions o;
     apply(c, o);

@@ -23,7 +23,7 @@ TEST(selectors_are_found_by_name_and_an_unknown_one_lists_the_known) {
   for (const char* name : {"o0", "earliest", "random", "o1", "o2", "o1o2", "linear"})
     CHECK_EQ(std::string(selector_type(name).name), name);
   CHECK_THROWS_WITH(selector_type("o3"), InputError,
-                    "unknown conflict selector 'o3' (known: o0, earliest, random, o1, o2, o1o2, linear)");
+                    "unknown conflict selector 'o3' (known: o0, o0-latest, earliest, random, o1, o2, o1o2, linear)");
   CHECK_THROWS_WITH(make_selector("linear", {1.0, 2.0}), InputError, "the linear selector needs 72 weights, got 2");
   CHECK(&default_selector() == &selector_type("o0"));
 }
