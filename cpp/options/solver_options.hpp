@@ -55,7 +55,8 @@ void set_named_options(SolverOptions& options, const std::string& heuristic, con
 // A short name of the configuration: CBS, ICBS, CBSH-CG, CBSH-DG, CBSH2-WDG, then each reasoning module's suffix in
 // the registry's order (reasoning.hpp: "+T" with target reasoning, "+C" with corridor, "+R" with rectangle),
 // "+selector" when it is not the configuration's usual one and "-nobypass" / "+bypass" when that differs from
-// its usual setting (CBSH2-WDG+T, CBSH2-WDG+C, CBSH2-WDG+T+C+o1, ...).
+// its usual setting, then "+SIPP" with safe intervals and "+PF" with the portfolio (CBSH2-WDG+T, CBSH2-WDG+C,
+// CBSH2-WDG+T+C+o1, ...).
 std::string solver_name(const SolverOptions& options);
 
 // The modules the options switch on, in the registry's order, for a search on `grid`.
