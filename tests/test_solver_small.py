@@ -231,5 +231,5 @@ def test_unknown_option_names_raise_value_error():
     inst = instance(["..."], [(0, 0)], [(2, 0)])
     with pytest.raises(ValueError, match="argument heuristic: 'xyz' is not one of none, cg, dg, wdg"):
         mlcbs.solve(inst, heuristic="xyz")
-    with pytest.raises(ValueError, match="argument selector: 'best' is not one of o0, earliest"):
+    with pytest.raises(ValueError, match="argument selector: 'best' is not one of o0, o0-latest, earliest"):
         mlcbs.solve(inst, selector="best")

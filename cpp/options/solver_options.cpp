@@ -60,7 +60,8 @@ void validate_options(const SolverOptions& o) {
     throw InputError("", 0, "the " + std::string(o.selector->name) + " selector needs weights: use --model NAME|FILE.json" + python_way);
   if (!o.selector->takes_weights && o.o0_when_cardinals)
     throw InputError("", 0, "--o0WhenCardinals 1 (o0_when_cardinals=True) is an option of the learned selector: it needs --model" + python_way);
-  if (!o.selector->takes_weights && o.selector != &default_selector() && o.shortlist > 0)
+  static const SelectorType* const o0_latest = &selector_type("o0-latest");
+  if (!o.selector->takes_weights && o.selector != &default_selector() && o.selector != o0_latest && o.shortlist > 0)
     throw InputError("", 0, "--shortlist is an option of O0 and of the learned selector, not of " +
                                 std::string(o.selector->name));
   if (o.portfolio && o.selector != &default_selector())

@@ -82,5 +82,9 @@ TEST(the_portfolio_runs_under_o0_only) {
   SolverOptions o = options_of("CBSH2-WDG+T+C+PC+R+A+CH+PF", "random");
   CHECK_THROWS_WITH(validate_options(o), InputError, "--portfolio 1 (portfolio=True) runs O0 beside O0");
   o.selector = &default_selector();
+  o.shortlist = 5;  // both searches' shortlist
+  validate_options(o);
+  o.portfolio = false;
+  o.selector = &selector_type("o0-latest");
   validate_options(o);
 }
