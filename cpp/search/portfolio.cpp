@@ -13,7 +13,8 @@ namespace {
 // that a quick answer from either comes quickly and the two shares stay near half each.
 constexpr double kFirstTurn = 0.25, kLongestTurn = 4.0;
 
-// Both searches' counters: sums, but the shared MDD cache's (either's) and the root's (the same root paths).
+// Both searches' counters: sums, but the shared MDD cache's and heuristic's (either's) and the root's (the same
+// root paths).
 SolverStats combined(const SolverStats& a, const SolverStats& b, double runtime_s) {
   SolverStats s = a;
   s.root_h = std::max(a.root_h, b.root_h);
@@ -22,9 +23,9 @@ SolverStats combined(const SolverStats& a, const SolverStats& b, double runtime_
   s.ll_calls += b.ll_calls;
   s.ll_expanded += b.ll_expanded;
   s.ll_generated += b.ll_generated;
-  s.pair_searches += b.pair_searches;
-  s.pair_memo_hits += b.pair_memo_hits;
-  s.pair_parent_reuses += b.pair_parent_reuses;
+  s.pair_searches = std::max(a.pair_searches, b.pair_searches);
+  s.pair_memo_hits = std::max(a.pair_memo_hits, b.pair_memo_hits);
+  s.pair_parent_reuses = std::max(a.pair_parent_reuses, b.pair_parent_reuses);
   s.mdd_builds = std::max(a.mdd_builds, b.mdd_builds);
   s.mdd_hits = std::max(a.mdd_hits, b.mdd_hits);
   s.bypasses += b.bypasses;
@@ -42,11 +43,17 @@ SolveResult run_portfolio(const SearchProblem& problem, const SolverOptions& opt
   SolverOptions each = options;
   each.portfolio = false;
   each.node_limit = 0;  // counted here, over both
+  // What depends on the instance and the constraints only is shared: the MDDs and the heuristic's memos (the
+  // second search's root, the first's, costs it nothing).
   MddCache mdds(*problem.grid, std::size_t(1) << 24);
+  const std::unique_ptr<Heuristic> heuristic =
+      options.heuristic->bounds() ? options.heuristic->make(options.clusters) : nullptr;
   std::array<SolverOptions, 2> variants{each, each};
   variants[1].selector = &selector_type("o0-latest");
   std::array<std::unique_ptr<Search>, 2> searches;
-  for (int i = 0; i < 2; ++i) searches[i] = std::make_unique<Search>(problem, variants[i], deadline, &mdds);
+  for (int i = 0; i < 2; ++i)
+    searches[i] = std::make_unique<Search>(problem, variants[i], deadline, &mdds, nullptr, nullptr, nullptr, nullptr,
+                                           heuristic.get());
   auto expanded = [&] { return searches[0]->expanded() + searches[1]->expanded(); };
   // Turns on the wall clock (cheap to read at every expansion): both run on this thread, so they share it alike.
   std::optional<SolveResult> ended;

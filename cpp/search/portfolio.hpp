@@ -8,7 +8,7 @@
 namespace mlcbs {
 
 // `options.selector` is o0; its node limit counts both searches' expansions. The counters are the two searches'
-// sums (the MDD cache, which they share, counted once), the bound the larger of theirs.
+// sums (the MDD cache and the heuristic, which they share, counted once), the bound the larger of theirs.
 SolveResult run_portfolio(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline);
 
 }  // namespace mlcbs

@@ -43,7 +43,7 @@ bool Search::WorseNode::operator()(const CTNode* a, const CTNode* b) const {
 
 Search::Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
                NodeObserver* observer, FeatureProvider* features, SearchScratch* scratch,
-               const ReasoningModules* enclosing)
+               const ReasoningModules* enclosing, Heuristic* heuristic)
     : problem_(problem),
       options_(options),
       deadline_(deadline),
@@ -55,7 +55,9 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       astar_(scratch_.astar),
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
-      heuristic_(options.heuristic->bounds() ? options.heuristic->make(options.clusters) : nullptr),
+      own_heuristic_(heuristic == nullptr && options.heuristic->bounds() ? options.heuristic->make(options.clusters)
+                                                                          : nullptr),
+      heuristic_(heuristic != nullptr ? heuristic : own_heuristic_.get()),
       avoid_(scratch_.avoid),
       observer_(observer),
       observer_needs_(observer != nullptr ? observer->needs() : ObserverNeeds{}),

@@ -71,9 +71,11 @@ class Search {
   // `scratch` (optional) is borrowed instead of made, and handed back empty.
   // `enclosing` (optional) are the reasoning modules of an enclosing search on the same grid with the same options,
   // whose grid-wide state this one shares (ReasoningModule::for_sub_search()); null: made from the options.
+  // `heuristic` (optional) is shared with another search of the same problem and options' heuristic (its memos
+  // key on constraint sets and on the shared MDD cache's MDDs); null: made from the options.
   Search(const SearchProblem& problem, const SolverOptions& options, const Deadline& deadline, MddCache* mdds,
          NodeObserver* observer = nullptr, FeatureProvider* features = nullptr, SearchScratch* scratch = nullptr,
-         const ReasoningModules* enclosing = nullptr);
+         const ReasoningModules* enclosing = nullptr, Heuristic* heuristic = nullptr);
   ~Search();
   Search(const Search&) = delete;
   Search& operator=(const Search&) = delete;
@@ -149,7 +151,8 @@ class Search {
   SpaceTimeAStar& astar_;
   std::unique_ptr<MddCache> own_mdds_;
   MddCache* mdds_;
-  std::unique_ptr<Heuristic> heuristic_;  // null: none (h is the pathmax bound)
+  std::unique_ptr<Heuristic> own_heuristic_;
+  Heuristic* heuristic_;  // null: none (h is the pathmax bound)
   ConflictAvoidanceTable& avoid_;  // follows the paths of the node being expanded
   NodeObserver* observer_;
   ObserverNeeds observer_needs_;  // what it asks computed at every selection
