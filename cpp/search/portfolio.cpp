@@ -45,7 +45,7 @@ SolveResult run_portfolio(const SearchProblem& problem, const SolverOptions& opt
   each.node_limit = 0;  // counted here, over both
   // What depends on the instance and the constraints only is shared: the MDDs and the heuristic's memos (the
   // second search's root, the first's, costs it nothing).
-  MddCache mdds(*problem.grid, std::size_t(1) << 24);
+  MddCache mdds(*problem.grid, Search::kMddCacheNodes);
   const std::unique_ptr<Heuristic> heuristic =
       options.heuristic->bounds() ? options.heuristic->make(options.clusters) : nullptr;
   std::array<SolverOptions, 2> variants{each, each};

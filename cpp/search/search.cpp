@@ -21,7 +21,6 @@ namespace mlcbs {
 
 namespace {
 
-constexpr std::size_t kMddCacheNodes = std::size_t(1) << 24;  // about 200 MB of cached MDDs at most
 constexpr std::size_t kMemoCells = std::size_t(1) << 23;      // about 32 MB of reusable low-level paths
 
 ReasoningModules reasoning_of(const SolverOptions& options, const Grid& grid, const ReasoningModules* enclosing) {

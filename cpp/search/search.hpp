@@ -65,6 +65,7 @@ struct Worker {
 
 class Search {
  public:
+  static constexpr std::size_t kMddCacheNodes = std::size_t(1) << 24;  // a private MDD cache: about 200 MB at most
   // `mdds` may be shared with an enclosing search (same grid and agent ids); null: a private cache.
   // `observer` (optional) is told of every conflict selection.
   // `features` gives the nodes' features when the selector or the observer reads them (then it must be given).

@@ -16,10 +16,15 @@ PAPER_NAMES = ("CBS", "ICBS", "CBSH-CG", "CBSH-DG", "CBSH2-WDG")
 CONFIGS = {name: _ENGINE[name] for name in PAPER_NAMES}
 PAPER = CONFIGS
 
+
+def _search_variant(options: dict) -> bool:
+    """Whether the configuration changes how the search runs (safe intervals, the portfolio): its own group."""
+    return options["safe_intervals"] or options["portfolio"]
+
+
 # The cluster heuristic on top of the strongest reasoning (after Shen et al.'s CHBP, ICAPS 2023), and with area
 # reasoning beside it.
-CLUSTERS = {name: options for name, options in _ENGINE.items()
-            if options["clusters"] and not options["safe_intervals"] and not options["portfolio"]}
+CLUSTERS = {name: options for name, options in _ENGINE.items() if options["clusters"] and not _search_variant(options)}
 
 # Safe-interval planning of long waits on top of the cluster heuristic.
 SAFE_INTERVALS = {name: options for name, options in _ENGINE.items() if options["safe_intervals"]}
@@ -30,8 +35,7 @@ PORTFOLIO = {name: options for name, options in _ENGINE.items() if options["port
 # Symmetry reasoning on CBSH2-WDG (issue 9), every combination, in the engine's naming order T, C, R; area
 # reasoning alone.
 REASONING = {name: options for name, options in _ENGINE.items()
-             if name not in CONFIGS and not options["clusters"] and not options["safe_intervals"]
-             and not options["portfolio"]}
+             if name not in CONFIGS and not options["clusters"] and not _search_variant(options)}
 
 # The learned selector on top of all three reasonings; the model is chosen per run (a shipped name or a file).
 ML_SUFFIX = "+ML"

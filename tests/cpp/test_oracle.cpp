@@ -90,6 +90,16 @@ TEST(oracle_selectors_pick_the_best_score_and_break_ties_as_documented) {
   CHECK(make_selector("o1")->needs_lookahead() && !make_selector("o0")->needs_lookahead());
 }
 
+TEST(o0_latest_breaks_ties_of_class_and_kind_to_the_latest_conflict) {
+  const std::vector<Conflict> conflicts{vertex_conflict(1, Cardinality::SemiCardinal), vertex_conflict(4, Cardinality::Cardinal),
+                                        vertex_conflict(9, Cardinality::Cardinal), vertex_conflict(2, Cardinality::Cardinal),
+                                        vertex_conflict(20, Cardinality::SemiCardinal)};
+  Rng rng(0);
+  SelectionContext context{rng};
+  CHECK_EQ(make_selector("o0")->select(conflicts, context), std::size_t{3});
+  CHECK_EQ(make_selector("o0-latest")->select(conflicts, context), std::size_t{2});
+}
+
 TEST(o1_selection_equals_the_argmax_of_full_scores_while_building_fewer_children) {
   // Random children; the selector skips children that cannot matter, yet must choose exactly what the
   // argmax of the full O1 scores (ties by the O0 key, then the generator) chooses.

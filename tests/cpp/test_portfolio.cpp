@@ -1,5 +1,5 @@
-// O0 with ties to the latest conflict, and the portfolio that runs it in turns with O0: the same optimum, both
-// searches' nodes counted, the node limit over both, and only under O0.
+// The portfolio of O0 and O0 with ties to the latest conflict: the same optimum, both searches' nodes counted, the
+// node limit over both, and only under O0.
 #include <algorithm>
 #include <string>
 #include <tuple>
@@ -29,23 +29,7 @@ SolverOptions options_of(const std::string& configuration, const std::string& se
   return o;
 }
 
-Conflict conflict(Cardinality cardinality, int t) {
-  Conflict c{0, 1, ConflictKind::Vertex, 5, -1, t};
-  c.cardinality = cardinality;
-  return c;
-}
-
 }  // namespace
-
-TEST(o0_latest_breaks_ties_of_class_and_kind_to_the_latest_conflict) {
-  const std::vector<Conflict> conflicts{conflict(Cardinality::SemiCardinal, 1), conflict(Cardinality::Cardinal, 4),
-                                        conflict(Cardinality::Cardinal, 9), conflict(Cardinality::Cardinal, 2),
-                                        conflict(Cardinality::SemiCardinal, 20)};
-  Rng rng(0);
-  SelectionContext context{rng};
-  CHECK_EQ(make_selector("o0")->select(conflicts, context), static_cast<std::size_t>(3));
-  CHECK_EQ(make_selector("o0-latest")->select(conflicts, context), static_cast<std::size_t>(2));
-}
 
 TEST(the_portfolio_finds_the_optimum_of_each_search_and_counts_both) {
   const std::string strongest = "CBSH2-WDG+T+C+PC+R+A+CH";
