@@ -87,12 +87,22 @@ Alternative fewest_conflicts_path(const Mdd& mdd, const std::vector<char>& alive
         if (cell_at(view[b]->path, t) == mdd.loc(from)) f(b);
       });
   };
+  // A step into node `to` at t conflicts with the agents at its cell then (whatever the parent) and swaps with those
+  // at its cell at t - 1 that move to the parent's: both looked up once per node, not once per edge.
+  constexpr int kNone = std::numeric_limits<int>::max(), kUnseen = -1;
+  std::vector<int> at_cell(mdd.num_nodes(), kUnseen);
+  std::vector<std::vector<int>> there_before(mdd.num_nodes());
   auto count = [&](int from, int to, int t) {
-    int n = 0;
-    step(from, to, t, [&](int) { ++n; });
+    if (at_cell[to] == kUnseen) {
+      at_cell[to] = 0;
+      others.at(mdd.loc(to), t, agent, [&](int) { ++at_cell[to]; });
+      if (t > 0) others.at(mdd.loc(to), t - 1, agent, [&](int b) { there_before[to].push_back(b); });
+    }
+    int n = at_cell[to];
+    if (from >= 0 && mdd.loc(from) != mdd.loc(to))
+      for (int b : there_before[to]) n += cell_at(view[b]->path, t) == mdd.loc(from);
     return n;
   };
-  constexpr int kNone = std::numeric_limits<int>::max();
   std::vector<int> best(mdd.num_nodes(), kNone), parent(mdd.num_nodes(), -1);
   const int root = mdd.level_begin(0);
   best[root] = count(-1, root, 0);

@@ -174,19 +174,48 @@ std::optional<CorridorSplit> Corridors::split_on(const CorridorSegment& seg, con
   // The current first visits: each side must forbid them (and they bound the earliest arrivals from above).
   const int f1 = first_visit(p1, seg.e2), f2 = first_visit(p2, seg.e1);
   if (f1 < 0 || f2 < 0) return std::nullopt;
-  const ConstraintTable table1 = s1.constraints->table(grid_.width(), p1.back());
-  const ConstraintTable table2 = s2.constraints->table(grid_.width(), p2.back());
-  const int t1 = earliest_arrival(grid_, p1[0], seg.e2, -1, table1, *distances_.get(seg.e2, -1), f1, deadline);
-  const int t2 = earliest_arrival(grid_, p2[0], seg.e1, -1, table2, *distances_.get(seg.e1, -1), f2, deadline);
+  // The arrivals under each agent's constraints, memoised; its table is built only when one is searched for.
+  std::optional<ConstraintTable> table1, table2;
+  auto arrival = [&](const AgentState& s, std::optional<ConstraintTable>& table, int target, int banned_from,
+                     int bound) {
+    const std::vector<int>& to_target = *distances_.get(target, banned_from);
+    return arrivals_.get(s.constraints, s.path[0], target, banned_from, bound, [&](int b) {
+      if (!table) table.emplace(s.constraints->table(grid_.width(), s.path.back()));
+      return earliest_arrival(grid_, s.path[0], target, banned_from, *table, to_target, b, deadline);
+    });
+  };
+  const int t1 = arrival(s1, table1, seg.e2, -1, f1), t2 = arrival(s2, table2, seg.e1, -1, f2);
   if (f1 > t2 + k || f2 > t1 + k) return std::nullopt;  // T1 <= t2 + k, T2 <= t1 + k: not both forbidden
   // Bypasses: only their arrivals up to t2 + k + 1 (t1 + k + 1) matter.
-  const int b1 = earliest_arrival(grid_, p1[0], seg.e2, seg.next_to_e2, table1, *distances_.get(seg.e2, seg.next_to_e2),
-                                  t2 + k + 1, deadline);
-  const int b2 = earliest_arrival(grid_, p2[0], seg.e1, seg.next_to_e1, table2, *distances_.get(seg.e1, seg.next_to_e1),
-                                  t1 + k + 1, deadline);
+  const int b1 = arrival(s1, table1, seg.e2, seg.next_to_e2, t2 + k + 1);
+  const int b2 = arrival(s2, table2, seg.e1, seg.next_to_e1, t1 + k + 1);
   const int end1 = std::min(t2 + k, b1 - 1), end2 = std::min(t1 + k, b2 - 1);
   if (f1 > end1 || f2 > end2) return std::nullopt;
   return CorridorSplit{seg, {range_constraint(c.a1, seg.e2, 0, end1), range_constraint(c.a2, seg.e1, 0, end2)}};
+}
+
+int ArrivalMemo::get(const ConstraintSetPtr& constraints, int start, int target, int banned_from, int bound,
+                     const std::function<int(int)>& compute) {
+  std::uint64_t key = constraints->hash();
+  for (int v : {start, target, banned_from}) key = (key ^ static_cast<std::uint32_t>(v)) * 0x100000001b3ull;
+  auto same = [&](const Entry& e) {
+    return e.start == start && e.target == target && e.banned_from == banned_from &&
+           (e.constraints == constraints || e.constraints->same_as(*constraints));
+  };
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = entries_.find(key);
+    if (it != entries_.end() && same(it->second)) {
+      const Entry& e = it->second;
+      if (e.arrival <= e.bound) return e.arrival <= bound ? e.arrival : bound + 1;  // found: exact
+      if (bound <= e.bound) return bound + 1;                                      // none by a later bound
+    }
+  }
+  const int arrival = compute(bound);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (entries_.size() >= (std::size_t(1) << 16)) entries_.clear();
+  entries_.insert_or_assign(key, Entry{constraints, start, target, banned_from, bound, arrival});
+  return arrival;
 }
 
 int earliest_arrival(const Grid& grid, int start, int target, int banned_from, const ConstraintTable& table,

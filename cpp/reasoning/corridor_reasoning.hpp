@@ -84,6 +84,25 @@ class DistanceCache {
   std::unordered_map<std::uint64_t, std::shared_ptr<const std::vector<int>>> tables_;
 };
 
+// Earliest arrivals (earliest_arrival() below) already computed, by the agent's start, the target, the ban and the
+// agent's constraint set: they depend on nothing else, and a conflict's agents keep their constraints over many
+// nodes and conflicts. An entry answers any bound up to the one it was computed with, and beyond it when the
+// arrival was found. Thread-safe; bounded (emptied when full).
+class ArrivalMemo {
+ public:
+  // The earliest arrival by `bound` (bound + 1: none), the stored one if it answers, else compute(bound)'s, stored.
+  int get(const ConstraintSetPtr& constraints, int start, int target, int banned_from, int bound,
+          const std::function<int(int)>& compute);
+
+ private:
+  struct Entry {
+    ConstraintSetPtr constraints;
+    int start, target, banned_from, bound, arrival;
+  };
+  std::mutex mutex_;
+  std::unordered_map<std::uint64_t, Entry> entries_;
+};
+
 // The chains of degree-2 cells of a grid (built once) and the reasoning on them. Thread-safe; shared by a search,
 // its WDG sub-searches and the lookahead threads.
 class Corridors {
@@ -115,6 +134,7 @@ class Corridors {
   std::vector<int> index_of_;  // per cell: its index in its chain (1 .. length - 1)
   std::vector<std::vector<int>> chains_;  // cells c_0 .. c_L; c_0 and c_L are not of degree 2; empty for a ring
   DistanceCache distances_;
+  ArrivalMemo arrivals_;
 };
 
 // The earliest time at which an agent at `start` at time 0 can be at `target`, moving and waiting under the vertex,

@@ -245,6 +245,40 @@ TEST(earliest_arrival_equals_the_direct_check) {
   CHECK(found > 300 && banned > 100);
 }
 
+TEST(the_arrival_memo_answers_every_bound_as_the_search_does) {
+  // Each query through one memo, bounds in an order that reuses found and not-found entries and outgrows them, the
+  // constraint sets sometimes rebuilt (equal sets, other objects): always the search's own answer.
+  const Grid& g = ring_grid();
+  Rng rng(78);
+  const std::vector<int> cells = passable_cells(g);
+  DistanceCache distances(g, 1 << 16);
+  ArrivalMemo memo;
+  int computed = 0, answered = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int start = cells[rng.below(cells.size())], target = cells[rng.below(cells.size())];
+    std::vector<Constraint> cs;
+    for (int i = 0, n = static_cast<int>(rng.below(5)); i < n; ++i) {
+      const Constraint c = random_any_constraint(rng, g, 0, target);
+      if (c.kind != ConstraintKind::LengthAtMost && c.kind != ConstraintKind::LengthMoreThan) cs.push_back(c);
+    }
+    const int ban = rng.below(2) == 0 && target != start ? g.neighbours_begin(target)[rng.below(2)] : -1;
+    const ConstraintTable table = set_of(cs)->table(g.width(), target);
+    const std::vector<int>& h = *distances.get(target, ban);
+    const ConstraintSetPtr first = set_of(cs);
+    for (int bound : {2, 5, 3, 7, 1, 7}) {
+      const ConstraintSetPtr set = rng.below(2) == 0 ? first : set_of(cs);
+      const int direct = earliest_arrival(g, start, target, ban, table, h, bound, Deadline(10));
+      const int memoised = memo.get(set, start, target, ban, bound, [&](int b) {
+        ++computed;
+        return earliest_arrival(g, start, target, ban, table, h, b, Deadline(10));
+      });
+      CHECK_EQ(memoised, direct);
+      ++answered;
+    }
+  }
+  CHECK(computed > 300 && computed < answered - 300);
+}
+
 // Two 3 x 3 rooms joined on row 1 by a corridor x = 3..6 with a dead-end pocket above (4,1):
 //   x: 0123456789
 //      ...@.@@...
