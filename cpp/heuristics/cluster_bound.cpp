@@ -4,7 +4,6 @@
 #include <limits>
 #include <memory>
 
-#include "core/flat_map.hpp"
 
 namespace mlcbs {
 
@@ -31,43 +30,58 @@ bool path_alive(const Mdd& mdd, const std::vector<char>& alive, const Path& path
 }
 
 // Where the agents' current paths are: who is at a cell at a time (before resting at its goal), and who rests at a
-// cell from when on. Lists threaded through one array, heads in hash maps.
+// cell from when on. The steps are grouped by cell and ordered by time (a counting sort), so a question is a binary
+// search in one short run of memory.
 class Occupancy {
  public:
   explicit Occupancy(const std::vector<const AgentState*>& view) {
-    std::size_t steps = 0;
-    for (const AgentState* s : view) steps += s->path.size();
-    at_ = FlatMap(steps);  // sized once: growing it was most of the cost
-    rests_ = FlatMap(view.size());
-    entries_.reserve(steps + view.size());
+    int cells = 0, longest = 0;
     for (const AgentState* s : view) {
-      const Path& p = s->path;
-      for (int t = 0; t + 1 < static_cast<int>(p.size()); ++t) push(at_, key(p[t], t), s->agent, t);
-      push(rests_, static_cast<std::uint64_t>(p.back()), s->agent, static_cast<int>(p.size()) - 1);
+      for (int v : s->path) cells = std::max(cells, v + 1);
+      longest = std::max(longest, static_cast<int>(s->path.size()));
     }
+    begin_.assign(static_cast<std::size_t>(cells) + 1, 0);
+    resting_.assign(static_cast<std::size_t>(cells), Step{-1, 0});
+    for (const AgentState* s : view) {
+      for (std::size_t t = 0; t + 1 < s->path.size(); ++t) ++begin_[static_cast<std::size_t>(s->path[t]) + 1];
+      resting_[s->path.back()] = {s->agent, static_cast<int>(s->path.size()) - 1};  // goals are distinct
+    }
+    for (int c = 0; c < cells; ++c) begin_[c + 1] += begin_[c];
+    steps_.resize(begin_.back());
+    std::vector<int> next(begin_.begin(), begin_.end() - 1);
+    for (int t = 0; t + 1 < longest; ++t)  // time outermost: each cell's steps come out in time order
+      for (const AgentState* s : view)
+        if (t + 1 < static_cast<int>(s->path.size())) steps_[next[s->path[t]]++] = {s->agent, t};
   }
   // Calls f(b) for every agent b other than `self` at `cell` at time t.
   template <class F>
   void at(int cell, int t, int self, F&& f) const {
-    for (int i = at_.get(key(cell, t), -1); i >= 0; i = entries_[i].next)
-      if (entries_[i].agent != self) f(entries_[i].agent);
-    for (int i = rests_.get(static_cast<std::uint64_t>(cell), -1); i >= 0; i = entries_[i].next)
-      if (entries_[i].agent != self && t >= entries_[i].time) f(entries_[i].agent);
+    if (cell >= static_cast<int>(resting_.size())) return;
+    const auto end = steps_.begin() + begin_[cell + 1];
+    for (auto it = std::lower_bound(steps_.begin() + begin_[cell], end, t,
+                                    [](const Step& step, int time) { return step.time < time; });
+         it != end && it->time == t; ++it)
+      if (it->agent != self) f(it->agent);
+    const Step& rest = resting_[cell];
+    if (rest.agent >= 0 && rest.agent != self && t >= rest.time) f(rest.agent);
+  }
+  // Calls f(b) for every agent b other than `self` at `cell` at some time after t (b's rest there included).
+  template <class F>
+  void after(int cell, int t, int self, F&& f) const {
+    if (cell >= static_cast<int>(resting_.size())) return;
+    for (int i = begin_[cell]; i < begin_[cell + 1]; ++i)
+      if (steps_[i].agent != self && steps_[i].time > t) f(steps_[i].agent);
+    const Step& rest = resting_[cell];
+    if (rest.agent >= 0 && rest.agent != self && rest.time > t) f(rest.agent);
   }
 
  private:
-  struct Entry {
-    int agent, time, next;
+  struct Step {
+    int agent, time;
   };
-  static std::uint64_t key(int cell, int t) {
-    return (static_cast<std::uint64_t>(t) << 32) | static_cast<std::uint32_t>(cell);
-  }
-  void push(FlatMap& heads, std::uint64_t k, int agent, int time) {
-    entries_.push_back({agent, time, heads.get(k, -1)});
-    heads.set(k, static_cast<int>(entries_.size()) - 1);
-  }
-  FlatMap at_, rests_;
-  std::vector<Entry> entries_;
+  std::vector<int> begin_;     // per cell: its steps (before resting) are steps_[begin_[cell], begin_[cell + 1])
+  std::vector<Step> steps_;
+  std::vector<Step> resting_;  // per cell: the agent resting there from when on (agent -1: none)
 };
 
 // The path of `agent` through the alive nodes of its MDD in conflict with the fewest steps of the other agents'
@@ -131,13 +145,7 @@ Alternative fewest_conflicts_path(const Mdd& mdd, const std::vector<char>& alive
     step(t > 0 ? parent[n] : -1, n, t, note);
   }
   // Visits of its goal after its arrival: the same for every path of the MDD.
-  for (const AgentState* s : view)
-    if (s->agent != agent)
-      for (int t = mdd.cost() + 1; t < static_cast<int>(s->path.size()); ++t)
-        if (s->path[t] == out.path.back()) {
-          note(s->agent);
-          break;
-        }
+  others.after(out.path.back(), mdd.cost(), agent, note);
   std::sort(out.conflicting.begin(), out.conflicting.end());
   return out;
 }
