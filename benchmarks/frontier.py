@@ -269,7 +269,7 @@ def main(argv: list[str] | None = None) -> int:
                 for pending in futures:  # a bad run stops the suite now, not after every queued run
                     pending.cancel()
                 raise
-    text = frontier_report.report_file(a.csv, a.configs, a.reference if compared else None)
+    text = frontier_report.report_file(a.csv, a.configs, a.reference if compared else None, suite.name)
     print()
     print(text)
     table = a.csv.with_name(f"{a.csv.stem}_table.txt")

@@ -19,6 +19,7 @@ import pandas as pd
 
 from mlcbs import configs
 from mlcbs.errors import InputError
+from mlcbs.experiments.suites import MOVINGAI
 
 INSTANCE = ["map", "k", "scen_no"]
 REF_WDG, REF_FULL, REF_CHBP = "CBSH2-RTC-wdg", "CBSH2-RTC-full", "CBSH2-RTC-CHBP"
@@ -329,7 +330,40 @@ def chbp_targets(f: Frontier) -> list[str]:
     return lines + [""]
 
 
-def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], title: str = "") -> str:
+MOVINGAI_SOLVED_FACTOR, MOVINGAI_RUNTIME_TARGET = 1.2, 0.5
+
+
+def movingai_targets(f: Frontier) -> list[str]:
+    """The whole MovingAI benchmark's targets, for each reasoning configuration against CBSH2-RTC-CHBP measured in the
+    same command: at least 1.2x its solved count on the instances reached, at most 0.5x its runtime on the instances
+    both solve, and no map where it solves more."""
+    reasoning = [c for c in f.configs if c in configs.REGISTRY and c not in configs.CONFIGS]
+    if REF_CHBP not in f.ref_solvers or not reasoning:
+        return []
+
+    def per_map(solved: pd.DataFrame) -> pd.Series:
+        return solved.index.get_level_values("map").value_counts()
+
+    lines = [f"targets against {f.label(REF_CHBP)}, the MovingAI suite's"]
+    for c in reasoning:
+        theirs = f.ref_solved(REF_CHBP, f.reached(c))
+        mine = f.solved(c)
+        target = math.ceil(MOVINGAI_SOLVED_FACTOR * len(theirs) - 1e-9)
+        runtime, n = f.ratio(c, REF_CHBP)
+        ours_by_map, theirs_by_map = per_map(mine), per_map(theirs)
+        behind = sorted(m for m, count in theirs_by_map.items() if count > ours_by_map.get(m, 0))
+        ahead = sum(1 for m, count in ours_by_map.items() if count > theirs_by_map.get(m, 0))
+        lines.append(f"  {_verdict(len(mine) >= target)}  {c} solved {len(mine)}, "
+                     f"{len(mine) / max(1, len(theirs)):.2f}x {REF_CHBP}'s {len(theirs)}, target >= {target}")
+        lines.append(f"  {_verdict(runtime <= MOVINGAI_RUNTIME_TARGET if n else None)}  {c} runtime "
+                     f"{_fmt_ratio(runtime, n)} both solve, target <= {MOVINGAI_RUNTIME_TARGET}x")
+        lines.append(f"  {_verdict(not behind)}  {c} maps where {REF_CHBP} solves more: "
+                     f"{', '.join(behind) if behind else 'none'} (more than it on {ahead})")
+    return lines + [""]
+
+
+def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], title: str = "",
+           suite: str = SUITE) -> str:
     f = Frontier(df, ref, config_names)
     width = max([16] + [len(c) + 2 for c in f.configs + f.ref_solvers])
     models = sorted(set(s for s in f.df.solver if ":" in s))
@@ -338,7 +372,8 @@ def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], 
         lines.append("models: " + ", ".join(models))
     lines += _solved_table(f, width) + [""] + _common_table(f, width) + [""]
     if ref is not None or f.measured:
-        lines += _reference_table(f, 2 * width) + [""] + criteria(f) + [""] + chbp_targets(f)
+        targets = movingai_targets(f) if suite == MOVINGAI.name else chbp_targets(f)
+        lines += _reference_table(f, 2 * width) + [""] + criteria(f) + [""] + targets
     else:  # e.g. validation scenarios the reference did not measure: its counts and the criteria would be zeros
         lines += ["no reference compared, so no criteria", ""]
     if f.measured:
@@ -353,8 +388,8 @@ def report(df: pd.DataFrame, ref: pd.DataFrame | None, config_names: list[str], 
     return "\n".join(lines + disagree)
 
 
-def report_file(csv: Path, config_names: list[str], reference: Path | None) -> str:
+def report_file(csv: Path, config_names: list[str], reference: Path | None, suite: str = SUITE) -> str:
     df = load_results(csv)
     settings = ", ".join(f"{c}={df[c].iloc[0]}" for c in ("clock", "time_limit") if c in df.columns and len(df))
     return report(df, load_reference(reference) if reference is not None else None, config_names,
-                  f"results: {csv} ({settings})")
+                  f"results: {csv} ({settings})", suite)

@@ -91,6 +91,22 @@ def test_report_counts_ratios_and_criteria(tmp_path):
     assert f"runtime {0.5 ** 0.5:.2f}x on 2 both solve" in line(text, "  FAIL  CBSH2-WDG+T+C+R runtime")
 
 
+def test_movingai_report_has_its_own_targets(tmp_path):
+    # 1.2x CHBP's solved count, 0.5x its runtime, no map where it solves more; CHBP solves scenarios 1 and 2
+    results = write_results(tmp_path / "f.csv", OURS)
+    text = frontier_report.report_file(results, CONFIGS, write_reference(tmp_path / "ref.csv", REFERENCE), "movingai")
+    assert "target >= 40" not in text and "the MovingAI suite's" in text
+    assert line(text, "  FAIL  CBSH2-WDG+T+C+R solved").endswith("solved 2, 1.00x CBSH2-RTC-CHBP's 2, target >= 3")
+    assert f"runtime {0.5 ** 0.5:.2f}x on 2 both solve, target <= 0.5x" in line(text, "  FAIL  CBSH2-WDG+T+C+R runtime")
+    assert line(text, "  PASS  CBSH2-WDG+T+C+R maps").endswith("solves more: none (more than it on 0)")
+    assert line(text, f"  PASS  {ML} solved").endswith("solved 3, 1.50x CBSH2-RTC-CHBP's 2, target >= 3")
+    assert line(text, f"  PASS  {ML} maps").endswith("none (more than it on 1)")
+    # CHBP solving all three: room-32-32-4 is a map where it solves more than T+C+R
+    ref = [r if r[:2] != ("CBSH2-RTC-CHBP", 3) else ("CBSH2-RTC-CHBP", 3, "optimal", 300, 1.0) for r in REFERENCE]
+    text = frontier_report.report_file(results, CONFIGS, write_reference(tmp_path / "ref3.csv", ref), "movingai")
+    assert line(text, "  FAIL  CBSH2-WDG+T+C+R maps").endswith("solves more: room-32-32-4 (more than it on 0)")
+
+
 def test_report_fails_criteria_and_lists_cost_disagreements(tmp_path):
     # T+C+R solves scen 2 only, slower than the reference (2.56 / 2); ML finds another cost there
     ours = [r for r in OURS if r[0] != "CBSH2-WDG+T+C+R" and r[:2] != (MODEL_SOLVER, 2)]
