@@ -4,7 +4,6 @@
 #include <limits>
 #include <memory>
 
-
 namespace mlcbs {
 
 namespace {
