@@ -309,11 +309,16 @@ def criteria(f: Frontier) -> list[str]:
 SOLVED_TARGET, CHBP_NODES_TARGET, CHBP_RUNTIME_TARGET = 40 / 45, 1.0, 0.4
 
 
+def _reasoning_configs(f: Frontier) -> list[str]:
+    """The run's mlcbs configurations beyond the paper's five, which the targets against CHBP are for."""
+    return [c for c in f.configs if c in configs.REGISTRY and c not in configs.CONFIGS]
+
+
 def chbp_targets(f: Frontier) -> list[str]:
     """The targets past the cluster heuristic, for each reasoning configuration: at least 40 of the frontier suite's 45
     solved (that share of the instances reached), and against CBSH2-RTC-CHBP on the instances both solve at most 1.0x
     its CT nodes and 0.4x its runtime."""
-    reasoning = [c for c in f.configs if c in configs.REGISTRY and c not in configs.CONFIGS]
+    reasoning = _reasoning_configs(f)
     if REF_CHBP not in f.ref_solvers or not reasoning:
         return []
     lines = [f"targets against {f.label(REF_CHBP)}"]
@@ -337,7 +342,7 @@ def movingai_targets(f: Frontier) -> list[str]:
     """The whole MovingAI benchmark's targets, for each reasoning configuration against CBSH2-RTC-CHBP measured in the
     same command: at least 1.2x its solved count on the instances reached, at most 0.5x its runtime on the instances
     both solve, and no map where it solves more."""
-    reasoning = [c for c in f.configs if c in configs.REGISTRY and c not in configs.CONFIGS]
+    reasoning = _reasoning_configs(f)
     if REF_CHBP not in f.ref_solvers or not reasoning:
         return []
 

@@ -48,6 +48,8 @@ struct HeuristicType {
   // (cluster_bound.hpp) adds to the pairwise one.
   std::unique_ptr<Heuristic> (*make)(bool clusters);
   bool bounds() const { return make != nullptr; }
+  // A heuristic of this type, null for "none".
+  std::unique_ptr<Heuristic> instance(bool clusters) const { return bounds() ? make(clusters) : nullptr; }
 };
 // Every heuristic, in the order an unknown name's error lists them.
 const std::vector<HeuristicType>& heuristic_types();

@@ -46,8 +46,7 @@ SolveResult run_portfolio(const SearchProblem& problem, const SolverOptions& opt
   // What depends on the instance and the constraints only is shared: the MDDs and the heuristic's memos (the
   // second search's root, the first's, costs it nothing).
   MddCache mdds(*problem.grid, Search::kMddCacheNodes);
-  const std::unique_ptr<Heuristic> heuristic =
-      options.heuristic->bounds() ? options.heuristic->make(options.clusters) : nullptr;
+  const std::unique_ptr<Heuristic> heuristic = options.heuristic->instance(options.clusters);
   std::array<SolverOptions, 2> variants{each, each};
   variants[1].selector = &selector_type("o0-latest");
   std::array<std::unique_ptr<Search>, 2> searches;

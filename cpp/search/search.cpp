@@ -54,8 +54,7 @@ Search::Search(const SearchProblem& problem, const SolverOptions& options, const
       astar_(scratch_.astar),
       own_mdds_(mdds == nullptr ? std::make_unique<MddCache>(*problem.grid, kMddCacheNodes) : nullptr),
       mdds_(mdds == nullptr ? own_mdds_.get() : mdds),
-      own_heuristic_(heuristic == nullptr && options.heuristic->bounds() ? options.heuristic->make(options.clusters)
-                                                                          : nullptr),
+      own_heuristic_(heuristic == nullptr ? options.heuristic->instance(options.clusters) : nullptr),
       heuristic_(heuristic != nullptr ? heuristic : own_heuristic_.get()),
       avoid_(scratch_.avoid),
       observer_(observer),

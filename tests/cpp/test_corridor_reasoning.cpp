@@ -34,6 +34,17 @@ const Grid& ring_grid() {
   return g;
 }
 
+// Up to four random constraints of the kinds earliest_arrival() reads (no length constraints), for an agent with
+// goal `target`.
+std::vector<Constraint> relaxation_constraints(Rng& rng, const Grid& g, int target) {
+  std::vector<Constraint> cs;
+  for (int i = 0, n = static_cast<int>(rng.below(5)); i < n; ++i) {
+    const Constraint c = random_any_constraint(rng, g, 0, target);
+    if (c.kind != ConstraintKind::LengthAtMost && c.kind != ConstraintKind::LengthMoreThan) cs.push_back(c);
+  }
+  return cs;
+}
+
 }  // namespace
 
 TEST(satisfies_defines_range_constraints) {
@@ -206,11 +217,7 @@ TEST(earliest_arrival_equals_the_direct_check) {
   int found = 0, banned = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const int start = cells[rng.below(cells.size())], target = cells[rng.below(cells.size())];
-    std::vector<Constraint> cs;
-    for (int i = 0, n = static_cast<int>(rng.below(5)); i < n; ++i) {
-      const Constraint c = random_any_constraint(rng, g, 0, target);
-      if (c.kind != ConstraintKind::LengthAtMost && c.kind != ConstraintKind::LengthMoreThan) cs.push_back(c);
-    }
+    const std::vector<Constraint> cs = relaxation_constraints(rng, g, target);
     int ban = -1;
     if (rng.below(2) == 0 && target != start) {
       ban = g.neighbours_begin(target)[rng.below(2)];
@@ -256,11 +263,7 @@ TEST(the_arrival_memo_answers_every_bound_as_the_search_does) {
   int computed = 0, answered = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const int start = cells[rng.below(cells.size())], target = cells[rng.below(cells.size())];
-    std::vector<Constraint> cs;
-    for (int i = 0, n = static_cast<int>(rng.below(5)); i < n; ++i) {
-      const Constraint c = random_any_constraint(rng, g, 0, target);
-      if (c.kind != ConstraintKind::LengthAtMost && c.kind != ConstraintKind::LengthMoreThan) cs.push_back(c);
-    }
+    const std::vector<Constraint> cs = relaxation_constraints(rng, g, target);
     const int ban = rng.below(2) == 0 && target != start ? g.neighbours_begin(target)[rng.below(2)] : -1;
     const ConstraintTable table = set_of(cs)->table(g.width(), target);
     const std::vector<int>& h = *distances.get(target, ban);
